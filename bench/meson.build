@@ -1,0 +1,1 @@
+# bench/: benchmark programs (never run by `meson test`); bench/run.sh drives them.

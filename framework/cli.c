@@ -1,0 +1,37 @@
+/* cli.c - helpers shared by the subcommands (see rtf_cmd.h). */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "rtf_cmd.h"
+
+int rtf_cli_usage(const char *cmd, const char *fmt, ...)
+{
+	va_list ap;
+	fprintf(stderr, "rtframe %s: ", cmd);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fprintf(stderr, "\nTry 'rtframe %s --help'.\n", cmd);
+	return RTF_EXIT_USAGE;
+}
+
+int rtf_cli_bad_input(const struct rtf_diag *diag, int code)
+{
+	if (diag && diag->msg[0])
+		fprintf(stderr, "rtframe: %s\n", diag->msg);
+	else
+		fprintf(stderr, "rtframe: %s\n", rtf_strerror(code));
+	return RTF_EXIT_USAGE;
+}
+
+int rtf_cli_wants_help(int argc, char **argv)
+{
+	for (int i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--") == 0)
+			return 0;
+		if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
+			return 1;
+	}
+	return 0;
+}

@@ -1,0 +1,23 @@
+# framework/: the runtime and the command line.
+#
+# core_lib (time, errors) has no threads and no I/O beyond formatting; every other
+# library may use it. The runtime and CLI sources are only listed here; the top-level
+# meson.build builds them once schedulers, tasks and tcc exist.
+core_lib = static_library('rtf_core', files('time.c', 'error.c'),
+  include_directories : [inc, config_inc])
+core_dep = declare_dependency(link_with : core_lib, include_directories : [inc, config_inc])
+
+# YAML task sets (libcyaml), --set overrides
+config_sources = files()
+# threads, periodic release, run directory, summary, plugins
+run_sources = files()
+# tracing: trace_none.c without LTTng, the LTTng-UST provider and session control with it
+trace_sources = files('trace_none.c')
+runtime_extra_deps = [cyaml_dep, yaml_dep]
+
+runtime_sources = config_sources + run_sources + trace_sources
+
+# the rtframe executable: main.c dispatches to one cmd_*.c per subcommand
+cli_sources = files('main.c', 'cli.c')
+
+plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h')

@@ -1,0 +1,32 @@
+/* rtf_cmd.h - subcommands of the rtframe command line.
+ *
+ * Each subcommand is one file framework/cmd_NAME.c defining one struct rtf_cmd and
+ * one line in framework/main.c's table. main() dispatches `rtframe NAME ARGS...` to
+ * cmd->main(argc, argv) with argv[0] = NAME; `rtframe NAME --help` prints cmd->help.
+ * Exit status: RTF_EXIT_OK, RTF_EXIT_FAIL (a failed run), RTF_EXIT_USAGE (bad input).
+ */
+#ifndef RTF_CMD_H
+#define RTF_CMD_H
+
+#include <stdio.h>
+
+#include "rtf_error.h"
+
+struct rtf_cmd {
+	const char *name;
+	const char *summary; /* one line for `rtframe --help` */
+	const char *help;    /* full man-page-style text for `rtframe NAME --help` */
+	int (*main)(int argc, char **argv);
+};
+
+/* Print "rtframe NAME: message" and a hint to stderr; returns RTF_EXIT_USAGE. */
+int rtf_cli_usage(const char *cmd, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+/* Print diag (or rtf_strerror(code) when diag is empty) to stderr as one line
+ * "rtframe: ..."; returns RTF_EXIT_USAGE. */
+int rtf_cli_bad_input(const struct rtf_diag *diag, int code);
+/* True when argv holds -h or --help before a "--". */
+int rtf_cli_wants_help(int argc, char **argv);
+/* Load a plugin given with --plugin FILE.so (registers its policies and kinds). */
+int rtf_cli_plugin(const char *path, struct rtf_diag *diag);
+
+#endif

@@ -1,0 +1,44 @@
+/* rtf_config.h - loading, overriding, saving and printing YAML task sets (libcyaml).
+ *
+ * Guarantee: a file either loads completely and validly, or the call fails with a
+ * negative code and diag holding one line "FILE:LINE: message naming the key".
+ * Nothing is silently defaulted except what the format documents as optional.
+ */
+#ifndef RTF_CONFIG_H
+#define RTF_CONFIG_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "rtf_error.h"
+#include "rtf_taskset.h"
+
+/* One `--set KEY=VALUE` override, applied to the document before validation.
+ * KEY is a dotted path: `duration`, `scheduler`, `tasks.NAME.period`,
+ * `tasks.NAME.quadrotor.fleet`, `cpus` (value "0,1"). */
+struct rtf_override {
+	const char *key;
+	const char *value;
+};
+
+/* Parse "KEY=VALUE" (as given on the command line) into ov (pointers into arg). */
+int rtf_override_parse(char *arg, struct rtf_override *ov, struct rtf_diag *diag);
+
+/* Load and validate a task set; resolves kinds through the task-kind registry and
+ * checks that the scheduler name exists in the scheduler registry. */
+int rtf_config_load(const char *path, const struct rtf_override *ov, size_t n_ov,
+		    struct rtf_taskset **out, struct rtf_diag *diag);
+
+/* Write the resolved set as YAML that rtf_config_load reads back to an equal set. */
+int rtf_config_save(const struct rtf_taskset *set, const char *path, struct rtf_diag *diag);
+
+/* Line of a key path (same syntax as overrides) in the file the set came from, or
+ * the line of the nearest enclosing key that exists; 0 when unknown. */
+int rtf_config_line(const struct rtf_taskset *set, const char *key_path);
+
+/* Print the resolved set: each task with C, T, D, utilization; total utilization. */
+void rtf_taskset_print(FILE *out, const struct rtf_taskset *set);
+
+void rtf_taskset_free(struct rtf_taskset *set);
+
+#endif

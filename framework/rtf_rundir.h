@@ -1,0 +1,41 @@
+/* rtf_rundir.h - output directories (run, simulate, compare) written safely.
+ *
+ * Guarantees: files are created 0644 and folders 0755 under the directory only;
+ * no symlink inside it is followed for writing (O_NOFOLLOW, openat on the dir fd);
+ * each file is written to NAME.tmp and renamed into place only after a checked
+ * flush, so a file that exists under its final name is complete. An existing
+ * directory is refused unless force is set.
+ */
+#ifndef RTF_RUNDIR_H
+#define RTF_RUNDIR_H
+
+#include <limits.h>
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "rtf_error.h"
+
+struct rtf_rundir {
+	char path[PATH_MAX];
+	int fd;                 /* O_DIRECTORY fd of path, -1 when closed */
+};
+
+/* "runs/<name>-<UTC time YYYYmmddTHHMMSSZ>" */
+int rtf_rundir_default_path(char *buf, size_t len, const char *set_name);
+/* Create path (parents 0755 as needed). Exists and !force: RTF_E_EXISTS with diag.
+ * force: files rtframe writes there are replaced, nothing else is touched. */
+int rtf_rundir_create(struct rtf_rundir *rd, const char *path, bool force, struct rtf_diag *diag);
+/* Create a subdirectory (e.g. "trace", "plots"); its absolute path into buf. */
+int rtf_rundir_subdir(struct rtf_rundir *rd, const char *name, char *buf, size_t len,
+		      struct rtf_diag *diag);
+/* Open NAME for writing (as NAME.tmp until committed). NULL with diag on failure. */
+FILE *rtf_rundir_fopen(struct rtf_rundir *rd, const char *name, struct rtf_diag *diag);
+/* Flush, check for write errors (full disk), fsync, close and rename into place.
+ * On error the .tmp file is removed and diag names the file. */
+int rtf_rundir_commit(struct rtf_rundir *rd, FILE *f, const char *name, struct rtf_diag *diag);
+/* Abandon a file opened with rtf_rundir_fopen (removes NAME.tmp). */
+void rtf_rundir_abort(struct rtf_rundir *rd, FILE *f, const char *name);
+void rtf_rundir_close(struct rtf_rundir *rd);
+
+#endif

@@ -1,0 +1,56 @@
+/* rtf_trace.h - what the runtime calls to trace a run with LTTng-UST.
+ *
+ * Two halves:
+ *  - session control (main thread, before the first release and after the last
+ *    join): rtf_trace_begin() creates and starts an LTTng session writing to a
+ *    directory, rtf_trace_end() stops it, collects discarded-event counts and
+ *    destroys it;
+ *  - events (any thread, including real-time ones): plain calls that cost one
+ *    tracepoint each and never block, allocate or print.
+ * Built without LTTng (meson -Dlttng=disabled), the same functions exist and do
+ * nothing; rtf_trace_available() says which build this is.
+ */
+#ifndef RTF_TRACE_H
+#define RTF_TRACE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "rtf_error.h"
+#include "rtf_taskset.h"
+
+struct rtf_trace_session;
+
+struct rtf_trace_opts {
+	bool external;           /* session controlled by the user: only emit events */
+	double events_per_sec;   /* expected event rate, to size the channel */
+	int64_t duration_ns;
+};
+
+struct rtf_trace_stats {
+	uint64_t discarded;      /* events the tracer dropped (liblttng-ctl, after stop) */
+	uint64_t lost_packets;
+	bool complete;           /* false when anything was lost or a step failed */
+	char warning[256];       /* non-empty: one line for the summary and console */
+};
+
+bool rtf_trace_available(void);
+
+/* Start tracing into dir (created). On failure diag says why (no session daemon
+ * could be started, channel or context refused). *sess is NULL when external. */
+int rtf_trace_begin(const struct rtf_taskset *set, const char *dir,
+		    const struct rtf_trace_opts *opts, struct rtf_trace_session **sess,
+		    struct rtf_diag *diag);
+/* Stop, count what was lost, destroy. Safe with sess == NULL. */
+int rtf_trace_end(struct rtf_trace_session *sess, struct rtf_trace_stats *stats);
+
+/* Events. Times are CLOCK_MONOTONIC ns relative to the run's t0, as in instances.csv. */
+void rtf_trace_run_begin(const char *set_name, const char *scheduler, int64_t duration_ns);
+void rtf_trace_run_end(const char *set_name, uint64_t jobs, uint64_t misses, int interrupted);
+void rtf_trace_task(uint32_t task_id, const struct rtf_task *task);
+void rtf_trace_job(uint32_t task_id, int64_t job, int64_t l, int64_t s, int64_t f, int64_t c,
+		   int64_t d, int32_t cpu);
+void rtf_trace_overrun(uint32_t task_id, int64_t job, int64_t lateness_ns);
+void rtf_trace_skip(uint32_t task_id, int64_t job, int64_t skipped);
+
+#endif

@@ -1,0 +1,34 @@
+/* trace_none.c - the tracing API in a build without LTTng: nothing is traced,
+ * and rtf_trace_available() says so, so `rtframe run` reports "not traced". */
+#include "rtf_trace.h"
+
+#include <string.h>
+
+bool rtf_trace_available(void)
+{
+	return false;
+}
+
+int rtf_trace_begin(const struct rtf_taskset *set, const char *dir,
+		    const struct rtf_trace_opts *opts, struct rtf_trace_session **sess,
+		    struct rtf_diag *diag)
+{
+	*sess = NULL;
+	return rtf_diag_set(diag, RTF_E_NOTSUP, NULL, 0,
+			    "this rtframe was built without LTTng-UST; use --no-trace");
+}
+
+int rtf_trace_end(struct rtf_trace_session *sess, struct rtf_trace_stats *stats)
+{
+	if (stats)
+		memset(stats, 0, sizeof(*stats));
+	return 0;
+}
+
+void rtf_trace_run_begin(const char *n, const char *s, int64_t d) {}
+void rtf_trace_run_end(const char *n, uint64_t j, uint64_t m, int i) {}
+void rtf_trace_task(uint32_t id, const struct rtf_task *t) {}
+void rtf_trace_job(uint32_t id, int64_t k, int64_t l, int64_t s, int64_t f, int64_t c, int64_t d,
+		   int32_t cpu) {}
+void rtf_trace_overrun(uint32_t id, int64_t k, int64_t late) {}
+void rtf_trace_skip(uint32_t id, int64_t k, int64_t n) {}

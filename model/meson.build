@@ -1,0 +1,7 @@
+# model/: pure math (quadrotor dynamics, integrators). No I/O, no framework headers.
+model_sources = files()
+model_inc = include_directories('.')
+model_lib = static_library('rtf_model', model_sources, include_directories : model_inc,
+  dependencies : [m_dep])
+model_dep = declare_dependency(link_with : model_lib, include_directories : model_inc,
+  dependencies : [m_dep])

@@ -1,0 +1,8 @@
+# tcc/: offline analysis. Owns the instance-record format. Never links the runtime.
+tcc_sources = files('record.c')
+tcc_extra_deps = []
+tcc_lib = static_library('rtf_tcc', tcc_sources,
+  include_directories : [inc, config_inc],
+  dependencies : [m_dep, tcc_extra_deps])
+tcc_dep = declare_dependency(link_whole : tcc_lib, include_directories : [inc, config_inc],
+  dependencies : [core_dep, m_dep, tcc_extra_deps])

@@ -1,0 +1,381 @@
+/* record.c - instance records: storage, CSV reading/writing, per-task statistics.
+ *
+ * The CSV reader is strict: a file either yields a complete, ordered record set or
+ * an error naming the file and line; it never returns partial data as success. */
+#include "rtf_record.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+void rtf_recset_init(struct rtf_recset *rs)
+{
+	memset(rs, 0, sizeof(*rs));
+}
+
+void rtf_recset_free(struct rtf_recset *rs)
+{
+	for (unsigned i = 0; i < rs->n_tasks; i++)
+		free(rs->tasks[i]);
+	free(rs->tasks);
+	free(rs->rec);
+	rtf_recset_init(rs);
+}
+
+int rtf_recset_task(struct rtf_recset *rs, const char *name)
+{
+	for (unsigned i = 0; i < rs->n_tasks; i++)
+		if (strcmp(rs->tasks[i], name) == 0)
+			return (int)i;
+	char **t = realloc(rs->tasks, (rs->n_tasks + 1) * sizeof(*t));
+	if (!t)
+		return -ENOMEM;
+	rs->tasks = t;
+	if (!(t[rs->n_tasks] = strdup(name)))
+		return -ENOMEM;
+	return (int)rs->n_tasks++;
+}
+
+int rtf_recset_reserve(struct rtf_recset *rs, size_t n)
+{
+	if (rs->n + n <= rs->cap)
+		return 0;
+	size_t cap = rs->cap ? rs->cap : 1024;
+	while (cap < rs->n + n)
+		cap *= 2;
+	struct rtf_record *r = realloc(rs->rec, cap * sizeof(*r));
+	if (!r)
+		return -ENOMEM;
+	rs->rec = r;
+	rs->cap = cap;
+	return 0;
+}
+
+int rtf_recset_add(struct rtf_recset *rs, const struct rtf_record *r)
+{
+	int rc = rtf_recset_reserve(rs, 1);
+	if (rc < 0)
+		return rc;
+	rs->rec[rs->n++] = *r;
+	return 0;
+}
+
+static const struct rtf_recset *sort_rs;
+
+static int cmp_rec(const void *a, const void *b)
+{
+	const struct rtf_record *x = a, *y = b;
+	int c = strcmp(sort_rs->tasks[x->task], sort_rs->tasks[y->task]);
+	if (c)
+		return c;
+	return (x->job > y->job) - (x->job < y->job);
+}
+
+void rtf_recset_sort(struct rtf_recset *rs)
+{
+	/* (task, job) is unique in valid input, so qsort's instability does not show */
+	sort_rs = rs;
+	qsort(rs->rec, rs->n, sizeof(*rs->rec), cmp_rec);
+	sort_rs = NULL;
+}
+
+void rtf_record_csv_header(FILE *out)
+{
+	fputs(RTF_CSV_HEADER "\n", out);
+}
+
+void rtf_record_csv_write(FILE *out, const char *task, const struct rtf_record *r)
+{
+	fprintf(out, "%s,%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64
+		     ",%d\n",
+		task, r->job, r->arrival_ns, r->start_ns, r->end_ns, r->exec_ns, r->deadline_ns,
+		(int)r->cpu);
+}
+
+int rtf_recset_write_csv(const struct rtf_recset *rs, FILE *out)
+{
+	rtf_record_csv_header(out);
+	for (size_t i = 0; i < rs->n; i++)
+		rtf_record_csv_write(out, rs->tasks[rs->rec[i].task], &rs->rec[i]);
+	if (fflush(out) != 0 || ferror(out))
+		return -(errno ? errno : EIO);
+	return 0;
+}
+
+/* Strict decimal int64: optional '-', digits only, no overflow. */
+static int parse_i64(const char *s, int64_t *v)
+{
+	if (!*s)
+		return -EINVAL;
+	const char *p = s;
+	if (*p == '-')
+		p++;
+	if (!*p)
+		return -EINVAL;
+	for (const char *q = p; *q; q++)
+		if (*q < '0' || *q > '9')
+			return -EINVAL;
+	errno = 0;
+	long long x = strtoll(s, NULL, 10);
+	if (errno == ERANGE)
+		return -ERANGE;
+	*v = x;
+	return 0;
+}
+
+static const char *const field_names[] = { "task", "job", "arrival_ns", "start_ns",
+					    "end_ns", "exec_ns", "deadline_ns", "cpu" };
+
+int rtf_recset_read_csv(const char *path, struct rtf_recset *rs, struct rtf_diag *diag)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return rtf_diag_set(diag, -errno, path, 0, "cannot open: %s", strerror(errno));
+	struct rtf_recset tmp;
+	rtf_recset_init(&tmp);
+	int64_t *last_job = NULL; /* per task */
+	char *line = NULL;
+	size_t cap = 0;
+	ssize_t len;
+	int lineno = 0, rc = 0;
+	while ((len = getline(&line, &cap, f)) >= 0) {
+		lineno++;
+		while (len > 0 && (line[len - 1] == '\n' || line[len - 1] == '\r'))
+			line[--len] = '\0';
+		if (lineno == 1) {
+			if (strcmp(line, RTF_CSV_HEADER) != 0) {
+				rc = rtf_diag_set(diag, RTF_E_CSV, path, 1,
+						  "wrong header '%.200s' (expected '%s')", line,
+						  RTF_CSV_HEADER);
+				goto out;
+			}
+			continue;
+		}
+		if (len == 0) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno, "empty line");
+			goto out;
+		}
+		char *fld[8];
+		int nf = 0;
+		for (char *p = line, *tok; nf < 9; nf++) {
+			tok = p;
+			char *c = strchr(p, ',');
+			if (nf < 8)
+				fld[nf] = tok;
+			if (!c) {
+				nf++;
+				break;
+			}
+			*c = '\0';
+			p = c + 1;
+		}
+		if (nf != 8) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno,
+					  "expected 8 fields, found %s%d", nf > 8 ? "more than " : "",
+					  nf > 8 ? 8 : nf);
+			goto out;
+		}
+		if (!fld[0][0]) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno, "empty field 'task'");
+			goto out;
+		}
+		int64_t v[7];
+		for (int i = 0; i < 7; i++) {
+			int e = parse_i64(fld[i + 1], &v[i]);
+			if (e < 0) {
+				rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno,
+						  "field '%s': '%.40s' is not an integer%s",
+						  field_names[i + 1], fld[i + 1],
+						  e == -ERANGE ? " (out of range)" : "");
+				goto out;
+			}
+		}
+		struct rtf_record r = { .job = v[0], .arrival_ns = v[1], .start_ns = v[2],
+					.end_ns = v[3], .exec_ns = v[4], .deadline_ns = v[5] };
+		if (v[6] < -1 || v[6] > INT32_MAX) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno, "field 'cpu': %" PRId64
+					  " out of range", v[6]);
+			goto out;
+		}
+		r.cpu = (int32_t)v[6];
+		const char *bad = r.job < 0 ? "job < 0"
+				  : r.start_ns < r.arrival_ns ? "start_ns < arrival_ns"
+				  : r.end_ns < r.start_ns     ? "end_ns < start_ns"
+				  : r.exec_ns < 0             ? "exec_ns < 0"
+							      : NULL;
+		if (bad) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno, "inconsistent record: %s",
+					  bad);
+			goto out;
+		}
+		unsigned before = tmp.n_tasks;
+		int ti = rtf_recset_task(&tmp, fld[0]);
+		if (ti < 0) {
+			rc = ti;
+			goto out;
+		}
+		if (tmp.n_tasks != before) {
+			int64_t *lj = realloc(last_job, tmp.n_tasks * sizeof(*lj));
+			if (!lj) {
+				rc = -ENOMEM;
+				goto out;
+			}
+			last_job = lj;
+			last_job[ti] = -1;
+		}
+		if (r.job <= last_job[ti]) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno,
+					  "field 'job': task '%s' job %" PRId64
+					  " out of order (after job %" PRId64 ")",
+					  fld[0], r.job, last_job[ti]);
+			goto out;
+		}
+		last_job[ti] = r.job;
+		r.task = (uint32_t)ti;
+		if ((rc = rtf_recset_add(&tmp, &r)) < 0)
+			goto out;
+	}
+	if (ferror(f)) {
+		rc = rtf_diag_set(diag, -EIO, path, lineno, "read error");
+		goto out;
+	}
+	if (lineno == 0) {
+		rc = rtf_diag_set(diag, RTF_E_CSV, path, 0, "empty file (expected header '%s')",
+				  RTF_CSV_HEADER);
+		goto out;
+	}
+	if (tmp.n == 0) {
+		rc = rtf_diag_set(diag, RTF_E_CSV, path, 1, "no records after the header");
+		goto out;
+	}
+out:
+	free(line);
+	free(last_job);
+	fclose(f);
+	if (rc < 0) {
+		rtf_recset_free(&tmp);
+		return rc;
+	}
+	rtf_recset_free(rs);
+	*rs = tmp;
+	return 0;
+}
+
+static int is_dir(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static int is_file(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* Trace directories are read by trace_reader.c when babeltrace2 is available. */
+int rtf_trace_read(const char *dir, struct rtf_recset *rs, struct rtf_diag *diag)
+	__attribute__((weak));
+
+int rtf_recset_load(const char *path, struct rtf_recset *rs, struct rtf_diag *diag)
+{
+	if (!is_dir(path)) {
+		if (!is_file(path))
+			return rtf_diag_set(diag, -ENOENT, path, 0,
+					    "no such file or directory");
+		return rtf_recset_read_csv(path, rs, diag);
+	}
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/instances.csv", path);
+	if (is_file(p))
+		return rtf_recset_read_csv(p, rs, diag);
+	if (rtf_trace_read)
+		return rtf_trace_read(path, rs, diag);
+	return rtf_diag_set(diag, RTF_E_TRACE, path, 0,
+			    "directory has no instances.csv, and this rtframe was built without "
+			    "the babeltrace2 trace reader");
+}
+
+static int cmp_i64(const void *a, const void *b)
+{
+	int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+	return (x > y) - (x < y);
+}
+
+/* Nearest rank: the smallest sample with at least p% of the samples at or below it. */
+static int64_t nearest_rank(const int64_t *sorted, size_t n, unsigned p)
+{
+	size_t rank = ((size_t)p * n + 99) / 100; /* ceil(p n / 100), 1-based */
+	return sorted[rank > 0 ? rank - 1 : 0];
+}
+
+struct rtf_dist rtf_dist_of(int64_t *v, size_t n)
+{
+	struct rtf_dist d = { 0 };
+	if (n == 0)
+		return d;
+	qsort(v, n, sizeof(*v), cmp_i64);
+	double sum = 0;
+	for (size_t i = 0; i < n; i++)
+		sum += (double)v[i];
+	d.min = v[0];
+	d.p50 = nearest_rank(v, n, 50);
+	d.p90 = nearest_rank(v, n, 90);
+	d.p99 = nearest_rank(v, n, 99);
+	d.max = v[n - 1];
+	d.mean = sum / (double)n;
+	return d;
+}
+
+int rtf_task_stats(const struct rtf_recset *rs, unsigned ti, struct rtf_task_stats *st)
+{
+	memset(st, 0, sizeof(*st));
+	st->task = ti < rs->n_tasks ? rs->tasks[ti] : NULL;
+	size_t n = 0;
+	for (size_t i = 0; i < rs->n; i++)
+		n += rs->rec[i].task == ti;
+	if (n == 0)
+		return -ENOENT;
+	int64_t *buf = malloc(3 * n * sizeof(*buf));
+	if (!buf)
+		return -ENOMEM;
+	int64_t *ex = buf, *resp = buf + n, *lat = buf + 2 * n;
+	size_t j = 0;
+	for (size_t i = 0; i < rs->n; i++) {
+		const struct rtf_record *r = &rs->rec[i];
+		if (r->task != ti)
+			continue;
+		if (j == 0)
+			st->rel_deadline_ns = r->deadline_ns - r->arrival_ns;
+		ex[j] = r->exec_ns;
+		resp[j] = r->end_ns - r->arrival_ns;
+		lat[j] = r->start_ns - r->arrival_ns;
+		st->misses += (size_t)rtf_record_missed(r);
+		j++;
+	}
+	st->jobs = n;
+	st->exec = rtf_dist_of(ex, n);
+	st->response = rtf_dist_of(resp, n);
+	st->latency = rtf_dist_of(lat, n);
+	st->hrts = st->misses == 0;
+	st->srts = st->exec.mean < (double)st->rel_deadline_ns;
+	free(buf);
+	return 0;
+}
+
+void rtf_json_str(FILE *out, const char *s)
+{
+	fputc('"', out);
+	for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fprintf(out, "\\%c", *p);
+		else if (*p < 0x20)
+			fprintf(out, "\\u%04x", *p);
+		else
+			fputc(*p, out);
+	}
+	fputc('"', out);
+}

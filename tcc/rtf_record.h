@@ -1,0 +1,96 @@
+/* rtf_record.h - instance records: the one format run, simulate and traces share.
+ *
+ * One record per job instance, with the paper's five time constraints (Section 3):
+ * arrival l, start s, end f, execution c, deadline d. CSV form (DESIGN.md):
+ *
+ *     task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu
+ *
+ * times in ns since the run's start (t0). A job misses when end_ns > deadline_ns.
+ * tcc owns this format; it never links the runtime.
+ */
+#ifndef RTF_RECORD_H
+#define RTF_RECORD_H
+
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "rtf_error.h"
+
+#define RTF_CSV_HEADER "task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu"
+
+struct rtf_record {
+	uint32_t task;          /* index into rtf_recset.tasks */
+	int32_t cpu;            /* CPU where the job ended; -1 unknown */
+	int64_t job;            /* job index k, 0-based, per task */
+	int64_t arrival_ns;     /* l */
+	int64_t start_ns;       /* s */
+	int64_t end_ns;         /* f */
+	int64_t exec_ns;        /* c (thread CPU time) */
+	int64_t deadline_ns;    /* d (absolute) */
+};
+
+static inline int rtf_record_missed(const struct rtf_record *r)
+{
+	return r->end_ns > r->deadline_ns;
+}
+
+/* A set of records with its task-name table. Records appear in the order added. */
+struct rtf_recset {
+	char **tasks;
+	unsigned n_tasks;
+	struct rtf_record *rec;
+	size_t n, cap;
+	uint64_t discarded;     /* events a trace reader reported lost; 0 otherwise */
+};
+
+void rtf_recset_init(struct rtf_recset *rs);
+void rtf_recset_free(struct rtf_recset *rs);
+/* Index of task name, added when new; <0 on allocation failure. */
+int rtf_recset_task(struct rtf_recset *rs, const char *name);
+int rtf_recset_add(struct rtf_recset *rs, const struct rtf_record *r);
+/* Reserve room for n more records (so adding cannot fail later). */
+int rtf_recset_reserve(struct rtf_recset *rs, size_t n);
+/* Stable sort by (task name, job). */
+void rtf_recset_sort(struct rtf_recset *rs);
+
+/* CSV. write_header prints RTF_CSV_HEADER and a newline. */
+void rtf_record_csv_header(FILE *out);
+void rtf_record_csv_write(FILE *out, const char *task, const struct rtf_record *r);
+/* Write all records of rs, header first. Returns 0 or -errno (incl. short writes). */
+int rtf_recset_write_csv(const struct rtf_recset *rs, FILE *out);
+/* Read an instance CSV. Bad input: diag "FILE:LINE: ..." and RTF_E_CSV. Checks the
+ * exact header, field count, integer syntax, per-task job order (strictly
+ * increasing), s >= l, f >= s, and rejects an empty file. */
+int rtf_recset_read_csv(const char *path, struct rtf_recset *rs, struct rtf_diag *diag);
+
+/* Load any analysis input: an instance CSV, a run directory (its instances.csv),
+ * or a trace directory (LTTng CTF, when built with babeltrace2). */
+int rtf_recset_load(const char *path, struct rtf_recset *rs, struct rtf_diag *diag);
+
+/* Per-task statistics over the records of one task (in job order). */
+struct rtf_dist {
+	int64_t min, p50, p90, p99, max;
+	double mean;
+};
+
+struct rtf_task_stats {
+	const char *task;
+	size_t jobs, misses;
+	int64_t rel_deadline_ns;        /* d - l of the first job */
+	struct rtf_dist exec;           /* c */
+	struct rtf_dist response;       /* f - l */
+	struct rtf_dist latency;        /* s - l (release latency) */
+	int hrts;                       /* Definition 1: every job ends by its deadline */
+	int srts;                       /* Definition 2: mean c below the relative deadline */
+};
+
+/* Nearest-rank percentile of v[0..n) (v is sorted in place). */
+struct rtf_dist rtf_dist_of(int64_t *v, size_t n);
+/* Stats of task index ti. Returns 0, -ENOENT when the task has no records. */
+int rtf_task_stats(const struct rtf_recset *rs, unsigned ti, struct rtf_task_stats *st);
+
+/* JSON string with escapes. */
+void rtf_json_str(FILE *out, const char *s);
+
+#endif
