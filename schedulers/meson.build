@@ -9,4 +9,4 @@ sched_lib = static_library('rtf_sched', sched_sources + analysis_sources + sim_s
   dependencies : [m_dep, openmp_dep])
 sched_dep = declare_dependency(link_whole : sched_lib, include_directories : [inc, config_inc],
   dependencies : [core_dep, tcc_dep, m_dep, openmp_dep])
-plugin_headers += files('rtf_sched.h')
+plugin_headers += files('rtf_sched.h', 'rtf_sched_os.h')

@@ -5,4 +5,4 @@ tasks_lib = static_library('rtf_tasks', tasks_sources,
   dependencies : [cyaml_dep, m_dep, openmp_dep])
 tasks_dep = declare_dependency(link_whole : tasks_lib, include_directories : [inc, config_inc],
   dependencies : [core_dep, model_dep, cyaml_dep, m_dep, openmp_dep])
-plugin_headers += files('rtf_task.h', 'rtf_chan.h')
+plugin_headers += files('rtf_task.h', 'rtf_chan.h', 'rtf_quad_link.h')

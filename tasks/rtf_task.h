@@ -9,8 +9,10 @@
  * Call order, all from the framework:
  *   init        main thread, once per task, before any thread starts
  *   link        main thread, after every task's init (optional)
- *   thread_init the task's own thread, after its policy is applied, before the
- *               first release (optional)
+ *   thread_init the task's own thread, BEFORE its real-time policy is applied
+ *               (create, then raise: helper threads such as an OpenMP team made
+ *               here stay SCHED_OTHER-born, which SCHED_DEADLINE requires, since a
+ *               SCHED_DEADLINE thread may not create threads) (optional)
  *   job         the task's real-time thread, once per release
  *   report      main thread, after all threads have joined (optional)
  *   fini        main thread, last
@@ -72,8 +74,8 @@ struct rtf_task_kind {
 		    struct rtf_diag *diag);
 	/* Optional. Connect to other tasks' channels once every task exists. */
 	int (*link)(void *state, const struct rtf_task_env *env, struct rtf_diag *diag);
-	/* Optional. On the task's thread before the first release (fault in memory,
-	 * start an OpenMP team). May allocate; must not sleep long. */
+	/* Optional. On the task's thread before its policy is raised and before the
+	 * first release (fault in memory, start an OpenMP team). May allocate. */
 	int (*thread_init)(void *state);
 	/* Required. One instance. Runs on the real-time thread: no allocation, no
 	 * blocking I/O, no printing, no locks a lower-priority thread may hold.
