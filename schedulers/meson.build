@@ -1,7 +1,8 @@
 # schedulers/: one file per policy behind struct rtf_sched_ops (rtf_sched.h), the
 # shared schedulability math and the discrete-event simulator.
 # Linked whole so every built-in table is in the binary and plugins can see rtf_*.
-sched_sources = files('registry.c')
+sched_sources = files('registry.c', 'fixed_prio.c', 'rm.c', 'dm.c', 'edf.c', 'fifo.c', 'nice.c',
+  'other.c')
 analysis_sources = files()
 sim_sources = files()
 sched_lib = static_library('rtf_sched', sched_sources + analysis_sources + sim_sources,

@@ -46,6 +46,11 @@ struct rtf_sched_ctx {
 	const char *arg;        /* "19" for "nice:19"; NULL when none */
 	const char *partition;  /* "first-fit" / "worst-fit" / NULL (from the set or CLI) */
 	bool best_effort;       /* --best-effort: apply SCHED_OTHER whatever was assigned */
+	/* The set being run, for apply (an unpinned task's thread is confined to the
+	 * set's cpus) and for messages (edf's bandwidth). NULL: apply leaves the
+	 * thread's affinity as it was created. Added after version 1's first cut;
+	 * zero-initialised ctx structs keep working. */
+	const struct rtf_taskset *set;
 };
 
 struct rtf_check_report; /* schedulers/rtf_analysis.h */
