@@ -10,7 +10,7 @@ core_dep = declare_dependency(link_with : core_lib, include_directories : [inc, 
 # YAML task sets (libcyaml), --set overrides
 config_sources = files()
 # threads, periodic release, run directory, summary, plugins
-run_sources = files()
+run_sources = files('plugin.c')
 # tracing: trace_none.c without LTTng, the LTTng-UST provider and session control with it
 trace_sources = files('trace_none.c')
 runtime_extra_deps = [cyaml_dep, yaml_dep]
