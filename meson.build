@@ -67,4 +67,6 @@ pkg = import('pkgconfig')
 pkg.generate(name : 'rtframe',
   description : 'rtframe plugin API (scheduler policies and task kinds)',
   subdirs : 'rtframe',
+  requires : ['libcyaml'],   # rtf_task.h includes <cyaml/cyaml.h> (kinds' YAML schemas)
+  install_dir : 'lib' / 'pkgconfig',
   version : meson.project_version())
