@@ -1,5 +1,5 @@
 # model/: pure math (quadrotor dynamics, integrators). No I/O, no framework headers.
-model_sources = files()
+model_sources = files('quadrotor.c', 'integrate.c')
 model_inc = include_directories('.')
 model_lib = static_library('rtf_model', model_sources, include_directories : model_inc,
   dependencies : [m_dep])

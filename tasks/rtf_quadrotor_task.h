@@ -1,0 +1,71 @@
+/* rtf_quadrotor_task.h - the `quadrotor` task kind's resolved configuration, for the
+ * kind itself (tasks/quadrotor.c) and for offline integration (`rtframe plant`).
+ *
+ * A task's `quadrotor:` block (parsed by libcyaml with rtf_kind_quadrotor's schema)
+ * is resolved once, off the real-time path, into a struct rtf_quadrotor_cfg: numbers
+ * parsed strictly, ranges checked, durations in ns, defaults from the paper's
+ * Table 1 applied where a key is absent. Errors name the key:
+ *   FILE:LINE: tasks.NAME.quadrotor.KEY: message
+ *
+ * Block keys (all optional):
+ *   mass, arm_length, gravity        numbers (kg, m, m/s^2); Table 1 defaults
+ *   inertia: [Ixx, Iyy, Izz]         kg m^2
+ *   dynamics: reduced | full         Eq. (50) (default) or Eq. (43)
+ *   integrator: euler | semi-implicit-euler | rk4    (default euler, the paper's)
+ *   dt: 25ms                         step; default the task's period
+ *   initial: {position: [x,y,z], attitude: [psi,theta,phi],
+ *             velocity: [x',y',z'], angular_velocity: [psi',theta',phi']}
+ *   forces: [f1,f2,f3,f4]            N, constant (default 0: free fall)
+ *   rotor_k: [k1,k2,k3,k4]           Eq. (21); enables `speeds:` instead of `forces:`
+ *   speeds: [w1,w2,w3,w4]            rad/s, f_i = k_i w_i^2
+ *   schedule: [{at: 5s, forces: [..]} | {at: 5s, speeds: [..]}, ...]
+ *                                    piecewise constant: step k uses the last entry
+ *                                    with at <= k dt; before the first, `forces`
+ *   fleet: N                         N independent drones per job (default 1)
+ *   threads: K                       OpenMP threads stepping the fleet (default 1)
+ */
+#ifndef RTF_QUADROTOR_TASK_H
+#define RTF_QUADROTOR_TASK_H
+
+#include <stdint.h>
+
+#include "rtf_error.h"
+#include "rtf_quadrotor.h"
+#include "rtf_task.h"
+
+extern const struct rtf_task_kind rtf_kind_quadrotor;
+
+#define RTF_QUADROTOR_FLEET_MAX 10000000u
+#define RTF_QUADROTOR_THREADS_MAX 1024u
+
+struct rtf_quadrotor_segment {
+	int64_t at_ns;   /* first simulated time this entry applies to */
+	double f[4];     /* rotor forces, N (speeds already converted by Eq. 21) */
+};
+
+struct rtf_quadrotor_cfg {
+	struct rtf_quad_params params;
+	enum rtf_quad_integrator integrator;
+	int64_t dt_ns;
+	double dt;                           /* dt_ns in seconds */
+	struct rtf_quad_state initial;
+	double forces[4];                    /* before the first schedule entry */
+	struct rtf_quadrotor_segment *schedule; /* at_ns strictly increasing */
+	unsigned n_schedule;
+	unsigned fleet;
+	unsigned threads;
+};
+
+/* Resolve task->block (may be NULL: all defaults) into cfg. Main thread only.
+ * 0, or <0 with diag set ("FILE:LINE: tasks.NAME.quadrotor.KEY: ..."). */
+int rtf_quadrotor_cfg_init(struct rtf_quadrotor_cfg *cfg, const struct rtf_task *task,
+			   const struct rtf_task_env *env, struct rtf_diag *diag);
+void rtf_quadrotor_cfg_fini(struct rtf_quadrotor_cfg *cfg);
+
+/* Forces of step k (simulated time k dt): the schedule rule above. *cursor is a
+ * monotone search hint (start at 0); calls with non-decreasing k cost O(1) each.
+ * Allocation-free. */
+const double *rtf_quadrotor_forces_at(const struct rtf_quadrotor_cfg *cfg, int64_t k,
+				      unsigned *cursor);
+
+#endif
