@@ -12,12 +12,19 @@ config_sources = files()
 # threads, periodic release, run directory, summary, plugins
 run_sources = files('plugin.c')
 # tracing: trace_none.c without LTTng, the LTTng-UST provider and session control with it
-trace_sources = files('trace_none.c')
+if have_lttng
+  trace_sources = files('trace_lttng.c', 'trace_tp.c')
+else
+  trace_sources = files('trace_none.c')
+endif
 runtime_extra_deps = [cyaml_dep, yaml_dep]
+if have_lttng
+  runtime_extra_deps += [lttng_ust_dep, lttng_ctl_dep]
+endif
 
 runtime_sources = config_sources + run_sources + trace_sources
 
 # the rtframe executable: main.c dispatches to one cmd_*.c per subcommand
-cli_sources = files('main.c', 'cli.c')
+cli_sources = files('main.c', 'cli.c', 'cmd_tcc.c')
 
 plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h', 'rtf_plugin.h')

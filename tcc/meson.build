@@ -1,6 +1,10 @@
 # tcc/: offline analysis. Owns the instance-record format. Never links the runtime.
-tcc_sources = files('record.c')
+tcc_sources = files('record.c', 'tcc.c', 'fit.c', 'report.c', 'plot.c')
 tcc_extra_deps = []
+if have_bt2
+  tcc_sources += files('trace_reader.c')
+  tcc_extra_deps += [bt2_dep]
+endif
 tcc_lib = static_library('rtf_tcc', tcc_sources,
   include_directories : [inc, config_inc],
   dependencies : [m_dep, tcc_extra_deps])

@@ -1,0 +1,420 @@
+/* plot.c - gnuplot data, scripts and SVGs for the TCC analysis.
+ *
+ * Figures in the style of the paper's Figures 15-19 (T(n), g(n), g_D(n) and the
+ * deadline over n), a histogram of execution times, overlays of T(n) across runs
+ * (rtframe compare) and fitted sweep curves (rtframe sweep).
+ *
+ * Guarantees: the .dat and .gp files are always written, each complete or not at
+ * all (NAME.tmp, checked flush, rename), mode 0644, inside the plot directory only
+ * (openat on its fd, O_NOFOLLOW: no symlink is followed). gnuplot is looked up on
+ * PATH at run time and started with posix_spawnp (no shell), in the plot directory,
+ * writing NAME.svg.tmp; only after it exits 0 are the SVGs renamed into place, so a
+ * failed run leaves no partial SVG. Without gnuplot the status says how to render.
+ * The scripts use paths relative to their directory: `cd DIR && gnuplot STEM.gp`.
+ */
+#include "rtf_tcc.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <inttypes.h>
+#include <math.h>
+#include <spawn.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+int rtf_plot_dir_open(struct rtf_plot_dir *pd, const char *path, struct rtf_diag *diag)
+{
+	pd->fd = -1;
+	if (strlen(path) >= sizeof(pd->path))
+		return rtf_diag_set(diag, -ENAMETOOLONG, path, 0, "path too long");
+	snprintf(pd->path, sizeof(pd->path), "%s", path);
+	/* mkdir -p, 0755 */
+	char buf[sizeof(pd->path)];
+	snprintf(buf, sizeof(buf), "%s", path);
+	for (char *p = buf + 1;; p++) {
+		if (*p == '/' || *p == '\0') {
+			char saved = *p;
+			*p = '\0';
+			if (mkdir(buf, 0755) < 0 && errno != EEXIST)
+				return rtf_diag_set(diag, -errno, buf, 0, "cannot create directory: %s",
+						    strerror(errno));
+			*p = saved;
+			if (!saved)
+				break;
+		}
+	}
+	pd->fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+	if (pd->fd < 0)
+		return rtf_diag_set(diag, -errno, path, 0, "cannot open directory: %s%s",
+				    strerror(errno), errno == ELOOP ? " (a symlink)" : "");
+	return 0;
+}
+
+void rtf_plot_dir_close(struct rtf_plot_dir *pd)
+{
+	if (pd->fd >= 0)
+		close(pd->fd);
+	pd->fd = -1;
+}
+
+void rtf_plot_stem(const char *name, char *buf, size_t len)
+{
+	size_t i = 0;
+	for (const char *p = name; *p && i + 1 < len; p++, i++) {
+		char c = *p;
+		int ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+			 c == '-' || c == '_' || (c == '.' && i > 0);
+		buf[i] = ok ? c : '_';
+	}
+	if (i == 0 && len > 1)
+		buf[i++] = '_';
+	buf[i] = '\0';
+}
+
+/* A string safe inside a gnuplot double-quoted string. */
+static void gp_text(const char *s, char *buf, size_t len)
+{
+	size_t i = 0;
+	for (const unsigned char *p = (const unsigned char *)s; *p && i + 1 < len; p++)
+		buf[i++] = (*p < 0x20 || *p == '"' || *p == '\\' || *p == '@' || *p == '&') ? '?'
+											    : (char)*p;
+	buf[i] = '\0';
+}
+
+static FILE *pd_fopen(struct rtf_plot_dir *pd, const char *name, struct rtf_diag *diag)
+{
+	char tmp[512];
+	snprintf(tmp, sizeof(tmp), "%s.tmp", name);
+	unlinkat(pd->fd, tmp, 0);
+	int fd = openat(pd->fd, tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+	if (fd < 0) {
+		rtf_diag_set(diag, -errno, pd->path, 0, "cannot create %s: %s", tmp, strerror(errno));
+		return NULL;
+	}
+	fchmod(fd, 0644); /* whatever the umask */
+	FILE *f = fdopen(fd, "w");
+	if (!f) {
+		rtf_diag_set(diag, -errno, pd->path, 0, "cannot open %s: %s", tmp, strerror(errno));
+		close(fd);
+		unlinkat(pd->fd, tmp, 0);
+	}
+	return f;
+}
+
+static int pd_commit(struct rtf_plot_dir *pd, FILE *f, const char *name, struct rtf_diag *diag)
+{
+	char tmp[512];
+	snprintf(tmp, sizeof(tmp), "%s.tmp", name);
+	int err = 0;
+	if (fflush(f) != 0 || ferror(f))
+		err = errno ? errno : EIO;
+	if (fclose(f) != 0 && !err)
+		err = errno ? errno : EIO;
+	if (!err && renameat(pd->fd, tmp, pd->fd, name) < 0)
+		err = errno;
+	if (err) {
+		unlinkat(pd->fd, tmp, 0);
+		return rtf_diag_set(diag, -err, pd->path, 0, "cannot write %s: %s", name,
+				    strerror(err));
+	}
+	return 0;
+}
+
+/* A time unit for the axes of values around v ns. */
+static void unit_for(double v, const char **name, double *div)
+{
+	if (v >= 1e9) {
+		*name = "s";
+		*div = 1e9;
+	} else if (v >= 1e6) {
+		*name = "ms";
+		*div = 1e6;
+	} else if (v >= 1e3) {
+		*name = "us";
+		*div = 1e3;
+	} else {
+		*name = "ns";
+		*div = 1;
+	}
+}
+
+/* Run gnuplot on script inside pd; commit the n_svg SVGs it wrote. */
+static int render(struct rtf_plot_dir *pd, const char *script, const char *const *svgs,
+		  unsigned n_svg, struct rtf_plot_status *st)
+{
+	char tmp[512];
+	for (unsigned i = 0; i < n_svg; i++) {
+		snprintf(tmp, sizeof(tmp), "%s.tmp", svgs[i]);
+		unlinkat(pd->fd, tmp, 0);
+	}
+	posix_spawn_file_actions_t fa;
+	posix_spawn_file_actions_init(&fa);
+	posix_spawn_file_actions_addfchdir_np(&fa, pd->fd);
+	posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+	posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+	char *argv[] = { "gnuplot", "-e", "sfx='.tmp'", (char *)script, NULL };
+	pid_t pid;
+	int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	if (rc != 0) {
+		if (!st->hint[0])
+			snprintf(st->hint, sizeof(st->hint),
+				 "%s; the data and scripts are written, render them with: "
+				 "cd '%s' && gnuplot *.gp",
+				 rc == ENOENT ? "gnuplot is not on PATH" : strerror(rc), pd->path);
+		return 0;
+	}
+	st->have_gnuplot = true;
+	int ws = 0;
+	while (waitpid(pid, &ws, 0) < 0 && errno == EINTR)
+		;
+	bool ok = WIFEXITED(ws) && WEXITSTATUS(ws) == 0;
+	for (unsigned i = 0; i < n_svg; i++) {
+		snprintf(tmp, sizeof(tmp), "%s.tmp", svgs[i]);
+		struct stat sb;
+		bool have = fstatat(pd->fd, tmp, &sb, AT_SYMLINK_NOFOLLOW) == 0 &&
+			    S_ISREG(sb.st_mode) && sb.st_size > 0;
+		if (ok && have) {
+			fchmodat(pd->fd, tmp, 0644, 0);
+			if (renameat(pd->fd, tmp, pd->fd, svgs[i]) == 0) {
+				st->rendered++;
+				continue;
+			}
+		}
+		unlinkat(pd->fd, tmp, 0);
+		st->failed++;
+	}
+	if (!ok || st->failed) {
+		snprintf(st->hint, sizeof(st->hint),
+			 "gnuplot failed on %s (no SVG kept); to retry: cd '%s' && gnuplot %s",
+			 script, pd->path, script);
+	}
+	return 0;
+}
+
+static const char *gp_header =
+	"if (!exists(\"sfx\")) sfx = \"\"\n"
+	"set terminal svg size 960,540 dynamic enhanced font \"sans,11\" background rgb \"white\"\n"
+	"set grid\n"
+	"set key top right\n";
+
+int rtf_plot_tcc(struct rtf_plot_dir *pd, const struct rtf_tcc_task *t,
+		 struct rtf_plot_status *st, struct rtf_diag *diag)
+{
+	const struct rtf_tcc *r = &t->tcc;
+	size_t n = t->st.jobs;
+	char stem[200], title[300], dat[300], hist[300], gp[300], svg1[300], svg2[300];
+	rtf_plot_stem(t->name, stem, sizeof(stem));
+	gp_text(t->name, title, sizeof(title));
+	snprintf(dat, sizeof(dat), "%s.tcc.dat", stem);
+	snprintf(hist, sizeof(hist), "%s.hist.dat", stem);
+	snprintf(gp, sizeof(gp), "%s.gp", stem);
+	snprintf(svg1, sizeof(svg1), "%s-tcc.svg", stem);
+	snprintf(svg2, sizeof(svg2), "%s-hist.svg", stem);
+
+	FILE *f = pd_fopen(pd, dat, diag);
+	if (!f)
+		return -EIO;
+	fprintf(f, "# task %s: n T(n)_ns g(n)_ns g_D(n)_ns (c = %.9g)\n", title, r->c);
+	for (size_t i = 0; i < n; i++)
+		fprintf(f, "%zu %" PRId64 " %.3f %.3f\n", i + 1, t->exec[i], t->g[i], r->c * t->g[i]);
+	int rc = pd_commit(pd, f, dat, diag);
+	if (rc < 0)
+		return rc;
+
+	/* histogram: up to 50 bins over [min, max] */
+	int64_t lo = t->st.exec.min, hi = t->st.exec.max;
+	size_t bins = (size_t)ceil(sqrt((double)n));
+	bins = bins < 1 ? 1 : bins > 50 ? 50 : bins;
+	double width = hi > lo ? (double)(hi - lo) / (double)bins : fmax(1.0, (double)lo * 0.01);
+	if (hi == lo)
+		bins = 1;
+	size_t *cnt = calloc(bins, sizeof(*cnt));
+	if (!cnt)
+		return -ENOMEM;
+	for (size_t i = 0; i < n; i++) {
+		size_t b = hi > lo ? (size_t)((double)(t->exec[i] - lo) / width) : 0;
+		cnt[b < bins ? b : bins - 1]++;
+	}
+	f = pd_fopen(pd, hist, diag);
+	if (!f) {
+		free(cnt);
+		return -EIO;
+	}
+	fprintf(f, "# task %s: bin_center_ns jobs (bin width %.3f ns)\n", title, width);
+	for (size_t b = 0; b < bins; b++)
+		fprintf(f, "%.3f %zu\n", (double)lo + ((double)b + 0.5) * width, cnt[b]);
+	free(cnt);
+	if ((rc = pd_commit(pd, f, hist, diag)) < 0)
+		return rc;
+
+	const char *u;
+	double div;
+	unit_for(t->st.exec.mean, &u, &div);
+	double dl = (double)t->st.rel_deadline_ns;
+	double ymax = fmax((double)hi, r->c * r->g_final);
+	bool logy = dl > 3 * ymax && ymax > 0;
+	f = pd_fopen(pd, gp, diag);
+	if (!f)
+		return -EIO;
+	fprintf(f, "# %s - TCC plots of task %s (rtframe tcc; the paper's Figures 15-19).\n"
+		   "# Render: cd to this directory, then: gnuplot %s\n", gp, title, gp);
+	fputs(gp_header, f);
+	fprintf(f, "u = %g  # ns per %s\n", div, u);
+	fprintf(f, "D = %.3f  # relative deadline, ns\n", dl);
+	fprintf(f, "set output \"%s\".sfx\n", svg1);
+	fprintf(f, "set title \"task %s: N = %zu, c = %.4g, n0 = %zu (%s), c_min = %.4g, %s\" noenhanced\n",
+		title, n, r->c, r->n0, rtf_tcc_bound_name(r->bound), r->c_min,
+		rtf_rt_class_name(t->rt_class));
+	fprintf(f, "set xlabel \"instance n\"\nset ylabel \"time (%s)\"\n", u);
+	if (logy)
+		fputs("# the deadline is far above the execution times: log scale keeps both visible\n"
+		      "set logscale y\n", f);
+	if (r->n0 > 0)
+		fprintf(f, "set arrow from %zu, graph 0 to %zu, graph 1 nohead dashtype 3\n"
+			   "set label \"n0 = %zu\" at %zu, graph 0.95 offset 1,0 noenhanced\n",
+			r->n0, r->n0, r->n0, r->n0);
+	fprintf(f, "plot \"%s\" using 1:($2/u) with lines lw 1 lc rgb \"#1f77b4\" title \"T(n)\", \\\n"
+		   "     \"\" using 1:($3/u) with lines lw 2 lc rgb \"#2ca02c\" title \"g(n)\", \\\n"
+		   "     \"\" using 1:($4/u) with lines lw 2 dashtype 2 lc rgb \"#ff7f0e\" "
+		   "title \"g_D(n) = %.3g g(n)\", \\\n"
+		   "     D/u with lines lw 2 lc rgb \"#d62728\" title \"deadline D\"\n",
+		dat, r->c);
+	fputs("unset arrow\nunset label\nunset logscale y\n", f);
+	fprintf(f, "set output \"%s\".sfx\n", svg2);
+	fprintf(f, "set title \"task %s: execution times of %zu jobs\" noenhanced\n", title, n);
+	fprintf(f, "set xlabel \"execution time (%s)\"\nset ylabel \"jobs\"\n", u);
+	fprintf(f, "set style fill solid 0.6 border -1\nset boxwidth %.6g absolute\n", width / div);
+	fprintf(f, "plot \"%s\" using ($1/u):2 with boxes lc rgb \"#1f77b4\" title \"jobs per bin\"\n",
+		hist);
+	fputs("unset output\n", f);
+	if ((rc = pd_commit(pd, f, gp, diag)) < 0)
+		return rc;
+	const char *svgs[] = { svg1, svg2 };
+	return render(pd, gp, svgs, 2, st);
+}
+
+int rtf_plot_overlay(struct rtf_plot_dir *pd, const char *task, const struct rtf_plot_series *s,
+		     unsigned n_series, struct rtf_plot_status *st, struct rtf_diag *diag)
+{
+	char stem[200], title[300], gp[300], svg[300], lab[100], dat[400];
+	rtf_plot_stem(task, stem, sizeof(stem));
+	gp_text(task, title, sizeof(title));
+	snprintf(gp, sizeof(gp), "%s-overlay.gp", stem);
+	snprintf(svg, sizeof(svg), "%s-overlay.svg", stem);
+	double mean_all = 0;
+	size_t cnt_all = 0;
+	for (unsigned k = 0; k < n_series; k++) {
+		rtf_plot_stem(s[k].label, lab, sizeof(lab));
+		snprintf(dat, sizeof(dat), "%s.%s.dat", stem, lab);
+		FILE *f = pd_fopen(pd, dat, diag);
+		if (!f)
+			return -EIO;
+		gp_text(s[k].label, lab, sizeof(lab));
+		fprintf(f, "# task %s under %s: n T(n)_ns g(n)_ns\n", title, lab);
+		double g = 0;
+		for (size_t i = 0; i < s[k].n; i++) {
+			double kk = (double)(i + 1);
+			g = ((kk - 1) * g + (double)s[k].exec[i]) / kk; /* Eq. (62) */
+			fprintf(f, "%zu %" PRId64 " %.3f\n", i + 1, s[k].exec[i], g);
+			mean_all += (double)s[k].exec[i];
+		}
+		cnt_all += s[k].n;
+		int rc = pd_commit(pd, f, dat, diag);
+		if (rc < 0)
+			return rc;
+	}
+	const char *u;
+	double div;
+	unit_for(cnt_all ? mean_all / (double)cnt_all : 0, &u, &div);
+	FILE *f = pd_fopen(pd, gp, diag);
+	if (!f)
+		return -EIO;
+	fprintf(f, "# %s - T(n) of task %s across runs (rtframe compare).\n"
+		   "# Render: cd to this directory, then: gnuplot %s\n", gp, title, gp);
+	fputs(gp_header, f);
+	fprintf(f, "u = %g  # ns per %s\n", div, u);
+	fprintf(f, "set output \"%s\".sfx\n", svg);
+	fprintf(f, "set title \"task %s: T(n) (thin) and g(n) (thick) per run\" noenhanced\n", title);
+	fprintf(f, "set xlabel \"instance n\"\nset ylabel \"time (%s)\"\n", u);
+	fputs("plot ", f);
+	for (unsigned k = 0; k < n_series; k++) {
+		char fl[100];
+		rtf_plot_stem(s[k].label, fl, sizeof(fl));
+		gp_text(s[k].label, lab, sizeof(lab));
+		fprintf(f, "%s\"%s.%s.dat\" using 1:($2/u) with lines lw 1 lc %u title \"%s\" noenhanced, \\\n"
+			   "     \"\" using 1:($3/u) with lines lw 3 lc %u notitle",
+			k ? ", \\\n     " : "", stem, fl, k + 1, lab, k + 1);
+	}
+	fputs("\nunset output\n", f);
+	int rc = pd_commit(pd, f, gp, diag);
+	if (rc < 0)
+		return rc;
+	const char *svgs[] = { svg };
+	return render(pd, gp, svgs, 1, st);
+}
+
+int rtf_plot_points(struct rtf_plot_dir *pd, const char *stem_in, const char *title_in,
+		    const char *xlabel, const double *x, const double *y, size_t n,
+		    const struct rtf_cx_result *cx, struct rtf_plot_status *st,
+		    struct rtf_diag *diag)
+{
+	char stem[200], title[300], xl[200], dat[300], gp[300], svg[300];
+	rtf_plot_stem(stem_in, stem, sizeof(stem));
+	gp_text(title_in, title, sizeof(title));
+	gp_text(xlabel, xl, sizeof(xl));
+	snprintf(dat, sizeof(dat), "%s.dat", stem);
+	snprintf(gp, sizeof(gp), "%s.gp", stem);
+	snprintf(svg, sizeof(svg), "%s.svg", stem);
+	FILE *f = pd_fopen(pd, dat, diag);
+	if (!f)
+		return -EIO;
+	double ymean = 0, xmax = -INFINITY;
+	fprintf(f, "# %s: x y_ns\n", title);
+	for (size_t i = 0; i < n; i++) {
+		fprintf(f, "%.17g %.3f\n", x[i], y[i]);
+		ymean += y[i] / (double)(n ? n : 1);
+		xmax = fmax(xmax, x[i]);
+	}
+	int rc = pd_commit(pd, f, dat, diag);
+	if (rc < 0)
+		return rc;
+	const char *u;
+	double div;
+	unit_for(ymean, &u, &div);
+	if (!(f = pd_fopen(pd, gp, diag)))
+		return -EIO;
+	fprintf(f, "# %s - %s (rtframe sweep).\n# Render: cd to this directory, then: gnuplot %s\n",
+		gp, title, gp);
+	fputs(gp_header, f);
+	fprintf(f, "u = %g  # ns per %s\n", div, u);
+	fprintf(f, "set output \"%s\".sfx\n", svg);
+	fprintf(f, "set title \"%s: %s\" noenhanced\n", title, rtf_cx_name(cx->cls));
+	fprintf(f, "set xlabel \"%s\" noenhanced\nset ylabel \"mean execution time (%s)\"\n", xl, u);
+	int k = cx->cls;
+	const struct rtf_cx_fit *fit = k >= 0 ? &cx->fit[k] : NULL;
+	if (fit && fit->eligible) {
+		const char *fx = k == RTF_CX_LOGARITHMIC ? "log(x)"
+				 : k == RTF_CX_LINEAR    ? "x"
+				 : k == RTF_CX_QUADRATIC ? "x**2"
+				 : k == RTF_CX_EXPONENTIAL ? "2**(x - xmax)"
+							   : "1";
+		fprintf(f, "a = %.17g\nb = %.17g\nxmax = %.17g\nfit_f(x) = (a + b*%s)/u\n", fit->a,
+			k == RTF_CX_CONSTANT ? 0.0 : fit->b, xmax, fx);
+		fprintf(f, "plot \"%s\" using 1:($2/u) with linespoints pt 7 title \"measured\", \\\n"
+			   "     fit_f(x) with lines lw 2 dashtype 2 title \"%s fit\"\n",
+			dat, rtf_cx_name(cx->cls));
+	} else {
+		fprintf(f, "plot \"%s\" using 1:($2/u) with linespoints pt 7 title \"measured\"\n", dat);
+	}
+	fputs("unset output\n", f);
+	if ((rc = pd_commit(pd, f, gp, diag)) < 0)
+		return rc;
+	const char *svgs[] = { svg };
+	return render(pd, gp, svgs, 1, st);
+}

@@ -1,0 +1,246 @@
+/* tcc.c - the TCC math of Section 4 (Definitions 3-14) on one task's T(n).
+ *
+ * Input: T(n) = c_n, the execution times of jobs n = 1..N in job order (Def. 3).
+ * Guarantees: every output is computed from the data alone with the formulas below;
+ * nothing is estimated from fewer jobs than given; the results are finite for any
+ * input with N >= 1 and exec >= 0.
+ *
+ * Comparisons T(n) vs c g(n) treat a relative difference below 1e-12 as equality,
+ * so rounding in g(n) never invents a crossing (in particular c = c_min, as printed
+ * to full precision, is an intrinsic bound). 0/0 (g(n) = 0, hence T(n) = 0) counts as
+ * the ratio 1: T equals its mean there.
+ *
+ * Asymptotic notation (Definitions 10-14), with the paper's constant-c reading
+ * (not Landau's "for every c"), decided on the N measured jobs:
+ *
+ *   upper bound g_D = c g (Definition 5, Eq. 68):
+ *     n0        = largest n with T(n) >  c g(n)  (0 if none)
+ *     big O     : n0 = 0, or N - n0 > n0        (g_D is a g_DCS: Definition 10)
+ *     n0_strict = largest n with T(n) >= c g(n)
+ *     little o  : the same test on n0_strict    (strict inequality: Definition 11)
+ *   lower bound g_DI = c_lower g, c_lower = 1/c by default (Definition 6, Eq. 70):
+ *     n0_lower  = largest n with T(n) <  c_lower g(n)
+ *     big Omega : n0_lower = 0, or N - n0_lower > n0_lower          (Definition 12)
+ *     n0_lower_strict = largest n with T(n) <= c_lower g(n)
+ *     little omega : the same test on n0_lower_strict               (Definition 13)
+ *   big Theta   : big O and big Omega, with c_s = c and c_i = c_lower (Definition 14)
+ *
+ * The "N - n0 > n0" test is the paper's condition that the bound holds on more of the
+ * run after the last crossing than before it.
+ */
+#include "rtf_tcc.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define REL_EPS 1e-12
+
+void rtf_tcc_running_mean(const int64_t *exec, size_t n, double *g)
+{
+	double prev = 0;
+	for (size_t i = 0; i < n; i++) {
+		double k = (double)(i + 1);
+		/* Eq. (62), Appendix B: g(n) = ((n - 1) g(n - 1) + c_n) / n */
+		prev = ((k - 1) * prev + (double)exec[i]) / k;
+		g[i] = prev;
+	}
+}
+
+/* sign of T - c g with the rounding tolerance: 1 above, -1 below, 0 equal */
+static int cmp_bound(double t, double cg)
+{
+	double d = t - cg, tol = REL_EPS * fmax(fabs(t), fabs(cg));
+	return d > tol ? 1 : d < -tol ? -1 : 0;
+}
+
+static enum rtf_tcc_bound bound_of(size_t n0, size_t n)
+{
+	if (n0 == 0)
+		return RTF_TCC_BOUND_INTRINSIC;
+	return n - n0 > n0 ? RTF_TCC_BOUND_EVENTUAL : RTF_TCC_BOUND_NONE;
+}
+
+enum rtf_rt_class rtf_tcc_rt_class(bool hrts, bool srts, enum rtf_tcc_bound bound)
+{
+	if (hrts && bound == RTF_TCC_BOUND_INTRINSIC)
+		return RTF_RT_HRTS_TCC; /* Definition 8 */
+	if (srts && bound == RTF_TCC_BOUND_EVENTUAL)
+		return RTF_RT_SRTS_TCC; /* Definition 9 */
+	return RTF_RT_NONE;
+}
+
+const char *rtf_tcc_bound_name(enum rtf_tcc_bound b)
+{
+	return b == RTF_TCC_BOUND_INTRINSIC ? "intrinsic"
+	       : b == RTF_TCC_BOUND_EVENTUAL ? "eventual"
+					     : "none";
+}
+
+const char *rtf_rt_class_name(enum rtf_rt_class c)
+{
+	return c == RTF_RT_HRTS_TCC ? "HRTS-TCC" : c == RTF_RT_SRTS_TCC ? "SRTS-TCC" : "none";
+}
+
+const char *rtf_tcc_notation_name(const struct rtf_tcc_notation *nt)
+{
+	return nt->big_theta ? "Theta" : nt->big_o ? "O" : nt->big_omega ? "Omega" : "none";
+}
+
+int rtf_tcc_analyze(const int64_t *exec, size_t n, const double *g_in,
+		    const struct rtf_tcc_params *p, struct rtf_tcc *out)
+{
+	memset(out, 0, sizeof(*out));
+	if (n == 0 || !p || !(p->c > 0) || !isfinite(p->c) || !(p->c_lower >= 0) ||
+	    !isfinite(p->c_lower))
+		return -EINVAL;
+	for (size_t i = 0; i < n; i++)
+		if (exec[i] < 0)
+			return -EINVAL;
+	double *own = NULL, *x = NULL, *y = NULL;
+	const double *g = g_in;
+	if (!g) {
+		if (!(own = malloc(n * sizeof(*own))))
+			return -ENOMEM;
+		rtf_tcc_running_mean(exec, n, own);
+		g = own;
+	}
+	const double c = p->c, cl = p->c_lower > 0 ? p->c_lower : 1.0 / p->c;
+	out->n = n;
+	out->c = c;
+	out->c_lower = cl;
+	out->g_final = g[n - 1];
+	out->c_min = -INFINITY;
+	out->c_lower_max = INFINITY;
+	for (size_t i = 0; i < n; i++) {
+		size_t k = i + 1; /* n in the paper */
+		double t = (double)exec[i], gi = g[i];
+		double ratio = gi > 0 ? t / gi : 1.0;
+		if (ratio > out->c_min) {
+			out->c_min = ratio;
+			out->n_c_min = k;
+		}
+		if (ratio < out->c_lower_max)
+			out->c_lower_max = ratio;
+		int up = cmp_bound(t, c * gi), lo = cmp_bound(t, cl * gi);
+		if (up > 0)
+			out->n0 = k;            /* T(n) > c g(n): Eq. (68) violated */
+		if (up >= 0)
+			out->n0_strict = k;     /* T(n) >= c g(n) */
+		if (lo < 0)
+			out->n0_lower = k;      /* T(n) < c_lower g(n): Eq. (70) violated */
+		if (lo <= 0)
+			out->n0_lower_strict = k;
+	}
+	out->bound = bound_of(out->n0, n);
+	out->bound_lower = bound_of(out->n0_lower, n);
+	out->bound_limit_ns = c * out->g_final;          /* lim g_D(n), Eq. (80) */
+	out->e_gcs_g_ns = (c - 1) * out->g_final;        /* e_GCS,G, Eq. (72) */
+	out->min_deadline_ns = out->c_min * out->g_final; /* Definition 7, Eq. (81-83) */
+
+	struct rtf_tcc_notation *nt = &out->notation;
+	nt->big_o = out->bound != RTF_TCC_BOUND_NONE;
+	nt->little_o = bound_of(out->n0_strict, n) != RTF_TCC_BOUND_NONE;
+	nt->big_omega = out->bound_lower != RTF_TCC_BOUND_NONE;
+	nt->little_omega = bound_of(out->n0_lower_strict, n) != RTF_TCC_BOUND_NONE;
+	nt->big_theta = nt->big_o && nt->big_omega;
+
+	/* Table 2 class of T(n) over n */
+	int rc = 0;
+	x = malloc(n * sizeof(*x));
+	y = malloc(n * sizeof(*y));
+	if (!x || !y) {
+		rc = -ENOMEM;
+		goto out;
+	}
+	for (size_t i = 0; i < n; i++) {
+		x[i] = (double)(i + 1);
+		y[i] = (double)exec[i];
+	}
+	rc = rtf_cx_classify(x, y, n, &p->cx, &out->cx);
+out:
+	free(x);
+	free(y);
+	free(own);
+	return rc;
+}
+
+struct jx {
+	int64_t job, exec;
+};
+
+static int cmp_jx(const void *a, const void *b)
+{
+	const struct jx *x = a, *y = b;
+	return (x->job > y->job) - (x->job < y->job);
+}
+
+void rtf_tcc_task_free(struct rtf_tcc_task *t)
+{
+	free(t->name);
+	free(t->exec);
+	free(t->g);
+	memset(t, 0, sizeof(*t));
+}
+
+int rtf_tcc_task_analyze(const struct rtf_recset *rs, unsigned ti,
+			 const struct rtf_tcc_params *p, const char *src,
+			 struct rtf_tcc_task *out, struct rtf_diag *diag)
+{
+	memset(out, 0, sizeof(*out));
+	if (ti >= rs->n_tasks)
+		return -EINVAL;
+	int rc = rtf_task_stats(rs, ti, &out->st);
+	if (rc < 0)
+		return rtf_diag_set(diag, rc, src, 0, "task '%s': no jobs", rs->tasks[ti]);
+	size_t n = out->st.jobs;
+	struct jx *v = malloc(n * sizeof(*v));
+	out->name = strdup(rs->tasks[ti]);
+	out->exec = malloc(n * sizeof(*out->exec));
+	out->g = malloc(n * sizeof(*out->g));
+	if (!v || !out->name || !out->exec || !out->g) {
+		rc = -ENOMEM;
+		goto fail;
+	}
+	out->st.task = out->name;
+	size_t j = 0;
+	bool sorted = true;
+	for (size_t i = 0; i < rs->n; i++) {
+		const struct rtf_record *r = &rs->rec[i];
+		if (r->task != ti)
+			continue;
+		v[j] = (struct jx){ r->job, r->exec_ns };
+		if (j > 0 && v[j].job <= v[j - 1].job)
+			sorted = false;
+		j++;
+	}
+	if (!sorted)
+		qsort(v, n, sizeof(*v), cmp_jx); /* a trace may deliver jobs out of order */
+	for (size_t i = 0; i < n; i++) {
+		if (i > 0 && v[i].job == v[i - 1].job) {
+			rc = rtf_diag_set(diag, RTF_E_CSV, src, 0,
+					  "task '%s': job %lld appears twice", out->name,
+					  (long long)v[i].job);
+			goto fail;
+		}
+		out->exec[i] = v[i].exec;
+	}
+	free(v);
+	v = NULL;
+	rtf_tcc_running_mean(out->exec, n, out->g);
+	if ((rc = rtf_tcc_analyze(out->exec, n, out->g, p, &out->tcc)) < 0) {
+		if (rc == -EINVAL)
+			rtf_diag_set(diag, rc, src, 0, "task '%s': invalid TCC parameters",
+				     out->name);
+		goto fail;
+	}
+	/* Definition 2 on g(N), the first probability moment E[c] */
+	out->srts = out->tcc.g_final < (double)out->st.rel_deadline_ns;
+	out->rt_class = rtf_tcc_rt_class(out->st.hrts, out->srts, out->tcc.bound);
+	return 0;
+fail:
+	free(v);
+	rtf_tcc_task_free(out);
+	return rc;
+}
