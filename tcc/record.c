@@ -205,6 +205,7 @@ int rtf_recset_read_csv(const char *path, struct rtf_recset *rs, struct rtf_diag
 				  : r.start_ns < r.arrival_ns ? "start_ns < arrival_ns"
 				  : r.end_ns < r.start_ns     ? "end_ns < start_ns"
 				  : r.exec_ns < 0             ? "exec_ns < 0"
+				  : r.deadline_ns < r.arrival_ns ? "deadline_ns < arrival_ns"
 							      : NULL;
 		if (bad) {
 			rc = rtf_diag_set(diag, RTF_E_CSV, path, lineno, "inconsistent record: %s",

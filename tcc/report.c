@@ -53,7 +53,10 @@ void rtf_tcc_conclusion(const struct rtf_tcc_task *t, char *buf, size_t len)
 	const struct rtf_tcc *r = &t->tcc;
 	char nota[96], dl[32];
 	const char *nn = rtf_tcc_notation_name(&r->notation);
-	if (strcmp(nn, "none") == 0)
+	if (!r->notation.big_o && r->notation.big_omega)
+		snprintf(nota, sizeof(nota), "T(n) in Omega(g_D(n)) but not O(g_D(n)) (n0 = %zu of %zu)",
+			 r->n0, r->n);
+	else if (!r->notation.big_o)
 		snprintf(nota, sizeof(nota), "T(n) not bounded by g_D(n) (n0 = %zu of %zu)", r->n0,
 			 r->n);
 	else

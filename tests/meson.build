@@ -8,3 +8,15 @@ test_env.set('RTF_BUILD_ROOT', meson.project_build_root())
 test_common = static_library('rtf_testlib', files('rtf_test.c'),
   include_directories : [inc, config_inc])
 test_dep = declare_dependency(link_with : test_common, include_directories : include_directories('.'))
+
+# --- TCC analysis (area: tcc): instance records, the TCC math and Table 2 fitter, and
+# `rtframe tcc` through the CLI. Links only core + tcc, never the runtime.
+test_record_exe = executable('test_record', 'test_record.c',
+  include_directories : [inc, config_inc],
+  dependencies : [core_dep, tcc_dep, m_dep, test_dep])
+test('record', test_record_exe, env : test_env, timeout : 30, suite : 'tcc')
+test_tcc_exe = executable('test_tcc', 'test_tcc.c',
+  include_directories : [inc, config_inc],
+  dependencies : [core_dep, tcc_dep, m_dep, test_dep])
+test('tcc', test_tcc_exe, env : test_env, timeout : 60, suite : 'tcc',
+  depends : [rtframe_exe])

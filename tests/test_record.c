@@ -1,0 +1,265 @@
+/* test_record.c - instance records (tcc/rtf_record.h): the strict CSV reader and
+ * writer, per-task statistics, loading run directories.
+ *
+ * Every way a CSV can be wrong has a case that checks the code, the file and line
+ * in the message, and that a failed read leaves the caller's set untouched.
+ */
+#include <errno.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "rtf_record.h"
+#include "rtf_test.h"
+
+static const char *write_tmp(const char *name, const char *text)
+{
+	static char path[1024];
+	snprintf(path, sizeof(path), "%s/%s", rtf_test_tmpdir(), name);
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f);
+	fputs(text, f);
+	RTF_EQ_INT(fclose(f), 0);
+	return path;
+}
+
+#define HDR RTF_CSV_HEADER "\n"
+
+/* read text as a CSV; expect failure with "NAME:LINE: what" */
+static void expect_bad(const char *text, int line, const char *what)
+{
+	const char *p = write_tmp("bad.csv", text);
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	int rc = rtf_recset_read_csv(p, &rs, &d);
+	RTF_EQ_INT(rc, RTF_E_CSV);
+	char want[1200];
+	if (line > 0)
+		snprintf(want, sizeof(want), "%s:%d: %s", p, line, what);
+	else
+		snprintf(want, sizeof(want), "%s: %s", p, what);
+	RTF_HAS_STR(d.msg, want);
+	RTF_EQ_INT(rs.n, 0);
+	RTF_EQ_INT(rs.n_tasks, 0);
+}
+
+RTF_TEST(reads_a_valid_file)
+{
+	const char *p = write_tmp("ok.csv", HDR "a,0,0,10,20,9,100,0\r\n"
+						"b,0,5,6,7,1,50,1\n"
+						"a,1,100,101,150,40,200,-1\n");
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_recset_read_csv(p, &rs, &d), 0);
+	RTF_EQ_STR(d.msg, "");
+	RTF_EQ_INT(rs.n, 3);
+	RTF_EQ_INT(rs.n_tasks, 2);
+	RTF_EQ_STR(rs.tasks[rs.rec[2].task], "a");
+	RTF_EQ_INT(rs.rec[2].job, 1);
+	RTF_EQ_INT(rs.rec[2].arrival_ns, 100);
+	RTF_EQ_INT(rs.rec[2].start_ns, 101);
+	RTF_EQ_INT(rs.rec[2].end_ns, 150);
+	RTF_EQ_INT(rs.rec[2].exec_ns, 40);
+	RTF_EQ_INT(rs.rec[2].deadline_ns, 200);
+	RTF_EQ_INT(rs.rec[2].cpu, -1);
+	rtf_recset_free(&rs);
+}
+
+RTF_TEST(write_then_read_round_trips)
+{
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	int a = rtf_recset_task(&rs, "plant"), b = rtf_recset_task(&rs, "load");
+	RTF_EQ_INT(rtf_recset_task(&rs, "plant"), a);
+	for (int k = 0; k < 100; k++) {
+		struct rtf_record r = { .task = (uint32_t)(k % 2 ? b : a), .job = k / 2,
+					.arrival_ns = INT64_C(25000000) * k, .cpu = k % 3 };
+		r.start_ns = r.arrival_ns + 1000 + k;
+		r.end_ns = r.start_ns + 5000000000LL;
+		r.exec_ns = 4999999999LL - k;
+		r.deadline_ns = r.arrival_ns + 25000000;
+		RTF_EQ_INT(rtf_recset_add(&rs, &r), 0);
+	}
+	char path[1024];
+	snprintf(path, sizeof(path), "%s/rt.csv", rtf_test_tmpdir());
+	FILE *f = fopen(path, "w");
+	RTF_EQ_INT(rtf_recset_write_csv(&rs, f), 0);
+	fclose(f);
+	struct rtf_recset back;
+	rtf_recset_init(&back);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_recset_read_csv(path, &back, &d), 0);
+	RTF_EQ_INT(back.n, rs.n);
+	for (size_t i = 0; i < rs.n; i++) {
+		RTF_EQ_STR(back.tasks[back.rec[i].task], rs.tasks[rs.rec[i].task]);
+		RTF_EQ_INT(back.rec[i].job, rs.rec[i].job);
+		RTF_EQ_INT(back.rec[i].start_ns, rs.rec[i].start_ns);
+		RTF_EQ_INT(back.rec[i].end_ns, rs.rec[i].end_ns);
+		RTF_EQ_INT(back.rec[i].exec_ns, rs.rec[i].exec_ns);
+		RTF_EQ_INT(back.rec[i].deadline_ns, rs.rec[i].deadline_ns);
+		RTF_EQ_INT(back.rec[i].cpu, rs.rec[i].cpu);
+	}
+	rtf_recset_free(&rs);
+	rtf_recset_free(&back);
+}
+
+RTF_TEST(every_bad_csv_class)
+{
+	expect_bad("", 0, "empty file");
+	expect_bad(HDR, 1, "no records after the header");
+	expect_bad("task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns\n", 1, "wrong header");
+	expect_bad("a,0,0,10,20,9,100,0\n", 1, "wrong header");
+	expect_bad(HDR "a,0,0,10,20,9x,100,0\n", 2, "field 'exec_ns': '9x' is not an integer");
+	expect_bad(HDR "a,0,0,10,20,,100,0\n", 2, "field 'exec_ns': '' is not an integer");
+	expect_bad(HDR "a,0,0,10,20,+9,100,0\n", 2, "field 'exec_ns': '+9' is not an integer");
+	expect_bad(HDR "a,0,0,1.5,20,9,100,0\n", 2, "field 'start_ns': '1.5' is not an integer");
+	expect_bad(HDR "a,0,0,10,99999999999999999999,9,100,0\n", 2,
+		   "field 'end_ns': '99999999999999999999' is not an integer (out of range)");
+	expect_bad(HDR "a,0,0,10,20,9,100\n", 2, "expected 8 fields, found 7");
+	expect_bad(HDR "a,0,0,10,20,9,100,0,7\n", 2, "expected 8 fields, found more than 8");
+	expect_bad(HDR ",0,0,10,20,9,100,0\n", 2, "empty field 'task'");
+	expect_bad(HDR "a,0,0,10,20,9,100,0\n\na,1,100,110,120,9,200,0\n", 3, "empty line");
+	expect_bad(HDR "a,-1,0,10,20,9,100,0\n", 2, "inconsistent record: job < 0");
+	expect_bad(HDR "a,0,10,5,20,9,100,0\n", 2, "inconsistent record: start_ns < arrival_ns");
+	expect_bad(HDR "a,0,0,10,5,9,100,0\n", 2, "inconsistent record: end_ns < start_ns");
+	expect_bad(HDR "a,0,0,10,20,-9,100,0\n", 2, "inconsistent record: exec_ns < 0");
+	expect_bad(HDR "a,0,50,60,70,9,40,0\n", 2, "inconsistent record: deadline_ns < arrival_ns");
+	expect_bad(HDR "a,0,0,10,20,9,100,-2\n", 2, "field 'cpu': -2 out of range");
+	expect_bad(HDR "a,0,0,10,20,9,100,0\na,0,100,110,120,9,200,0\n", 3,
+		   "field 'job': task 'a' job 0 out of order (after job 0)");
+	expect_bad(HDR "a,3,0,10,20,9,100,0\nb,0,0,1,2,1,9,0\na,2,100,110,120,9,200,0\n", 4,
+		   "field 'job': task 'a' job 2 out of order (after job 3)");
+}
+
+RTF_TEST(a_failed_read_leaves_the_set_untouched)
+{
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	const char *ok = write_tmp("ok2.csv", HDR "a,0,0,10,20,9,100,0\n");
+	RTF_EQ_INT(rtf_recset_read_csv(ok, &rs, &d), 0);
+	const char *bad = write_tmp("bad2.csv", HDR "b,0,0,10,20,9,100,0\nb,x,0,0,0,0,0,0\n");
+	RTF_EQ_INT(rtf_recset_read_csv(bad, &rs, &d), RTF_E_CSV);
+	RTF_EQ_INT(rs.n, 1);
+	RTF_EQ_STR(rs.tasks[0], "a");
+	rtf_recset_free(&rs);
+}
+
+RTF_TEST(missing_file_and_directory_inputs)
+{
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	char p[1024];
+	snprintf(p, sizeof(p), "%s/nope.csv", rtf_test_tmpdir());
+	RTF_EQ_INT(rtf_recset_load(p, &rs, &d), -ENOENT);
+	RTF_HAS_STR(d.msg, "nope.csv: no such file or directory");
+	/* a run directory: its instances.csv */
+	snprintf(p, sizeof(p), "%s/rundir", rtf_test_tmpdir());
+	RTF_EQ_INT(mkdir(p, 0755), 0);
+	char csv[1100];
+	snprintf(csv, sizeof(csv), "%s/instances.csv", p);
+	FILE *f = fopen(csv, "w");
+	fputs(HDR "a,0,0,10,20,9,100,0\na,1,100,110,120,9,200,0\n", f);
+	fclose(f);
+	d.msg[0] = '\0';
+	RTF_EQ_INT(rtf_recset_load(p, &rs, &d), 0);
+	RTF_EQ_INT(rs.n, 2);
+	rtf_recset_free(&rs);
+	/* a directory with neither: an error naming it (trace reader or not) */
+	snprintf(p, sizeof(p), "%s/emptydir", rtf_test_tmpdir());
+	RTF_EQ_INT(mkdir(p, 0755), 0);
+	d.msg[0] = '\0';
+	RTF_CMP_INT(rtf_recset_load(p, &rs, &d), <, 0);
+	RTF_HAS_STR(d.msg, "emptydir");
+	RTF_EQ_INT(rs.n, 0);
+}
+
+RTF_TEST(nearest_rank_percentiles)
+{
+	int64_t v[100];
+	for (int i = 0; i < 100; i++)
+		v[i] = 100 - i; /* unsorted on purpose */
+	struct rtf_dist d = rtf_dist_of(v, 100);
+	RTF_EQ_INT(d.min, 1);
+	RTF_EQ_INT(d.p50, 50);
+	RTF_EQ_INT(d.p90, 90);
+	RTF_EQ_INT(d.p99, 99);
+	RTF_EQ_INT(d.max, 100);
+	RTF_NEAR(d.mean, 50.5, 1e-12);
+	int64_t one = 7;
+	d = rtf_dist_of(&one, 1);
+	RTF_EQ_INT(d.p50, 7);
+	RTF_EQ_INT(d.p99, 7);
+	int64_t three[3] = { 30, 10, 20 };
+	d = rtf_dist_of(three, 3);
+	RTF_EQ_INT(d.p50, 20); /* ceil(1.5) = rank 2 */
+	RTF_EQ_INT(d.p90, 30);
+	d = rtf_dist_of(NULL, 0);
+	RTF_EQ_INT(d.max, 0);
+}
+
+RTF_TEST(task_stats)
+{
+	const char *p = write_tmp("st.csv", HDR "a,0,0,2,12,10,100,0\n"
+						"b,0,0,0,1,1,5,0\n"
+						"a,1,100,110,230,30,200,0\n"   /* misses: 230 > 200 */
+						"a,2,200,201,221,20,300,0\n");
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_recset_read_csv(p, &rs, &d), 0);
+	struct rtf_task_stats st;
+	RTF_EQ_INT(rtf_task_stats(&rs, 0, &st), 0);
+	RTF_EQ_STR(st.task, "a");
+	RTF_EQ_INT(st.jobs, 3);
+	RTF_EQ_INT(st.misses, 1);
+	RTF_EQ_INT(st.rel_deadline_ns, 100);
+	RTF_EQ_INT(st.exec.min, 10);
+	RTF_EQ_INT(st.exec.max, 30);
+	RTF_NEAR(st.exec.mean, 20, 1e-12);
+	RTF_EQ_INT(st.response.max, 130);  /* 230 - 100 */
+	RTF_EQ_INT(st.latency.max, 10);    /* 110 - 100 */
+	RTF_EQ_INT(st.latency.min, 1);
+	RTF_ASSERT(!st.hrts);
+	RTF_ASSERT(st.srts);               /* mean 20 < 100 */
+	RTF_EQ_INT(rtf_task_stats(&rs, 5, &st), -ENOENT);
+	rtf_recset_free(&rs);
+}
+
+RTF_TEST(sort_by_task_then_job)
+{
+	const char *p = write_tmp("so.csv", HDR "z,5,0,0,1,1,9,0\n"
+						"a,1,0,0,1,1,9,0\n"
+						"z,6,0,0,1,1,9,0\n"
+						"a,2,0,0,1,1,9,0\n");
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_recset_read_csv(p, &rs, &d), 0);
+	rtf_recset_sort(&rs);
+	const char *want_t[] = { "a", "a", "z", "z" };
+	int64_t want_j[] = { 1, 2, 5, 6 };
+	for (int i = 0; i < 4; i++) {
+		RTF_EQ_STR(rs.tasks[rs.rec[i].task], want_t[i]);
+		RTF_EQ_INT(rs.rec[i].job, want_j[i]);
+	}
+	rtf_recset_free(&rs);
+}
+
+RTF_TEST(json_strings_are_escaped)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	rtf_json_str(m, "a\"b\\c\nd\x01");
+	fclose(m);
+	RTF_EQ_STR(buf, "\"a\\\"b\\\\c\\u000ad\\u0001\"");
+	free(buf);
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
