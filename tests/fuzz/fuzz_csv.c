@@ -1,0 +1,136 @@
+/* fuzz_csv.c - libFuzzer harness for the instance-CSV reader (tcc/record.c).
+ *
+ * Input: the bytes of a file, written to the harness's tmpfs directory and read
+ * with rtf_recset_read_csv. Invariants:
+ *   failure: the code is negative, diag is one non-empty line "PATH:[LINE:] ..."
+ *            with LINE inside the file, and the caller's set is left untouched;
+ *   success: at least one record; every record has a valid task index, job >= 0,
+ *            start >= arrival, end >= start, exec >= 0, cpu >= -1, and jobs strictly
+ *            increase per task; task names are non-empty, unique, and free of ','
+ *            and '\n' (so the CSV can be written back; a '\r' inside a name is
+ *            data, only a line's trailing ones are line ending);
+ *   round trip: rtf_recset_write_csv of the set, read again, gives the same
+ *            records in the same order;
+ *   consumers: rtf_recset_sort and rtf_task_stats (what `rtframe tcc` runs on a
+ *            CSV it accepted) run on the set without undefined behaviour, and each
+ *            task's stats count its jobs and order min <= p50 <= p99 <= max.
+ */
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fuzz_util.h"
+#include "rtf_record.h"
+
+static void check_set(const struct rtf_recset *rs)
+{
+	RTF_FUZZ_ASSERT(rs->n > 0, "accepted a CSV with no records");
+	RTF_FUZZ_ASSERT(rs->n_tasks > 0, "records but no task names");
+	for (unsigned i = 0; i < rs->n_tasks; i++) {
+		const char *t = rs->tasks[i];
+		RTF_FUZZ_ASSERT(t && t[0], "task %u has an empty name", i);
+		RTF_FUZZ_ASSERT(!strpbrk(t, ",\n"), "task name \"%s\" has ',' or a newline", t);
+		for (unsigned j = 0; j < i; j++)
+			RTF_FUZZ_ASSERT(strcmp(rs->tasks[j], t) != 0, "task \"%s\" listed twice", t);
+	}
+	int64_t *last = malloc(rs->n_tasks * sizeof(*last));
+	if (!last)
+		abort();
+	for (unsigned i = 0; i < rs->n_tasks; i++)
+		last[i] = INT64_MIN;
+	for (size_t i = 0; i < rs->n; i++) {
+		const struct rtf_record *r = &rs->rec[i];
+		RTF_FUZZ_ASSERT(r->task < rs->n_tasks, "record %zu: task index %u of %u", i,
+				r->task, rs->n_tasks);
+		RTF_FUZZ_ASSERT(r->job >= 0, "record %zu: job %lld", i, (long long)r->job);
+		RTF_FUZZ_ASSERT(r->start_ns >= r->arrival_ns, "record %zu: start < arrival", i);
+		RTF_FUZZ_ASSERT(r->end_ns >= r->start_ns, "record %zu: end < start", i);
+		RTF_FUZZ_ASSERT(r->exec_ns >= 0, "record %zu: exec < 0", i);
+		RTF_FUZZ_ASSERT(r->cpu >= -1, "record %zu: cpu %d", i, (int)r->cpu);
+		RTF_FUZZ_ASSERT(r->job > last[r->task],
+				"record %zu: task %s job %lld not after job %lld", i,
+				rs->tasks[r->task], (long long)r->job, (long long)last[r->task]);
+		last[r->task] = r->job;
+	}
+	free(last);
+}
+
+static void check_same(const struct rtf_recset *a, const struct rtf_recset *b)
+{
+	RTF_FUZZ_ASSERT(a->n == b->n, "round trip: %zu records, then %zu", a->n, b->n);
+	for (size_t i = 0; i < a->n; i++) {
+		const struct rtf_record *x = &a->rec[i], *y = &b->rec[i];
+		RTF_FUZZ_ASSERT(strcmp(a->tasks[x->task], b->tasks[y->task]) == 0 &&
+					x->job == y->job && x->arrival_ns == y->arrival_ns &&
+					x->start_ns == y->start_ns && x->end_ns == y->end_ns &&
+					x->exec_ns == y->exec_ns &&
+					x->deadline_ns == y->deadline_ns && x->cpu == y->cpu,
+				"round trip: record %zu differs", i);
+	}
+}
+
+static void check_stats(const struct rtf_recset *rs)
+{
+	for (unsigned ti = 0; ti < rs->n_tasks; ti++) {
+		struct rtf_task_stats st;
+		int rc = rtf_task_stats(rs, ti, &st);
+		RTF_FUZZ_ASSERT(rc == 0, "rtf_task_stats(%u) = %d on an accepted set", ti, rc);
+		size_t n = 0;
+		for (size_t i = 0; i < rs->n; i++)
+			n += rs->rec[i].task == ti;
+		RTF_FUZZ_ASSERT(st.jobs == n, "stats: %zu jobs, counted %zu", st.jobs, n);
+		RTF_FUZZ_ASSERT(st.misses <= st.jobs, "stats: more misses than jobs");
+		const struct rtf_dist *d[] = { &st.exec, &st.response, &st.latency };
+		for (int k = 0; k < 3; k++)
+			RTF_FUZZ_ASSERT(d[k]->min <= d[k]->p50 && d[k]->p50 <= d[k]->p90 &&
+						d[k]->p90 <= d[k]->p99 && d[k]->p99 <= d[k]->max,
+					"stats: percentiles out of order");
+	}
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	char path[4096];
+	rtf_fuzz_write_file("in.csv", data, size, path, sizeof(path));
+
+	struct rtf_recset rs;
+	struct rtf_diag diag = { "" };
+	rtf_recset_init(&rs);
+	int rc = rtf_recset_read_csv(path, &rs, &diag);
+	if (rc < 0) {
+		rtf_fuzz_check_diag(&diag, path, rtf_fuzz_lines(data, size),
+				    "rtf_recset_read_csv");
+		RTF_FUZZ_ASSERT(rs.n == 0 && rs.rec == NULL && rs.tasks == NULL,
+				"failed read modified the caller's set");
+		return 0;
+	}
+	RTF_FUZZ_ASSERT(rc == 0, "rtf_recset_read_csv returned %d", rc);
+	check_set(&rs);
+
+	/* write back and read again */
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	if (!m)
+		abort();
+	rc = rtf_recset_write_csv(&rs, m);
+	fclose(m);
+	RTF_FUZZ_ASSERT(rc == 0, "rtf_recset_write_csv = %d", rc);
+	char path2[4096];
+	rtf_fuzz_write_file("out.csv", buf, len, path2, sizeof(path2));
+	free(buf);
+	struct rtf_recset rs2;
+	struct rtf_diag diag2 = { "" };
+	rtf_recset_init(&rs2);
+	rc = rtf_recset_read_csv(path2, &rs2, &diag2);
+	RTF_FUZZ_ASSERT(rc == 0, "written CSV does not read back: %s", diag2.msg);
+	check_same(&rs, &rs2);
+	rtf_recset_free(&rs2);
+
+	check_stats(&rs);
+	rtf_recset_sort(&rs);
+	check_stats(&rs);
+	rtf_recset_free(&rs);
+	return 0;
+}
