@@ -9,6 +9,10 @@ test_common = static_library('rtf_testlib', files('rtf_test.c'),
   include_directories : [inc, config_inc])
 test_dep = declare_dependency(link_with : test_common, include_directories : include_directories('.'))
 
+# --- fuzzing (area: fuzz/sanitizers): regression replay in every build; the libFuzzer
+# harnesses themselves only with -Dfuzz=true (tests/fuzz/meson.build checks the option).
+subdir('fuzz')
+
 # --- TCC analysis (area: tcc): instance records, the TCC math and Table 2 fitter, and
 # `rtframe tcc` through the CLI. Links only core + tcc, never the runtime.
 test_record_exe = executable('test_record', 'test_record.c',
