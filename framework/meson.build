@@ -25,6 +25,6 @@ endif
 runtime_sources = config_sources + run_sources + trace_sources
 
 # the rtframe executable: main.c dispatches to one cmd_*.c per subcommand
-cli_sources = files('main.c', 'cli.c', 'cmd_tcc.c')
+cli_sources = files('main.c', 'cli.c', 'cmd_plant.c', 'cmd_tcc.c')
 
 plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h', 'rtf_plugin.h')

@@ -24,3 +24,13 @@ test_tcc_exe = executable('test_tcc', 'test_tcc.c',
   dependencies : [core_dep, tcc_dep, m_dep, test_dep])
 test('tcc', test_tcc_exe, env : test_env, timeout : 60, suite : 'tcc',
   depends : [rtframe_exe])
+
+# --- model and quadrotor kind (area: model): the model library plus tasks/quadrotor.c
+# compiled in directly, so this suite does not depend on other kinds being complete.
+test_model_exe = executable('test_model', 'test_model.c', '../tasks/quadrotor.c',
+  include_directories : [inc, config_inc],
+  dependencies : [model_dep, core_dep, cyaml_dep, openmp_dep, m_dep, test_dep])
+test('model', test_model_exe, env : test_env, timeout : 60, suite : 'model')
+test_plant_exe = executable('test_plant', 'test_plant.c', dependencies : [test_dep, m_dep])
+test('plant', test_plant_exe, env : test_env, timeout : 60, suite : 'model',
+  depends : rtframe_exe)

@@ -1,0 +1,330 @@
+/* cmd_plant.c - `rtframe plant`: integrate a quadrotor task offline and write its
+ * trajectory as CSV.
+ *
+ * No threads, no waiting: the task's block is resolved exactly as the `quadrotor`
+ * kind resolves it (rtf_quadrotor_cfg_init), and the same model step the real-time
+ * job runs is applied duration/dt times, so the CSV is drone 0's trajectory of a
+ * `rtframe run` of the same file (when no controller sends commands).
+ *
+ * Guarantees: the CSV header is exactly
+ *   t,x,y,z,psi,theta,phi,dx,dy,dz,dpsi,dtheta,dphi
+ * followed by one row for t = 0 and one per step, every number %.17g (round-trips
+ * to the same double). With --output the file is written to a temporary file in the
+ * same directory and renamed into place only when complete (mode 0644); on any
+ * error nothing is left under the final name and the temporary file is removed.
+ * Exit status: 0 success, 1 the integration or the writing failed, 2 bad input.
+ */
+#include <errno.h>
+#include <getopt.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "rtf_cmd.h"
+#include "rtf_config.h"
+#include "rtf_quadrotor_task.h"
+#include "rtf_time.h"
+
+static const char plant_help[] =
+	"NAME\n"
+	"    rtframe plant - integrate a quadrotor task offline and write its trajectory\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe plant CONFIG [--task NAME] [--output FILE] [--set KEY=VALUE]...\n"
+	"                  [--plugin FILE.so]...\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Loads the task set CONFIG, takes its task of kind quadrotor and integrates\n"
+	"    the quadrotor model of its `quadrotor:` block for the set's duration, as\n"
+	"    fast as the machine allows (no real-time threads, no waiting). The model,\n"
+	"    inputs, integrator and step are exactly those a `rtframe run` job uses:\n"
+	"    translational dynamics Eq. (24), rotational dynamics Eq. (50) (`dynamics:\n"
+	"    reduced`) or Eq. (43) (`full`), inputs Eq. (52) from `forces`, `speeds`\n"
+	"    (Eq. 21) and `schedule`, integrator `euler`, `semi-implicit-euler` or\n"
+	"    `rk4`, step `dt` (default: the task's period). For a fleet, drone 0 (the\n"
+	"    unperturbed one) is written.\n"
+	"\n"
+	"    Output is CSV with the header\n"
+	"        t,x,y,z,psi,theta,phi,dx,dy,dz,dpsi,dtheta,dphi\n"
+	"    (t in seconds, positions in m, angles in rad, then their derivatives),\n"
+	"    one row for t = 0 and one per step: floor(duration / dt) + 1 rows, each\n"
+	"    number printed with %.17g so it reads back to the same double.\n"
+	"\n"
+	"OPTIONS\n"
+	"    --task NAME       the quadrotor task to integrate; needed when the set has\n"
+	"                      more than one\n"
+	"    -o, --output FILE write the CSV to FILE (atomically: a temporary file in\n"
+	"                      the same directory, renamed when complete) instead of\n"
+	"                      standard output\n"
+	"    --set KEY=VALUE   override a value of CONFIG before validation, e.g.\n"
+	"                      duration=5s or tasks.plant.quadrotor.integrator=rk4\n"
+	"                      (repeatable)\n"
+	"    --plugin FILE.so  load a plugin first (task kinds, policies; repeatable)\n"
+	"    -h, --help        show this text\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  the trajectory was written\n"
+	"    1  the integration failed (the full model reached theta = +-pi/2, or the\n"
+	"       state stopped being finite) or the output could not be written\n"
+	"    2  bad input or usage: invalid CONFIG (FILE:LINE: KEY: message), no or\n"
+	"       several quadrotor tasks without --task, an unknown --task\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe plant configs/paper.yaml --output paper.csv\n"
+	"        the paper's 20 s flight (801 rows), Figures 5-10\n"
+	"    rtframe plant configs/paper.yaml --set tasks.plant.quadrotor.integrator=rk4\n"
+	"        the same flight with Runge-Kutta 4, to standard output\n"
+	"    rtframe plant configs/paper.yaml --set tasks.plant.quadrotor.dt=1ms -o fine.csv\n"
+	"        a finer step (20001 rows)\n";
+
+/* env->line_of for offline use: the loader's line of "tasks.NAME.<key>". */
+static int plant_line_of(const struct rtf_task_env *env, const char *key)
+{
+	char path[512];
+	snprintf(path, sizeof(path), "tasks.%s.%s", env->set->tasks[env->task_index].name, key);
+	return rtf_config_line(env->set, path);
+}
+
+static int is_quadrotor(const struct rtf_task *t)
+{
+	return t->kind == &rtf_kind_quadrotor;
+}
+
+/* The task to integrate, or -1 with a message (exit 2). */
+static int pick_task(const struct rtf_taskset *set, const char *name)
+{
+	if (name) {
+		for (unsigned i = 0; i < set->n_tasks; i++) {
+			if (strcmp(set->tasks[i].name, name) != 0)
+				continue;
+			if (is_quadrotor(&set->tasks[i]))
+				return (int)i;
+			fprintf(stderr, "rtframe plant: %s:%d: task '%s' is not of kind quadrotor\n",
+				set->path, set->tasks[i].line, name);
+			return -1;
+		}
+		fprintf(stderr, "rtframe plant: %s: no task named '%s' (tasks:", set->path, name);
+		for (unsigned i = 0; i < set->n_tasks; i++)
+			fprintf(stderr, "%s %s", i ? "," : "", set->tasks[i].name);
+		fprintf(stderr, ")\n");
+		return -1;
+	}
+	int found = -1, n = 0;
+	for (unsigned i = 0; i < set->n_tasks; i++)
+		if (is_quadrotor(&set->tasks[i])) {
+			if (found < 0)
+				found = (int)i;
+			n++;
+		}
+	if (n == 1)
+		return found;
+	if (n == 0) {
+		fprintf(stderr, "rtframe plant: %s: the task set has no task of kind quadrotor\n",
+			set->path);
+		return -1;
+	}
+	fprintf(stderr, "rtframe plant: %s: %d quadrotor tasks (", set->path, n);
+	for (unsigned i = 0, k = 0; i < set->n_tasks; i++)
+		if (is_quadrotor(&set->tasks[i]))
+			fprintf(stderr, "%s%s", k++ ? ", " : "", set->tasks[i].name);
+	fprintf(stderr, "); choose one with --task NAME\n");
+	return -1;
+}
+
+static void write_row(FILE *out, int64_t t_ns, const struct rtf_quad_state *s)
+{
+	fprintf(out, "%.17g", (double)t_ns / (double)RTF_NS_PER_S);
+	for (int i = 0; i < 6; i++)
+		fprintf(out, ",%.17g", s->q[i]);
+	for (int i = 0; i < 6; i++)
+		fprintf(out, ",%.17g", s->dq[i]);
+	fputc('\n', out);
+}
+
+/* Integrate and write. 0, or RTF_EXIT_FAIL after printing why. */
+static int integrate_to(FILE *out, const struct rtf_quadrotor_cfg *cfg, const char *task,
+			int64_t duration_ns)
+{
+	const int64_t n = duration_ns / cfg->dt_ns;
+	struct rtf_quad_state s = cfg->initial;
+	unsigned cursor = 0;
+	fputs("t,x,y,z,psi,theta,phi,dx,dy,dz,dpsi,dtheta,dphi\n", out);
+	write_row(out, 0, &s);
+	for (int64_t k = 0; k < n; k++) {
+		struct rtf_quad_input in;
+		rtf_quad_input_from_forces(&cfg->params, rtf_quadrotor_forces_at(cfg, k, &cursor),
+					   &in);
+		int rc = rtf_quad_step(&cfg->params, cfg->integrator, cfg->dt, &in, &s);
+		if (rc == 0 && !rtf_quad_state_finite(&s))
+			rc = -ERANGE;
+		if (rc < 0) {
+			char t[32];
+			rtf_duration_human(k * cfg->dt_ns, t, sizeof(t));
+			fprintf(stderr, "rtframe plant: task %s: step %" PRId64 " (t = %s): %s\n", task,
+				k, t,
+				rc == -EDOM ? "the attitude reached theta = +-pi/2, where the full "
+					      "model's J(eta) is singular (Eq. 27)"
+					    : "the state is no longer finite (the flight diverged)");
+			return RTF_EXIT_FAIL;
+		}
+		write_row(out, (k + 1) * cfg->dt_ns, &s);
+	}
+	return 0;
+}
+
+/* Write to path atomically: PATH.tmp.XXXXXX in the same directory, then rename. */
+static int write_file(const char *path, const struct rtf_quadrotor_cfg *cfg, const char *task,
+		      int64_t duration_ns)
+{
+	char tmp[PATH_MAX];
+	if ((size_t)snprintf(tmp, sizeof(tmp), "%s.tmp.XXXXXX", path) >= sizeof(tmp)) {
+		fprintf(stderr, "rtframe plant: --output %s: path too long\n", path);
+		return RTF_EXIT_USAGE;
+	}
+	int fd = mkstemp(tmp);
+	if (fd < 0) {
+		fprintf(stderr, "rtframe plant: --output %s: cannot create a file there: %s\n", path,
+			strerror(errno));
+		return RTF_EXIT_USAGE;
+	}
+	FILE *out = fdopen(fd, "w");
+	if (!out) {
+		fprintf(stderr, "rtframe plant: --output %s: %s\n", path, strerror(errno));
+		close(fd);
+		unlink(tmp);
+		return RTF_EXIT_FAIL;
+	}
+	int rc = integrate_to(out, cfg, task, duration_ns);
+	if (rc == 0) {
+		int bad = fchmod(fd, 0644) != 0;
+		bad = bad || fflush(out) != 0 || ferror(out) || fsync(fd) != 0;
+		int e = errno;
+		if (fclose(out) != 0 && !bad) {
+			bad = 1;
+			e = errno;
+		}
+		out = NULL;
+		if (!bad && rename(tmp, path) != 0) {
+			bad = 1;
+			e = errno;
+		}
+		if (bad) {
+			fprintf(stderr, "rtframe plant: --output %s: writing failed: %s\n", path,
+				strerror(e));
+			rc = RTF_EXIT_FAIL;
+		}
+	}
+	if (out)
+		fclose(out);
+	if (rc != 0)
+		unlink(tmp);
+	return rc;
+}
+
+static int plant_main(int argc, char **argv)
+{
+	static const struct option opts[] = {
+		{ "task", required_argument, NULL, 't' },
+		{ "output", required_argument, NULL, 'o' },
+		{ "set", required_argument, NULL, 's' },
+		{ "plugin", required_argument, NULL, 'p' },
+		{ NULL, 0, NULL, 0 },
+	};
+	const char *task_name = NULL, *output = NULL;
+	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
+	size_t n_ov = 0;
+	struct rtf_diag diag = { .msg = "" };
+	int rc, c;
+	if (!ov) {
+		fprintf(stderr, "rtframe plant: out of memory\n");
+		return RTF_EXIT_FAIL;
+	}
+	opterr = 0;
+	optind = 1;
+	while ((c = getopt_long(argc, argv, "o:", opts, NULL)) != -1) {
+		switch (c) {
+		case 't':
+			task_name = optarg;
+			break;
+		case 'o':
+			output = optarg;
+			break;
+		case 's':
+			if ((rc = rtf_override_parse(optarg, &ov[n_ov], &diag)) < 0) {
+				free(ov);
+				return rtf_cli_bad_input(&diag, rc);
+			}
+			n_ov++;
+			break;
+		case 'p':
+			if ((rc = rtf_cli_plugin(optarg, &diag)) < 0) {
+				free(ov);
+				return rtf_cli_bad_input(&diag, rc);
+			}
+			break;
+		default:
+			free(ov);
+			return rtf_cli_usage("plant", "unknown option or missing value: %s",
+					     argv[optind - 1]);
+		}
+	}
+	if (argc - optind != 1) {
+		free(ov);
+		if (argc - optind < 1)
+			return rtf_cli_usage("plant", "missing CONFIG");
+		return rtf_cli_usage("plant", "expected one CONFIG, got %d files", argc - optind);
+	}
+	if (output && !*output) {
+		free(ov);
+		return rtf_cli_usage("plant", "--output needs a file name");
+	}
+
+	struct rtf_taskset *set = NULL;
+	rc = rtf_config_load(argv[optind], ov, n_ov, &set, &diag);
+	free(ov);
+	if (rc < 0)
+		return rtf_cli_bad_input(&diag, rc);
+
+	int ti = pick_task(set, task_name);
+	if (ti < 0) {
+		rtf_taskset_free(set);
+		return RTF_EXIT_USAGE;
+	}
+	const struct rtf_task *task = &set->tasks[ti];
+	const struct rtf_task_env env = {
+		.set = set,
+		.task_index = (unsigned)ti,
+		.line_of = plant_line_of,
+	};
+	struct rtf_quadrotor_cfg cfg;
+	rc = rtf_quadrotor_cfg_init(&cfg, task, &env, &diag);
+	if (rc < 0) {
+		rtf_taskset_free(set);
+		return rtf_cli_bad_input(&diag, rc);
+	}
+
+	if (output) {
+		rc = write_file(output, &cfg, task->name, set->duration_ns);
+	} else {
+		rc = integrate_to(stdout, &cfg, task->name, set->duration_ns);
+		if (rc == 0 && (fflush(stdout) != 0 || ferror(stdout))) {
+			fprintf(stderr, "rtframe plant: writing to standard output failed: %s\n",
+				strerror(errno));
+			rc = RTF_EXIT_FAIL;
+		}
+	}
+	rtf_quadrotor_cfg_fini(&cfg);
+	rtf_taskset_free(set);
+	return rc;
+}
+
+const struct rtf_cmd rtf_cmd_plant = {
+	.name = "plant",
+	.summary = "integrate a quadrotor task offline and write its trajectory as CSV",
+	.help = plant_help,
+	.main = plant_main,
+};

@@ -1,0 +1,260 @@
+/* test_plant.c - `rtframe plant` end to end ($RTFRAME, configs in tests/data/plant
+ * and configs/paper.yaml): CSV shape (exact header, duration/dt + 1 rows, 13 numbers
+ * per row), values against closed forms, task selection, overrides, bad input
+ * (exit 2 with FILE:LINE: KEY), and atomic output (nothing left on failure).
+ */
+#include "rtf_test.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <errno.h>
+#include <unistd.h>
+
+#define HEADER "t,x,y,z,psi,theta,phi,dx,dy,dz,dpsi,dtheta,dphi"
+#define MAX_ROWS 1000
+
+static char out[1 << 16];
+
+static int plant(const char *args)
+{
+	char cmd[2048];
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' plant %s", rtf_test_srcdir(),
+		 rtf_test_rtframe(), args);
+	return rtf_test_run(cmd, out, sizeof(out));
+}
+
+struct csv {
+	int rows;
+	double v[MAX_ROWS + 1][13];
+};
+
+/* Parse CSV text: the exact header, then rows of 13 numbers. */
+static void parse_csv(const char *text, struct csv *c)
+{
+	const char *nl = strchr(text, '\n');
+	RTF_ASSERT(nl != NULL);
+	char head[128];
+	snprintf(head, sizeof(head), "%.*s", (int)(nl - text), text);
+	RTF_EQ_STR(head, HEADER);
+	c->rows = 0;
+	const char *p = nl + 1;
+	while (*p) {
+		RTF_CMP_INT(c->rows, <, MAX_ROWS);
+		for (int i = 0; i < 13; i++) {
+			char *end;
+			errno = 0;
+			c->v[c->rows][i] = strtod(p, &end);
+			if (end == p || errno)
+				rtf_test_fail(__FILE__, __LINE__, "row %d field %d: bad number", c->rows + 2,
+					      i + 1);
+			RTF_ASSERT(isfinite(c->v[c->rows][i]));
+			p = end;
+			if (i < 12) {
+				if (*p != ',')
+					rtf_test_fail(__FILE__, __LINE__, "row %d has %d fields", c->rows + 2,
+						      i + 1);
+				p++;
+			}
+		}
+		if (*p != '\n')
+			rtf_test_fail(__FILE__, __LINE__, "row %d has more than 13 fields", c->rows + 2);
+		p++;
+		c->rows++;
+	}
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "cannot open %s", path);
+	static char buf[1 << 20];
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static struct csv csv;
+
+/* Run plant with --output into the temp dir, parse the file. */
+static void plant_csv(const char *args, struct csv *c)
+{
+	char path[512], a[1024];
+	snprintf(path, sizeof(path), "%s/out.csv", rtf_test_tmpdir());
+	unlink(path);
+	snprintf(a, sizeof(a), "%s --output '%s'", args, path);
+	int rc = plant(a);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	parse_csv(slurp(path), c);
+	unlink(path);
+}
+
+RTF_TEST(help_is_a_man_page)
+{
+	RTF_EQ_INT(plant("--help"), 0);
+	RTF_HAS_STR(out, "SYNOPSIS");
+	RTF_HAS_STR(out, "rtframe plant CONFIG [--task NAME] [--output FILE]");
+	RTF_HAS_STR(out, "EXIT STATUS");
+	RTF_HAS_STR(out, "EXAMPLES");
+}
+
+RTF_TEST(hover_stays_at_origin_rows_and_times)
+{
+	plant_csv("tests/data/plant/hover.yaml", &csv);
+	RTF_EQ_INT(csv.rows, 1000 / 25 + 1);
+	for (int k = 0; k < csv.rows; k++) {
+		RTF_NEAR(csv.v[k][0], k * 0.025, 1e-15);
+		for (int i = 1; i < 13; i++)
+			RTF_NEAR(csv.v[k][i], 0, 1e-12);
+	}
+}
+
+RTF_TEST(free_fall_with_own_dt_matches_euler_closed_form)
+{
+	plant_csv("tests/data/plant/freefall.yaml", &csv);
+	RTF_EQ_INT(csv.rows, 1000 / 10 + 1);
+	const double g = 9.81, dt = 0.01;
+	for (int k = 0; k < csv.rows; k++) {
+		RTF_NEAR(csv.v[k][0], k * dt, 1e-15);
+		RTF_NEAR(csv.v[k][1], 1, 0);
+		RTF_NEAR(csv.v[k][2], 2, 0);
+		RTF_NEAR(csv.v[k][3], 3 - g * dt * dt * k * (k - 1) / 2, 1e-12);
+		RTF_NEAR(csv.v[k][9], -g * dt * k, 1e-12);
+	}
+}
+
+RTF_TEST(stdout_by_default)
+{
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml"), 0);
+	parse_csv(out, &csv);
+	RTF_EQ_INT(csv.rows, 41);
+}
+
+RTF_TEST(paper_config_800_instances_moving_in_every_coordinate)
+{
+	plant_csv("configs/paper.yaml", &csv);
+	RTF_EQ_INT(csv.rows, 801);
+	RTF_NEAR(csv.v[800][0], 20.0, 1e-12);
+	double mx[13] = { 0 };
+	for (int k = 0; k < csv.rows; k++)
+		for (int i = 1; i < 13; i++)
+			mx[i] = fmax(mx[i], fabs(csv.v[k][i]));
+	/* x, y, z, psi, theta, phi all move visibly, and stay plausible */
+	for (int i = 1; i <= 6; i++) {
+		if (!(mx[i] > 0.04 && mx[i] < 100))
+			rtf_test_fail(__FILE__, __LINE__, "column %d: max |value| %g", i, mx[i]);
+	}
+	for (int i = 7; i <= 12; i++)
+		RTF_ASSERT(mx[i] > 0.01 && mx[i] < 10);
+	/* the documented end of the flight */
+	RTF_NEAR(csv.v[800][4], 0.3, 1e-3);  /* psi */
+	RTF_NEAR(csv.v[800][5], 0.0, 1e-6);  /* theta */
+	RTF_NEAR(csv.v[800][6], 0.0, 1e-6);  /* phi */
+	RTF_ASSERT(csv.v[800][1] > 40 && csv.v[800][1] < 50);
+	RTF_ASSERT(csv.v[800][2] < -15 && csv.v[800][2] > -25);
+	RTF_ASSERT(csv.v[800][3] > 0.1 && csv.v[800][3] < 1);
+}
+
+RTF_TEST(set_overrides_apply)
+{
+	static struct csv e;
+	plant_csv("configs/paper.yaml --set duration=5s", &e);
+	RTF_EQ_INT(e.rows, 201);
+	plant_csv("configs/paper.yaml --set duration=5s --set tasks.plant.quadrotor.integrator=rk4",
+		  &csv);
+	RTF_EQ_INT(csv.rows, 201);
+	double d = 0;
+	for (int i = 1; i < 13; i++)
+		d = fmax(d, fabs(e.v[200][i] - csv.v[200][i]));
+	RTF_ASSERT(d > 1e-6); /* a different integrator gives a different trajectory */
+	plant_csv("configs/paper.yaml --set duration=1s --set tasks.plant.quadrotor.dt=5ms", &csv);
+	RTF_EQ_INT(csv.rows, 201);
+}
+
+RTF_TEST(several_quadrotors_need_task)
+{
+	RTF_EQ_INT(plant("tests/data/plant/two.yaml"), 2);
+	RTF_HAS_STR(out, "2 quadrotor tasks (a, b); choose one with --task NAME");
+	plant_csv("tests/data/plant/two.yaml --task b", &csv);
+	RTF_EQ_INT(csv.rows, 500 / 50 + 1);
+	RTF_ASSERT(csv.v[10][3] < -1); /* b falls */
+	plant_csv("tests/data/plant/two.yaml --task a", &csv);
+	RTF_EQ_INT(csv.rows, 500 / 25 + 1);
+	RTF_NEAR(csv.v[20][3], 0, 1e-12); /* a hovers */
+}
+
+RTF_TEST(bad_task_exits_2)
+{
+	RTF_EQ_INT(plant("tests/data/plant/two.yaml --task nosuch"), 2);
+	RTF_HAS_STR(out, "no task named 'nosuch' (tasks: a, b)");
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml --task"), 2);
+}
+
+RTF_TEST(bad_block_exits_2_with_file_line_key)
+{
+	RTF_EQ_INT(plant("tests/data/plant/bad_mass.yaml"), 2);
+	RTF_HAS_STR(out, "bad_mass.yaml:10: tasks.plant.quadrotor.mass: must be > 0 (got -1)");
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml --set tasks.plant.quadrotor.fleet=0x"), 2);
+	RTF_HAS_STR(out, "tasks.plant.quadrotor.fleet: '0x' is not a whole number");
+}
+
+RTF_TEST(usage_errors_exit_2)
+{
+	RTF_EQ_INT(plant(""), 2);
+	RTF_HAS_STR(out, "missing CONFIG");
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml tests/data/plant/two.yaml"), 2);
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml --frobnicate"), 2);
+	RTF_EQ_INT(plant("tests/data/plant/no-such-file.yaml"), 2);
+	RTF_EQ_INT(plant("tests/data/plant/hover.yaml --output /nonexistent-dir/x.csv"), 2);
+	RTF_HAS_STR(out, "--output /nonexistent-dir/x.csv");
+}
+
+static int count_entries(const char *dir)
+{
+	DIR *d = opendir(dir);
+	RTF_ASSERT(d != NULL);
+	int n = 0;
+	struct dirent *e;
+	while ((e = readdir(d)))
+		if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+			n++;
+	closedir(d);
+	return n;
+}
+
+RTF_TEST(failed_integration_exits_1_and_leaves_no_file)
+{
+	char dir[512], path[600], a[700];
+	snprintf(dir, sizeof(dir), "%s/fail", rtf_test_tmpdir());
+	mkdir(dir, 0755);
+	snprintf(path, sizeof(path), "%s/x.csv", dir);
+	snprintf(a, sizeof(a), "tests/data/plant/diverge.yaml --output '%s'", path);
+	RTF_EQ_INT(plant(a), 1);
+	RTF_HAS_STR(out, "step 0");
+	RTF_HAS_STR(out, "no longer finite");
+	RTF_EQ_INT(access(path, F_OK), -1);
+	RTF_EQ_INT(count_entries(dir), 0); /* no temporary file left either */
+	/* an existing file is only replaced by a complete one */
+	FILE *f = fopen(path, "w");
+	fputs("old\n", f);
+	fclose(f);
+	RTF_EQ_INT(plant(a), 1);
+	RTF_EQ_STR(slurp(path), "old\n");
+	snprintf(a, sizeof(a), "tests/data/plant/hover.yaml --output '%s'", path);
+	RTF_EQ_INT(plant(a), 0);
+	parse_csv(slurp(path), &csv);
+	RTF_EQ_INT(csv.rows, 41);
+	RTF_EQ_INT(count_entries(dir), 1);
+	struct stat st;
+	RTF_EQ_INT(stat(path, &st), 0);
+	RTF_EQ_INT(st.st_mode & 0777, 0644);
+	unlink(path);
+	rmdir(dir);
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
