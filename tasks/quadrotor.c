@@ -31,7 +31,6 @@
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
-#include <pthread.h>
 #include <sched.h>
 #include <stdarg.h>
 #include <stdlib.h>
@@ -598,16 +597,16 @@ static int qr_thread_init(void *vs)
 static void qr_team_adopt_policy(struct qr_state *s)
 {
 	s->team_ready = 1;
-	int policy;
+	/* Ask the kernel, not pthread_getschedparam: glibc caches the attributes a
+	 * thread was created with and does not see a later sched_setattr(2). */
 	struct sched_param sp;
-	if (pthread_getschedparam(pthread_self(), &policy, &sp) != 0)
-		return;
-	if (policy != SCHED_FIFO && policy != SCHED_RR)
+	const int policy = sched_getscheduler(0);
+	if ((policy != SCHED_FIFO && policy != SCHED_RR) || sched_getparam(0, &sp) != 0)
 		return;
 #pragma omp parallel num_threads(s->cfg.threads)
 	{
-		if (omp_get_thread_num() != 0)
-			pthread_setschedparam(pthread_self(), policy, &sp);
+		if (omp_get_thread_num() != 0) /* pid 0: the calling thread only */
+			(void)sched_setscheduler(0, policy, &sp);
 	}
 }
 #endif

@@ -8,6 +8,7 @@
  */
 #include "rtf_test.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -849,6 +850,37 @@ RTF_TEST(kind_fleet_drone0_is_nominal)
 	RTF_EQ_STR(fleet, one);
 #endif
 }
+
+#if RTF_HAVE_OPENMP && defined(_OPENMP)
+static int thread_count(void)
+{
+	DIR *d = opendir("/proc/self/task");
+	RTF_ASSERT(d != NULL);
+	int n = 0;
+	struct dirent *e;
+	while ((e = readdir(d)))
+		if (e->d_name[0] != '.')
+			n++;
+	closedir(d);
+	return n;
+}
+
+RTF_TEST(kind_thread_init_creates_the_openmp_team)
+{
+	/* threads: K makes thread_init start K - 1 helpers on the task's thread,
+	 * before any job (and before the runtime raises the policy) */
+	struct fixture fx;
+	fixture_init(&fx, "fleet: 64\nthreads: 3");
+	void *st = NULL;
+	RTF_EQ_INT(rtf_kind_quadrotor.init(&fx.task, &fx.env, &st, &fx.diag), 0);
+	const int before = thread_count();
+	RTF_EQ_INT(rtf_kind_quadrotor.thread_init(st), 0);
+	RTF_EQ_INT(thread_count(), before + 2);
+	run_jobs(st, 5);
+	RTF_EQ_INT(thread_count(), before + 2); /* jobs reuse the team */
+	rtf_kind_quadrotor.fini(st);
+}
+#endif
 
 int main(int argc, char **argv)
 {
