@@ -31,6 +31,9 @@ int rtf_config_load(const char *path, const struct rtf_override *ov, size_t n_ov
 
 /* Write the resolved set as YAML that rtf_config_load reads back to an equal set. */
 int rtf_config_save(const struct rtf_taskset *set, const char *path, struct rtf_diag *diag);
+/* The same onto an open stream (e.g. a run directory's config.yaml from
+ * rtf_rundir_fopen); the caller checks and closes the stream. */
+int rtf_config_write(const struct rtf_taskset *set, FILE *out, struct rtf_diag *diag);
 
 /* Line of a key path (same syntax as overrides) in the file the set came from, or
  * the line of the nearest enclosing key that exists; 0 when unknown. */

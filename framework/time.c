@@ -26,46 +26,46 @@ static const struct {
 	{ "ns", 1 }, { "us", RTF_NS_PER_US }, { "ms", RTF_NS_PER_MS }, { "s", RTF_NS_PER_S },
 };
 
+/* Strict grammar: DIGITS [ "." DIGITS ] UNIT, nothing before or after. The value is
+ * computed in integers (never through a double), so "1.5s" is exactly 1500000000 ns
+ * and every overflow is detected before it happens. */
 int rtf_duration_parse(const char *s, int64_t *out_ns)
 {
 	if (!s)
 		return -EINVAL;
 	const char *p = s;
 	int64_t ip = 0;
-	int digits = 0;
+	int digits = 0, overflow = 0;
 	while (*p >= '0' && *p <= '9') {
-		if (ip > (INT64_MAX - 9) / 10)
-			return -ERANGE;
-		ip = ip * 10 + (*p - '0');
+		int d = *p - '0';
+		if (ip > (INT64_MAX - d) / 10)
+			overflow = 1; /* keep scanning: junk after the digits is still -EINVAL */
+		else
+			ip = ip * 10 + d;
 		p++;
 		digits++;
 	}
-	/* fraction kept as digits so "1.5s" is exact */
-	char frac[20] = "";
+	if (digits == 0)
+		return -EINVAL; /* "", "-1ms", "+1ms", ".5s", "ms", " 1ms" */
+	/* the fraction is kept as a span of digits and applied once the unit is known */
+	const char *frac = NULL;
 	int nfrac = 0;
 	if (*p == '.') {
-		p++;
+		frac = ++p;
 		while (*p >= '0' && *p <= '9') {
-			if (nfrac >= (int)sizeof(frac) - 1)
-				return -EINVAL;
-			frac[nfrac++] = *p++;
+			p++;
+			nfrac++;
 		}
-		frac[nfrac] = '\0';
 		if (nfrac == 0)
-			return -EINVAL;
+			return -EINVAL; /* "1.s" */
 	}
-	if (digits == 0)
-		return -EINVAL; /* "", "-1ms", ".5s", "ms" */
 	int64_t unit = 0;
 	for (size_t i = 0; i < sizeof(units) / sizeof(units[0]); i++)
 		if (strcmp(p, units[i].name) == 0)
 			unit = units[i].ns;
 	if (unit == 0)
 		return -EINVAL; /* bare number, unknown unit, trailing junk */
-	if (ip > INT64_MAX / unit)
-		return -ERANGE;
-	int64_t ns = ip * unit;
-	/* fractional part: frac digits of unit; must land on a whole ns */
+	/* fractional part: each digit is worth unit/10^i; it must land on a whole ns */
 	int64_t scale = unit, fns = 0;
 	for (int i = 0; i < nfrac; i++) {
 		int d = frac[i] - '0';
@@ -77,6 +77,9 @@ int rtf_duration_parse(const char *s, int64_t *out_ns)
 		scale /= 10;
 		fns += d * scale;
 	}
+	if (overflow || ip > INT64_MAX / unit)
+		return -ERANGE;
+	int64_t ns = ip * unit;
 	if (ns > INT64_MAX - fns)
 		return -ERANGE;
 	*out_ns = ns + fns;

@@ -1,0 +1,249 @@
+/* cmd_check.c - `rtframe check CONFIG`: validate a task set and show it resolved.
+ *
+ * Steps, in this order:
+ *   1. load plugins (--plugin), then the task set with overrides (--set,
+ *      --scheduler); bad input is one line on stderr and exit status 2
+ *   2. print the resolved set (table, or JSON with --json)
+ *   3. schedulability analysis (added by the analysis code, see below)
+ * Nothing runs and nothing is written: check is safe on any machine.
+ */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rtf_cmd.h"
+#include "rtf_config.h"
+#include "rtf_task.h"
+
+/* framework/plugin.c provides rtf_cli_plugin; weak until it is in every build */
+#pragma weak rtf_cli_plugin
+
+static const char help[] =
+	"NAME\n"
+	"    rtframe check - validate a task set and print it resolved\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe check CONFIG [--scheduler NAME[:ARG]] [--set KEY=VALUE]...\n"
+	"                  [--plugin FILE.so]... [--json]\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Loads the YAML task set CONFIG, applies the overrides, checks it, and prints\n"
+	"    every task with its kind, C (wcet), T (period), D (deadline, = T when not\n"
+	"    given), offset, cpu, priority and utilization C/T, then the total\n"
+	"    utilization, the scheduler and the CPUs. Nothing is run.\n"
+	"\n"
+	"    The file is checked strictly: unknown keys, missing required keys, wrong\n"
+	"    types, integers with junk or out of range, lists of the wrong length, an\n"
+	"    unknown scheduler or kind, duplicate task names, D > T, wcet > D,\n"
+	"    bcet > wcet, a parameter block that does not match the task's kind, and\n"
+	"    durations without a unit ('25' instead of '25ms') are errors, reported as\n"
+	"    one line FILE:LINE: KEY: message.\n"
+	"\n"
+	"    Top-level keys: name, duration, scheduler, cpus (optional list of CPU ids;\n"
+	"    default: all online CPUs), partition (optional: first-fit | worst-fit),\n"
+	"    tasks. Task keys: name, kind, period, and optionally deadline, wcet, bcet,\n"
+	"    offset, jitter, blocking, priority, cpu, on_overrun (continue | skip), and\n"
+	"    one block named after the kind holding its parameters (e.g. quadrotor:).\n"
+	"    Durations are strings with a unit: ns, us, ms, s (25ms, 1.5s, 200us).\n"
+	"\n"
+	"OPTIONS\n"
+	"    --scheduler NAME[:ARG]\n"
+	"        Use this scheduler instead of the file's (same as --set scheduler=...).\n"
+	"    --set KEY=VALUE\n"
+	"        Override one value before checking; repeatable, applied in order.\n"
+	"        KEY is a dotted path: duration, scheduler, name, partition, cpus\n"
+	"        (VALUE \"0,1\"), tasks.NAME.FIELD, tasks.NAME.KIND.FIELD (lists as\n"
+	"        \"1,2,3\" or \"[1,2,3]\"). A path that names nothing is an error.\n"
+	"    --plugin FILE.so\n"
+	"        Load a shared object that registers scheduler policies or task kinds\n"
+	"        before the task set is read; repeatable.\n"
+	"    --json\n"
+	"        Print {\"file_version\": 1, \"name\", \"scheduler\", \"utilization\",\n"
+	"        \"tasks\": [{\"task\", \"kind\", \"wcet_ns\", \"period_ns\", \"deadline_ns\",\n"
+	"        \"utilization\", ...}], ...} instead of the table.\n"
+	"    -h, --help\n"
+	"        Show this text.\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  the task set is valid\n"
+	"    2  bad input (the file, an override, a plugin) or usage\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe check configs/paper.yaml\n"
+	"    rtframe check configs/mixed-rm.yaml --scheduler edf --json\n"
+	"    rtframe check configs/paper.yaml --set duration=5s --set tasks.plant.period=10ms\n";
+
+static void json_str(FILE *out, const char *s)
+{
+	fputc('"', out);
+	for (const unsigned char *p = (const unsigned char *)(s ? s : ""); *p; p++) {
+		if (*p == '"' || *p == '\\')
+			fprintf(out, "\\%c", *p);
+		else if (*p < 0x20)
+			fprintf(out, "\\u%04x", *p);
+		else
+			fputc(*p, out);
+	}
+	fputc('"', out);
+}
+
+/* The JSON object without its closing brace, so later steps can add members. */
+static void json_begin(FILE *out, const struct rtf_taskset *set)
+{
+	fprintf(out, "{\"file_version\":1,\"file\":");
+	json_str(out, set->path);
+	fprintf(out, ",\"name\":");
+	json_str(out, set->name);
+	fprintf(out, ",\"scheduler\":");
+	json_str(out, set->scheduler);
+	fprintf(out, ",\"duration_ns\":%lld,\"cpus\":[", (long long)set->duration_ns);
+	for (unsigned i = 0; i < set->n_cpus; i++)
+		fprintf(out, "%s%d", i ? "," : "", set->cpus[i]);
+	fprintf(out, "],\"utilization\":%.17g,\"tasks\":[", rtf_taskset_util(set));
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		fprintf(out, "%s{\"task\":", i ? "," : "");
+		json_str(out, t->name);
+		fprintf(out, ",\"kind\":");
+		json_str(out, t->kind ? t->kind->name : "");
+		fprintf(out,
+			",\"wcet_ns\":%lld,\"period_ns\":%lld,\"deadline_ns\":%lld,"
+			"\"offset_ns\":%lld,\"utilization\":%.17g,\"cpu\":",
+			(long long)t->wcet_ns, (long long)t->period_ns, (long long)t->deadline_ns,
+			(long long)t->offset_ns, rtf_task_util(t));
+		if (t->cpu >= 0)
+			fprintf(out, "%d", t->cpu);
+		else
+			fputs("null", out);
+		fputs(",\"priority\":", out);
+		if (t->has_priority)
+			fprintf(out, "%d", t->priority);
+		else
+			fputs("null", out);
+		fputc('}', out);
+	}
+	fputc(']', out);
+}
+
+static void json_end(FILE *out)
+{
+	fputs("}\n", out);
+}
+
+/* "--opt VALUE" or "--opt=VALUE"; advances *i past a separate value. */
+static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*bad = 1;
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+static int check_main(int argc, char **argv)
+{
+	const char *config = NULL, *scheduler = NULL;
+	int json = 0, bad = 0, rc;
+	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
+	size_t n_ov = 0;
+	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
+	size_t n_plugins = 0;
+	struct rtf_diag diag = { .msg = "" };
+	struct rtf_taskset *set = NULL;
+	if (!ov || !plugins) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+
+	for (int i = 1; i < argc; i++) {
+		const char *v;
+		if (!strcmp(argv[i], "--json")) {
+			json = 1;
+		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
+			scheduler = v;
+		} else if ((v = opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
+			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
+				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+				goto out;
+			}
+			n_ov++;
+		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
+			plugins[n_plugins++] = v;
+		} else if (bad) {
+			rc = rtf_cli_usage("check", "option %s needs a value", argv[i]);
+			goto out;
+		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
+			config = argv[++i];
+		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+			rc = rtf_cli_usage("check", "unknown option '%s'", argv[i]);
+			goto out;
+		} else if (!config) {
+			config = argv[i];
+		} else {
+			rc = rtf_cli_usage("check", "one CONFIG only (got '%s' and '%s')", config,
+					   argv[i]);
+			goto out;
+		}
+	}
+	if (!config) {
+		rc = rtf_cli_usage("check", "missing CONFIG (a YAML task-set file)");
+		goto out;
+	}
+	if (scheduler) /* last, so it wins over any --set scheduler= */
+		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
+
+	for (size_t i = 0; i < n_plugins; i++) {
+		if (!rtf_cli_plugin) {
+			rtf_diag_set(&diag, RTF_E_PLUGIN, plugins[i], 0,
+				     "this rtframe was built without plugin support");
+			rc = rtf_cli_bad_input(&diag, RTF_E_PLUGIN);
+			goto out;
+		}
+		int prc = rtf_cli_plugin(plugins[i], &diag);
+		if (prc < 0) {
+			rc = rtf_cli_bad_input(&diag, prc);
+			goto out;
+		}
+	}
+
+	/* 1. load and validate */
+	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
+	if (lrc < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+
+	/* 2. the resolved set */
+	if (json)
+		json_begin(stdout, set);
+	else
+		rtf_taskset_print(stdout, set);
+
+	/* 3. schedulability analysis: see schedulers/rtf_analysis.h
+	 *    (per-CPU tests after the policy's assign; with --json, members are added
+	 *    to the object before json_end closes it) */
+
+	if (json)
+		json_end(stdout);
+	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
+out:
+	rtf_taskset_free(set);
+	free(ov);
+	free(plugins);
+	return rc;
+}
+
+const struct rtf_cmd rtf_cmd_check = {
+	.name = "check",
+	.summary = "validate a task set and print it resolved (C, T, D, utilization)",
+	.help = help,
+	.main = check_main,
+};

@@ -1,0 +1,12 @@
+# loader test fixture (tests/test_config.c registers kind 'probe' and scheduler 'tsched')
+name: base
+duration: 2s
+scheduler: tsched
+tasks:
+  - name: a
+    kind: probe
+    period: 10ms
+    wcet: 2ms
+    bcet: 3ms
+    probe:
+      gain: 1.5

@@ -1,0 +1,10 @@
+# loader test fixture (tests/test_config.c registers kind 'probe' and scheduler 'tsched')
+name: ../evil
+duration: 2s
+scheduler: tsched
+tasks:
+  - name: a
+    kind: probe
+    period: 10ms
+    probe:
+      gain: 1.5

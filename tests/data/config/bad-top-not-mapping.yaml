@@ -1,0 +1,3 @@
+# loader test fixture (tests/test_config.c registers kind 'probe' and scheduler 'tsched')
+- name: a
+- name: b

@@ -1,0 +1,915 @@
+/* test_config.c - the YAML task-set loader through its C API (rtf_config.h).
+ *
+ * The binary registers its own task kinds and scheduler, so it depends on nobody
+ * else's plugins: kind `probe` has a block exercising every libcyaml value type the
+ * validator handles (float, int16, bool, enum, fixed and bounded lists, nested
+ * mapping, flags, string, list of mappings), kind `other` a one-key block, kind
+ * `bare` no block; scheduler `tsched` accepts anything.
+ *
+ * Every error class of the loader has a case that checks the code, the file, the
+ * line and the key named in the one-line message. Fixtures: tests/data/config/.
+ */
+#include <errno.h>
+#include <stdbool.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "rtf_config.h"
+#include "rtf_sched.h"
+#include "rtf_task.h"
+#include "rtf_test.h"
+#include "rtf_time.h"
+
+/* ---- the probe kind ---- */
+
+struct probe_inner {
+	int32_t a;
+};
+
+struct probe_step {
+	char *at;
+	double v;
+};
+
+enum probe_mode { PROBE_SLOW, PROBE_FAST };
+
+struct probe_block {
+	double gain;
+	int16_t *count;
+	bool flag;
+	int mode;
+	double vec[3];
+	int32_t *list;
+	uint32_t list_count;
+	struct probe_inner *inner;
+	unsigned opts;
+	char *label;
+	struct probe_step *steps;
+	uint32_t steps_count;
+};
+
+static const cyaml_strval_t probe_modes[] = { { "slow", PROBE_SLOW }, { "fast", PROBE_FAST } };
+static const cyaml_strval_t probe_opts[] = { { "red", 1 }, { "green", 2 }, { "blue", 4 } };
+static const cyaml_schema_value_t probe_double = { CYAML_VALUE_FLOAT(CYAML_FLAG_DEFAULT, double) };
+static const cyaml_schema_value_t probe_int = { CYAML_VALUE_INT(CYAML_FLAG_DEFAULT, int32_t) };
+static const cyaml_schema_field_t probe_inner_fields[] = {
+	CYAML_FIELD_INT("a", CYAML_FLAG_DEFAULT, struct probe_inner, a),
+	CYAML_FIELD_END,
+};
+static const cyaml_schema_field_t probe_step_fields[] = {
+	CYAML_FIELD_STRING_PTR("at", CYAML_FLAG_POINTER, struct probe_step, at, 0, CYAML_UNLIMITED),
+	CYAML_FIELD_FLOAT("v", CYAML_FLAG_DEFAULT, struct probe_step, v),
+	CYAML_FIELD_END,
+};
+static const cyaml_schema_value_t probe_step_schema = {
+	CYAML_VALUE_MAPPING(CYAML_FLAG_DEFAULT, struct probe_step, probe_step_fields),
+};
+static const cyaml_schema_field_t probe_fields[] = {
+	CYAML_FIELD_FLOAT("gain", CYAML_FLAG_DEFAULT, struct probe_block, gain),
+	CYAML_FIELD_INT_PTR("count", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct probe_block,
+			    count),
+	CYAML_FIELD_BOOL("flag", CYAML_FLAG_OPTIONAL, struct probe_block, flag),
+	CYAML_FIELD_ENUM("mode", CYAML_FLAG_OPTIONAL | CYAML_FLAG_STRICT, struct probe_block, mode,
+			 probe_modes, 2),
+	CYAML_FIELD_SEQUENCE_FIXED("vec", CYAML_FLAG_OPTIONAL, struct probe_block, vec,
+				   &probe_double, 3),
+	CYAML_FIELD_SEQUENCE("list", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct probe_block,
+			     list, &probe_int, 0, 4),
+	CYAML_FIELD_MAPPING_PTR("inner", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+				struct probe_block, inner, probe_inner_fields),
+	CYAML_FIELD_FLAGS("opts", CYAML_FLAG_OPTIONAL | CYAML_FLAG_STRICT, struct probe_block, opts,
+			  probe_opts, 3),
+	CYAML_FIELD_STRING_PTR("label", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL,
+			       struct probe_block, label, 0, CYAML_UNLIMITED),
+	CYAML_FIELD_SEQUENCE("steps", CYAML_FLAG_POINTER | CYAML_FLAG_OPTIONAL, struct probe_block,
+			     steps, &probe_step_schema, 0, CYAML_UNLIMITED),
+	CYAML_FIELD_END,
+};
+static const cyaml_schema_value_t probe_schema = {
+	CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, struct probe_block, probe_fields),
+};
+
+struct other_block {
+	int32_t n;
+};
+static const cyaml_schema_field_t other_fields[] = {
+	CYAML_FIELD_INT("n", CYAML_FLAG_DEFAULT, struct other_block, n),
+	CYAML_FIELD_END,
+};
+static const cyaml_schema_value_t other_schema = {
+	CYAML_VALUE_MAPPING(CYAML_FLAG_POINTER, struct other_block, other_fields),
+};
+
+static int kind_init(const struct rtf_task *t, const struct rtf_task_env *e, void **state,
+		     struct rtf_diag *d)
+{
+	*state = NULL;
+	return 0;
+}
+
+static int kind_job(void *state, const struct rtf_job_info *job)
+{
+	return 0;
+}
+
+static const struct rtf_task_kind kind_probe = {
+	.version = RTF_TASK_KIND_VERSION,
+	.name = "probe",
+	.summary = "test kind with a block of every value type",
+	.block_schema = &probe_schema,
+	.init = kind_init,
+	.job = kind_job,
+};
+static const struct rtf_task_kind kind_other = {
+	.version = RTF_TASK_KIND_VERSION,
+	.name = "other",
+	.summary = "test kind with a small block",
+	.block_schema = &other_schema,
+	.init = kind_init,
+	.job = kind_job,
+};
+static const struct rtf_task_kind kind_bare = {
+	.version = RTF_TASK_KIND_VERSION,
+	.name = "bare",
+	.summary = "test kind without a block",
+	.init = kind_init,
+	.job = kind_job,
+};
+
+static int tsched_assign(struct rtf_taskset *set, const struct rtf_sched_ctx *ctx,
+			 struct rtf_diag *d)
+{
+	return 0;
+}
+
+static const struct rtf_sched_ops tsched = {
+	.version = RTF_SCHED_VERSION,
+	.name = "tsched",
+	.summary = "test scheduler",
+	.assign = tsched_assign,
+};
+
+__attribute__((constructor)) static void register_test_plugins(void)
+{
+	if (rtf_kind_register(&kind_probe) < 0 || rtf_kind_register(&kind_other) < 0 ||
+	    rtf_kind_register(&kind_bare) < 0 || rtf_sched_register(&tsched) < 0) {
+		fprintf(stderr, "test_config: cannot register the test kinds/scheduler\n");
+		exit(1);
+	}
+}
+
+/* ---- helpers ---- */
+
+static const char *fixture(const char *name)
+{
+	static char path[4096];
+	snprintf(path, sizeof(path), "%s/tests/data/config/%s", rtf_test_srcdir(), name);
+	return path;
+}
+
+static const char *write_tmp(const char *name, const char *text)
+{
+	static char path[4096];
+	snprintf(path, sizeof(path), "%s/%s", rtf_test_tmpdir(), name);
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f != NULL);
+	fputs(text, f);
+	RTF_ASSERT(fclose(f) == 0);
+	return path;
+}
+
+static struct rtf_taskset *load_ok_ov(const char *path, const struct rtf_override *ov,
+				      size_t n_ov)
+{
+	struct rtf_taskset *set = NULL;
+	struct rtf_diag diag = { .msg = "" };
+	int rc = rtf_config_load(path, ov, n_ov, &set, &diag);
+	if (rc != 0 || !set)
+		rtf_test_fail(__FILE__, __LINE__, "loading %s failed (%d): %s", path, rc, diag.msg);
+	RTF_EQ_STR(diag.msg, "");
+	return set;
+}
+
+static struct rtf_taskset *load_ok(const char *name)
+{
+	return load_ok_ov(fixture(name), NULL, 0);
+}
+
+/* Load must fail with a negative code, no set, and a one-line message that ends
+ * with `want` right after "<path>" (want starts with ":LINE: ..." or ": ..."). */
+static void expect_bad_path(const char *path, const struct rtf_override *ov, size_t n_ov,
+			    const char *want)
+{
+	struct rtf_taskset *set = (struct rtf_taskset *)1;
+	struct rtf_diag diag = { .msg = "" };
+	int rc = rtf_config_load(path, ov, n_ov, &set, &diag);
+	if (rc >= 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s loaded (rc %d) but must fail with \"%s\"", path,
+			      rc, want);
+	RTF_ASSERT(set == NULL);
+	RTF_ASSERT(strchr(diag.msg, '\n') == NULL);
+	char full[4096];
+	if (want[0] == ':')
+		snprintf(full, sizeof(full), "%s%s", path, want);
+	else
+		snprintf(full, sizeof(full), "%s", want);
+	if (strncmp(diag.msg, full, strlen(full)) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "message\n  \"%s\"\ndoes not start with\n  \"%s\"",
+			      diag.msg, full);
+}
+
+static void expect_bad(const char *name, const char *want)
+{
+	expect_bad_path(fixture(name), NULL, 0, want);
+}
+
+static const struct probe_block *probe_of(const struct rtf_task *t)
+{
+	RTF_EQ_STR(t->kind->name, "probe");
+	RTF_ASSERT(t->block != NULL);
+	return t->block;
+}
+
+/* ---- good files ---- */
+
+RTF_TEST(good_minimal_defaults)
+{
+	struct rtf_taskset *s = load_ok("good-minimal.yaml");
+	RTF_EQ_STR(s->name, "base");
+	RTF_EQ_INT(s->duration_ns, 2 * RTF_NS_PER_S);
+	RTF_EQ_STR(s->scheduler, "tsched");
+	RTF_ASSERT(s->partition == NULL);
+	RTF_EQ_INT(s->n_tasks, 1);
+	const struct rtf_task *t = &s->tasks[0];
+	RTF_EQ_STR(t->name, "a");
+	RTF_EQ_INT(t->period_ns, 10 * RTF_NS_PER_MS);
+	RTF_EQ_INT(t->deadline_ns, t->period_ns); /* D defaults to T */
+	RTF_EQ_INT(t->wcet_ns, 0);
+	RTF_EQ_INT(t->bcet_ns, 0);
+	RTF_EQ_INT(t->offset_ns, 0);
+	RTF_EQ_INT(t->jitter_ns, 0);
+	RTF_EQ_INT(t->blocking_ns, 0);
+	RTF_ASSERT(!t->has_priority);
+	RTF_EQ_INT(t->cpu, -1);
+	RTF_EQ_INT(t->on_overrun, RTF_OVERRUN_CONTINUE);
+	RTF_EQ_INT(t->line, 6);
+	const struct probe_block *b = probe_of(t);
+	RTF_NEAR(b->gain, 1.5, 0);
+	RTF_ASSERT(b->count == NULL);
+	RTF_ASSERT(b->inner == NULL);
+	RTF_EQ_INT(b->list_count, 0);
+	/* cpus default: every online CPU, in order */
+	RTF_ASSERT(!s->cpus_given);
+	RTF_EQ_INT(s->n_cpus, sysconf(_SC_NPROCESSORS_ONLN));
+	for (unsigned i = 1; i < s->n_cpus; i++)
+		RTF_CMP_INT(s->cpus[i], >, s->cpus[i - 1]);
+	rtf_taskset_free(s);
+}
+
+static void check_full(const struct rtf_taskset *s)
+{
+	RTF_EQ_STR(s->name, "full-set.v2");
+	RTF_EQ_INT(s->duration_ns, 1500 * RTF_NS_PER_MS);
+	RTF_EQ_STR(s->scheduler, "tsched:7");
+	RTF_EQ_STR(s->partition, "worst-fit");
+	RTF_ASSERT(s->cpus_given);
+	RTF_EQ_INT(s->n_cpus, 2);
+	RTF_EQ_INT(s->cpus[0], 0);
+	RTF_EQ_INT(s->cpus[1], 1);
+	RTF_EQ_INT(s->n_tasks, 3);
+
+	const struct rtf_task *p = &s->tasks[0];
+	RTF_EQ_STR(p->name, "plant");
+	RTF_EQ_INT(p->period_ns, 25 * RTF_NS_PER_MS);
+	RTF_EQ_INT(p->deadline_ns, 20 * RTF_NS_PER_MS);
+	RTF_EQ_INT(p->wcet_ns, 5 * RTF_NS_PER_MS);
+	RTF_EQ_INT(p->bcet_ns, 1500 * RTF_NS_PER_US);
+	RTF_EQ_INT(p->offset_ns, RTF_NS_PER_MS);
+	RTF_EQ_INT(p->jitter_ns, 100 * RTF_NS_PER_US);
+	RTF_EQ_INT(p->blocking_ns, 200);
+	RTF_ASSERT(p->has_priority);
+	RTF_EQ_INT(p->priority, -19);
+	RTF_EQ_INT(p->cpu, 1);
+	RTF_EQ_INT(p->on_overrun, RTF_OVERRUN_SKIP);
+	const struct probe_block *b = probe_of(p);
+	RTF_NEAR(b->gain, 0.0116, 0);
+	RTF_ASSERT(b->count != NULL);
+	RTF_EQ_INT(*b->count, -300);
+	RTF_ASSERT(b->flag);
+	RTF_EQ_INT(b->mode, PROBE_FAST);
+	RTF_NEAR(b->vec[0], 1.25, 0);
+	RTF_NEAR(b->vec[1], -2.5, 0);
+	RTF_NEAR(b->vec[2], 3e-3, 0);
+	RTF_EQ_INT(b->list_count, 3);
+	RTF_EQ_INT(b->list[0], 4);
+	RTF_EQ_INT(b->list[1], 16);
+	RTF_EQ_INT(b->list[2], -7);
+	RTF_ASSERT(b->inner != NULL);
+	RTF_EQ_INT(b->inner->a, 2147483647);
+	RTF_EQ_INT(b->opts, 1 | 4);
+	RTF_EQ_STR(b->label, "quoted, with: punctuation # and a hash");
+	RTF_EQ_INT(b->steps_count, 2);
+	RTF_EQ_STR(b->steps[0].at, "5s");
+	RTF_NEAR(b->steps[1].v, -1.0, 0);
+
+	const struct rtf_task *c = &s->tasks[1];
+	RTF_EQ_STR(c->name, "ctl_2");
+	RTF_EQ_STR(c->kind->name, "other");
+	RTF_EQ_INT(((const struct other_block *)c->block)->n, 3);
+	RTF_EQ_INT(c->deadline_ns, 10 * RTF_NS_PER_MS);
+	RTF_EQ_INT(c->wcet_ns, 2 * RTF_NS_PER_MS);
+
+	const struct rtf_task *i = &s->tasks[2];
+	RTF_EQ_STR(i->kind->name, "bare");
+	RTF_ASSERT(i->block == NULL);
+	RTF_NEAR(rtf_taskset_util(s), 0.2 + 0.2, 1e-12);
+}
+
+RTF_TEST(good_full_every_field)
+{
+	struct rtf_taskset *s = load_ok("good-full.yaml");
+	check_full(s);
+	RTF_EQ_INT(s->tasks[0].line, 8);
+	RTF_EQ_INT(s->tasks[1].line, 39);
+	RTF_EQ_INT(s->tasks[2].line, 45);
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(good_anchors_and_aliases)
+{
+	struct rtf_taskset *s = load_ok("good-anchors.yaml");
+	RTF_EQ_INT(s->n_tasks, 2);
+	RTF_NEAR(probe_of(&s->tasks[0])->gain, 2.0, 0);
+	RTF_NEAR(probe_of(&s->tasks[1])->gain, 2.0, 0);
+	RTF_NEAR(probe_of(&s->tasks[1])->vec[2], 3.0, 0);
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(key_lines)
+{
+	struct rtf_taskset *s = load_ok("good-full.yaml");
+	RTF_EQ_INT(rtf_config_line(s, "name"), 2);
+	RTF_EQ_INT(rtf_config_line(s, "duration"), 3);
+	RTF_EQ_INT(rtf_config_line(s, "cpus"), 5);
+	RTF_EQ_INT(rtf_config_line(s, "tasks"), 7);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant"), 8);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.period"), 10);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe"), 20);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe.vec"), 25);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe.list.1"), 28);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe.inner.a"), 31);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe.steps.1.at"), 37);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.ctl_2.other.n"), 44);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.1.other.n"), 44); /* by index too */
+	/* the nearest enclosing key that exists */
+	RTF_EQ_INT(rtf_config_line(s, "tasks.idle.deadline"), 45);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.probe.nosuch"), 20);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.nosuch.period"), 7);
+	RTF_EQ_INT(rtf_config_line(s, "nosuch"), 0);
+	rtf_taskset_free(s);
+}
+
+/* ---- empty and malformed files ---- */
+
+RTF_TEST(bad_empty_file)
+{
+	expect_bad("bad-empty.yaml", ":1: empty file");
+	expect_bad("bad-comments-only.yaml", ":1: empty file");
+}
+
+RTF_TEST(bad_missing_file)
+{
+	char path[4096];
+	snprintf(path, sizeof(path), "%s/does-not-exist.yaml", rtf_test_tmpdir());
+	struct rtf_taskset *s = NULL;
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_config_load(path, NULL, 0, &s, &d), -ENOENT);
+	RTF_HAS_STR(d.msg, "does-not-exist.yaml: cannot read task set");
+	expect_bad_path(rtf_test_tmpdir(), NULL, 0, ": is a directory");
+}
+
+RTF_TEST(bad_yaml_syntax)
+{
+	expect_bad("bad-syntax.yaml", ":9: YAML syntax error: did not find expected ',' or ']'");
+}
+
+RTF_TEST(bad_two_documents)
+{
+	expect_bad("bad-two-documents.yaml", ":11: a second YAML document");
+}
+
+RTF_TEST(bad_top_level_not_mapping)
+{
+	expect_bad("bad-top-not-mapping.yaml", ":2: (top level): expected a mapping, got a list");
+}
+
+/* ---- keys ---- */
+
+RTF_TEST(bad_unknown_keys)
+{
+	expect_bad("bad-unknown-top-key.yaml",
+		   ":4: sheduler: unknown key (did you mean 'scheduler'?)");
+	expect_bad("bad-unknown-task-key.yaml",
+		   ":9: tasks.a.priorty: unknown key (did you mean 'priority'?)");
+	expect_bad("bad-unknown-block-key.yaml",
+		   ":11: tasks.a.probe.gian: unknown key (did you mean 'gain'?)");
+	expect_bad("bad-unknown-key-far.yaml",
+		   ":9: tasks.a.colour: unknown key (known keys: name, kind, period");
+}
+
+RTF_TEST(bad_missing_keys_point_at_owner)
+{
+	/* libcyaml would point at the last key it read; we point at the mapping's key */
+	expect_bad("bad-missing-top-key.yaml", ":2: duration: missing required key");
+	expect_bad("bad-missing-period.yaml", ":6: tasks.a.period: missing required key");
+	expect_bad("bad-missing-block-key.yaml", ":9: tasks.a.probe.gain: missing required key");
+}
+
+RTF_TEST(bad_duplicate_key)
+{
+	expect_bad("bad-duplicate-key.yaml",
+		   ":9: tasks.a.period: duplicate key (first given on line 8)");
+}
+
+/* ---- types ---- */
+
+RTF_TEST(bad_wrong_types)
+{
+	expect_bad("bad-type-tasks.yaml", ":5: tasks: expected a list, got '3'");
+	expect_bad("bad-type-period.yaml", ":8: tasks.a.period: expected a string, got a list");
+	expect_bad("bad-type-block.yaml", ":9: tasks.a.probe: expected a mapping, got '3'");
+	expect_bad("bad-null-block.yaml", ":9: tasks.a.probe: no value; expected a mapping");
+	expect_bad("bad-type-key.yaml", ":9: tasks.a: a key must be a plain name, not a list");
+}
+
+RTF_TEST(bad_integers)
+{
+	expect_bad("bad-int-junk.yaml", ":9: tasks.a.priority: '1x' is not an integer");
+	expect_bad("bad-int-range.yaml",
+		   ":9: tasks.a.priority: 3000000000 is out of range -2147483648..2147483647");
+	expect_bad("bad-int-octal.yaml", ":11: tasks.a.probe.count: '010' has a leading zero");
+	expect_bad("bad-block-int-range.yaml",
+		   ":11: tasks.a.probe.count: 40000 is out of range -32768..32767");
+	expect_bad("bad-cpu-negative.yaml", ":9: tasks.a.cpu: -1 is out of range 0..4294967295");
+	expect_bad("bad-cpu-range.yaml", ":9: tasks.a.cpu: CPU 5000 is out of range 0..1023");
+}
+
+RTF_TEST(bad_cpus)
+{
+	expect_bad("bad-cpu-not-listed.yaml", ":10: tasks.a.cpu: CPU 1 is not in the set's cpus");
+	expect_bad("bad-cpus-twice.yaml", ":8: cpus.2: CPU 0 is listed twice");
+}
+
+RTF_TEST(bad_floats_bools_enums)
+{
+	expect_bad("bad-float-junk.yaml", ":10: tasks.a.probe.gain: '1.5x' is not a number");
+	expect_bad("bad-float-range.yaml",
+		   ":10: tasks.a.probe.gain: 1e999 is out of range for a double");
+	expect_bad("bad-bool.yaml", ":11: tasks.a.probe.flag: 'maybe' is not a boolean");
+	expect_bad("bad-enum.yaml",
+		   ":11: tasks.a.probe.mode: 'medium' is not one of: slow, fast");
+	expect_bad("bad-overrun.yaml",
+		   ":9: tasks.a.on_overrun: 'drop' is not one of: continue, skip");
+	expect_bad("bad-partition.yaml",
+		   ":5: partition: 'best-fit' is not one of: first-fit, worst-fit");
+}
+
+RTF_TEST(bad_list_lengths)
+{
+	expect_bad("bad-list-short.yaml",
+		   ":11: tasks.a.probe.vec: expected a list of exactly 3, got 2");
+	expect_bad("bad-list-long.yaml",
+		   ":11: tasks.a.probe.list: expected a list of at most 4, got 5");
+	expect_bad("bad-no-tasks.yaml", ":5: tasks: expected a list of at least 1, got 0");
+	/* a bad entry is reported on its own line */
+	expect_bad("bad-list-entry.yaml", ":13: tasks.a.probe.vec.1: 'x' is not a number");
+}
+
+RTF_TEST(bad_flags_reported_by_libcyaml)
+{
+	/* flags are left to libcyaml: its log and backtrace become one line */
+	struct rtf_taskset *s = NULL;
+	struct rtf_diag d = { .msg = "" };
+	RTF_CMP_INT(rtf_config_load(fixture("bad-flags.yaml"), NULL, 0, &s, &d), <, 0);
+	RTF_ASSERT(s == NULL);
+	RTF_ASSERT(strchr(d.msg, '\n') == NULL);
+	RTF_HAS_STR(d.msg, "bad-flags.yaml:11: tasks.a.probe.opts");
+	RTF_HAS_STR(d.msg, "purple");
+}
+
+/* ---- references ---- */
+
+RTF_TEST(bad_scheduler_name)
+{
+	expect_bad("bad-scheduler.yaml", ":4: scheduler: unknown scheduler 'nosuch' (known: ");
+	struct rtf_diag d = { .msg = "" };
+	struct rtf_taskset *s = NULL;
+	rtf_config_load(fixture("bad-scheduler.yaml"), NULL, 0, &s, &d);
+	RTF_HAS_STR(d.msg, "tsched");
+}
+
+RTF_TEST(scheduler_argument_not_checked_here)
+{
+	/* "tsched:7" in good-full.yaml: only the name part is looked up */
+	struct rtf_override ov = { "scheduler", "tsched:anything" };
+	struct rtf_taskset *s = load_ok_ov(fixture("good-minimal.yaml"), &ov, 1);
+	RTF_EQ_STR(s->scheduler, "tsched:anything");
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(bad_kind_name)
+{
+	expect_bad("bad-kind.yaml", ":7: tasks.a.kind: unknown kind 'quadrotr' (known: ");
+}
+
+RTF_TEST(bad_duplicate_task_names)
+{
+	expect_bad("bad-duplicate-task.yaml",
+		   ":11: tasks.a: duplicate task name (first used on line 6)");
+}
+
+RTF_TEST(bad_names)
+{
+	expect_bad("bad-set-name.yaml", ":2: name: '../evil' is not a valid task-set name");
+	expect_bad("bad-task-name.yaml", ":6: tasks: task name 'a.b' is not valid");
+}
+
+/* ---- relations ---- */
+
+RTF_TEST(bad_deadline_longer_than_period)
+{
+	expect_bad("bad-deadline.yaml",
+		   ":9: tasks.a.deadline: deadline 30ms is longer than period 10ms");
+}
+
+RTF_TEST(bad_wcet_exceeds_deadline)
+{
+	expect_bad("bad-wcet.yaml", ":10: tasks.a.wcet: wcet 9ms exceeds the deadline 8ms");
+	expect_bad("bad-wcet-period.yaml",
+		   ":9: tasks.a.wcet: wcet 11ms exceeds the deadline 10ms (= period)");
+}
+
+RTF_TEST(bad_bcet)
+{
+	expect_bad("bad-bcet.yaml", ":10: tasks.a.bcet: bcet 3ms exceeds wcet 2ms");
+	expect_bad("bad-bcet-alone.yaml", ":9: tasks.a.bcet: bcet is given without wcet");
+}
+
+RTF_TEST(bad_zero_period)
+{
+	expect_bad("bad-period-zero.yaml", ":8: tasks.a.period: period must be greater than 0");
+}
+
+/* ---- kind blocks ---- */
+
+RTF_TEST(bad_block_of_other_kind)
+{
+	expect_bad("bad-block-mismatch.yaml",
+		   ":9: tasks.a.other: block 'other' does not match kind 'probe'");
+}
+
+RTF_TEST(bad_two_blocks)
+{
+	expect_bad("bad-two-blocks.yaml",
+		   ":11: tasks.a.other: block 'other' does not match kind 'probe'");
+}
+
+RTF_TEST(bad_block_for_kind_without_block)
+{
+	expect_bad("bad-block-blockless.yaml",
+		   ":9: tasks.a.bare: kind 'bare' takes no parameter block");
+}
+
+RTF_TEST(block_absent_is_null)
+{
+	const char *p = write_tmp("noblock.yaml", "name: x\nduration: 1s\nscheduler: tsched\n"
+						  "tasks:\n  - {name: a, kind: probe, period: 1ms}\n");
+	struct rtf_taskset *s = load_ok_ov(p, NULL, 0);
+	RTF_ASSERT(s->tasks[0].block == NULL); /* the kind's init decides what that means */
+	rtf_taskset_free(s);
+}
+
+/* ---- durations ---- */
+
+RTF_TEST(bad_durations)
+{
+	expect_bad("bad-duration-bare.yaml",
+		   ":8: tasks.a.period: '25' has no unit (use ns, us, ms or s)");
+	expect_bad("bad-duration-negative.yaml", ":8: tasks.a.period: '-5ms' is negative");
+	expect_bad("bad-duration-unit.yaml", ":3: duration: '2min' has an unknown unit 'min'");
+	expect_bad("bad-duration-junk.yaml", ":9: tasks.a.offset: '5ms!' has trailing junk");
+	expect_bad("bad-duration-overflow.yaml", ":9: tasks.a.jitter: '99999999999s' overflows");
+	expect_bad("bad-duration-fine.yaml", ":9: tasks.a.blocking: '1.5ns' is finer than 1 ns");
+	expect_bad("bad-duration-empty.yaml", ":9: tasks.a.wcet: empty duration");
+}
+
+/* ---- overrides ---- */
+
+RTF_TEST(override_parse)
+{
+	char a[] = "tasks.a.period=5ms", b[] = "cpus=0,1", c[] = "name=";
+	struct rtf_override ov;
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_override_parse(a, &ov, &d), 0);
+	RTF_EQ_STR(ov.key, "tasks.a.period");
+	RTF_EQ_STR(ov.value, "5ms");
+	RTF_EQ_INT(rtf_override_parse(b, &ov, &d), 0);
+	RTF_EQ_STR(ov.value, "0,1"); /* only the first '=' splits */
+	RTF_EQ_INT(rtf_override_parse(c, &ov, &d), 0);
+	RTF_EQ_STR(ov.value, "");
+	RTF_EQ_STR(d.msg, "");
+
+	char e1[] = "duration";
+	RTF_CMP_INT(rtf_override_parse(e1, &ov, &d), <, 0);
+	RTF_HAS_STR(d.msg, "--set duration: expected KEY=VALUE");
+	char e2[] = "=5s";
+	d.msg[0] = '\0';
+	RTF_CMP_INT(rtf_override_parse(e2, &ov, &d), <, 0);
+	RTF_HAS_STR(d.msg, "--set =5s: expected KEY=VALUE");
+	char e3[] = "tasks..period=5ms";
+	d.msg[0] = '\0';
+	RTF_CMP_INT(rtf_override_parse(e3, &ov, &d), <, 0);
+	RTF_HAS_STR(d.msg, "--set tasks..period: malformed key");
+}
+
+RTF_TEST(override_top_level_and_tasks)
+{
+	struct rtf_override ov[] = {
+		{ "duration", "5s" },
+		{ "name", "renamed" },
+		{ "scheduler", "tsched:3" },
+		{ "partition", "first-fit" },
+		{ "cpus", "1,0" },
+		{ "tasks.plant.period", "50ms" },
+		{ "tasks.plant.priority", "7" },
+		{ "tasks.plant.on_overrun", "continue" },
+		{ "tasks.idle.deadline", "500ms" },       /* not in the file: added */
+		{ "tasks.ctl_2.other.n", "9" },
+	};
+	struct rtf_taskset *s = load_ok_ov(fixture("good-full.yaml"), ov, 10);
+	RTF_EQ_INT(s->duration_ns, 5 * RTF_NS_PER_S);
+	RTF_EQ_STR(s->name, "renamed");
+	RTF_EQ_STR(s->scheduler, "tsched:3");
+	RTF_EQ_STR(s->partition, "first-fit");
+	RTF_EQ_INT(s->n_cpus, 2);
+	RTF_EQ_INT(s->cpus[0], 1);
+	RTF_EQ_INT(s->tasks[0].period_ns, 50 * RTF_NS_PER_MS);
+	RTF_EQ_INT(s->tasks[0].priority, 7);
+	RTF_EQ_INT(s->tasks[0].on_overrun, RTF_OVERRUN_CONTINUE);
+	RTF_EQ_INT(s->tasks[2].deadline_ns, 500 * RTF_NS_PER_MS);
+	RTF_EQ_INT(((const struct other_block *)s->tasks[1].block)->n, 9);
+	/* untouched keys keep their lines */
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.wcet"), 12);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.plant.period"), 10);
+	RTF_EQ_INT(rtf_config_line(s, "tasks.idle.deadline"), 45); /* added: its task's line */
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(override_kind_block_fields)
+{
+	struct rtf_override ov[] = {
+		{ "tasks.plant.probe.gain", "2.5" },
+		{ "tasks.plant.probe.vec", "[3.4, 3.4,3.4]" },
+		{ "tasks.plant.probe.list", "1,2" },
+		{ "tasks.plant.probe.label", "a b, c: d" },
+		{ "tasks.plant.probe.steps.1.at", "9s" },
+		{ "tasks.plant.probe.mode", "slow" },
+	};
+	struct rtf_taskset *s = load_ok_ov(fixture("good-full.yaml"), ov, 6);
+	const struct probe_block *b = probe_of(&s->tasks[0]);
+	RTF_NEAR(b->gain, 2.5, 0);
+	RTF_NEAR(b->vec[0], 3.4, 0);
+	RTF_NEAR(b->vec[2], 3.4, 0);
+	RTF_EQ_INT(b->list_count, 2);
+	RTF_EQ_INT(b->list[1], 2);
+	RTF_EQ_STR(b->label, "a b, c: d");
+	RTF_EQ_STR(b->steps[1].at, "9s");
+	RTF_EQ_INT(b->mode, PROBE_SLOW);
+	rtf_taskset_free(s);
+
+	/* blocks and nested mappings the file does not have are created */
+	struct rtf_override ov2[] = {
+		{ "tasks.a.probe.inner.a", "-4" },
+		{ "tasks.a.probe.vec", "1,2,3" },
+	};
+	s = load_ok_ov(fixture("good-minimal.yaml"), ov2, 2);
+	b = probe_of(&s->tasks[0]);
+	RTF_ASSERT(b->inner != NULL);
+	RTF_EQ_INT(b->inner->a, -4);
+	RTF_NEAR(b->vec[1], 2, 0);
+	rtf_taskset_free(s);
+
+	const char *p = write_tmp("noblock2.yaml", "name: x\nduration: 1s\nscheduler: tsched\n"
+						   "tasks:\n  - {name: a, kind: probe, period: 1ms}\n");
+	struct rtf_override ov3 = { "tasks.a.probe.gain", "4" };
+	s = load_ok_ov(p, &ov3, 1);
+	RTF_NEAR(probe_of(&s->tasks[0])->gain, 4, 0);
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(override_bad_paths)
+{
+	const char *f = fixture("good-full.yaml");
+	struct rtf_override o;
+	o = (struct rtf_override){ "durration", "5s" };
+	expect_bad_path(f, &o, 1, "--set durration: no such key 'durration' (known: name, duration");
+	o = (struct rtf_override){ "tasks.nosuch.period", "5ms" };
+	expect_bad_path(f, &o, 1,
+			"--set tasks.nosuch.period: no such key 'nosuch' (entries: plant, ctl_2, idle)");
+	o = (struct rtf_override){ "tasks.plant.perod", "5ms" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.perod: no such key 'perod'");
+	o = (struct rtf_override){ "tasks.plant.other.n", "1" };
+	expect_bad_path(f, &o, 1,
+			"--set tasks.plant.other.n: no such key 'other' (this task is of kind 'probe')");
+	o = (struct rtf_override){ "tasks.plant.probe.gian", "1" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.gian: no such key 'gian'");
+	o = (struct rtf_override){ "tasks.plant.probe", "1" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe: 'probe' is a mapping");
+	o = (struct rtf_override){ "tasks.plant", "1" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant: 'plant' is a whole entry");
+	o = (struct rtf_override){ "duration.x", "1" };
+	expect_bad_path(f, &o, 1, "--set duration.x: no such key 'x' ('duration' is a value)");
+	o = (struct rtf_override){ "tasks.plant.probe.steps", "1" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.steps: 'steps' is a list of mappings");
+	o = (struct rtf_override){ "tasks.plant.probe.steps.5.at", "1s" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.steps.5.at: no such key '5'");
+	o = (struct rtf_override){ "cpus", "0,,1" };
+	expect_bad_path(f, &o, 1, "--set cpus: empty entry in list value '0,,1'");
+}
+
+RTF_TEST(override_bad_values_name_the_override)
+{
+	const char *f = fixture("good-full.yaml");
+	struct rtf_override o;
+	o = (struct rtf_override){ "tasks.plant.priority", "1x" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.priority: '1x' is not an integer");
+	o = (struct rtf_override){ "duration", "5" };
+	expect_bad_path(f, &o, 1, "--set duration: '5' has no unit");
+	o = (struct rtf_override){ "tasks.plant.probe.vec", "1,2" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.vec: expected a list of exactly 3, got 2");
+	o = (struct rtf_override){ "scheduler", "nosuch" };
+	expect_bad_path(f, &o, 1, "--set scheduler: unknown scheduler 'nosuch'");
+	o = (struct rtf_override){ "tasks.plant.deadline", "30ms" };
+	expect_bad_path(f, &o, 1,
+			"--set tasks.plant.deadline: deadline 30ms is longer than period 25ms");
+	/* an override creating a block with a missing required key */
+	o = (struct rtf_override){ "tasks.plant.probe.inner.b", "1" };
+	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.inner.b: no such key 'b'");
+}
+
+RTF_TEST(override_keeps_lines_of_file_errors)
+{
+	/* an override applied, then an error from the file still names the file's line */
+	struct rtf_override o = { "duration", "9s" };
+	expect_bad_path(fixture("bad-deadline.yaml"), &o, 1,
+			":9: tasks.a.deadline: deadline 30ms is longer than period 10ms");
+	/* overriding the period makes the file's deadline the offender, at its line */
+	o = (struct rtf_override){ "tasks.a.period", "5ms" };
+	const char *p = write_tmp("dl.yaml", "name: x\nduration: 1s\nscheduler: tsched\ntasks:\n"
+					     "  - name: a\n    kind: bare\n    period: 10ms\n"
+					     "    deadline: 8ms\n");
+	expect_bad_path(p, &o, 1, ":8: tasks.a.deadline: deadline 8ms is longer than period 5ms");
+	/* and an override can repair a bad file */
+	o = (struct rtf_override){ "tasks.a.deadline", "5ms" };
+	struct rtf_taskset *s = load_ok_ov(fixture("bad-deadline.yaml"), &o, 1);
+	RTF_EQ_INT(s->tasks[0].deadline_ns, 5 * RTF_NS_PER_MS);
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(override_later_wins)
+{
+	struct rtf_override o[] = { { "duration", "3s" }, { "duration", "4s" } };
+	struct rtf_taskset *s = load_ok_ov(fixture("good-minimal.yaml"), o, 2);
+	RTF_EQ_INT(s->duration_ns, 4 * RTF_NS_PER_S);
+	rtf_taskset_free(s);
+}
+
+/* ---- saving ---- */
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	RTF_ASSERT(f != NULL);
+	static char buf[65536];
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return strdup(buf);
+}
+
+static void expect_equal_sets(const struct rtf_taskset *a, const struct rtf_taskset *b)
+{
+	RTF_EQ_STR(a->name, b->name);
+	RTF_EQ_INT(a->duration_ns, b->duration_ns);
+	RTF_EQ_STR(a->scheduler, b->scheduler);
+	RTF_EQ_INT(a->cpus_given, b->cpus_given);
+	RTF_EQ_INT(a->n_cpus, b->n_cpus);
+	for (unsigned i = 0; i < a->n_cpus; i++)
+		RTF_EQ_INT(a->cpus[i], b->cpus[i]);
+	RTF_ASSERT((a->partition == NULL) == (b->partition == NULL));
+	if (a->partition)
+		RTF_EQ_STR(a->partition, b->partition);
+	RTF_EQ_INT(a->n_tasks, b->n_tasks);
+	for (unsigned i = 0; i < a->n_tasks; i++) {
+		const struct rtf_task *x = &a->tasks[i], *y = &b->tasks[i];
+		RTF_EQ_STR(x->name, y->name);
+		RTF_ASSERT(x->kind == y->kind);
+		RTF_EQ_INT(x->period_ns, y->period_ns);
+		RTF_EQ_INT(x->deadline_ns, y->deadline_ns);
+		RTF_EQ_INT(x->wcet_ns, y->wcet_ns);
+		RTF_EQ_INT(x->bcet_ns, y->bcet_ns);
+		RTF_EQ_INT(x->offset_ns, y->offset_ns);
+		RTF_EQ_INT(x->jitter_ns, y->jitter_ns);
+		RTF_EQ_INT(x->blocking_ns, y->blocking_ns);
+		RTF_EQ_INT(x->has_priority, y->has_priority);
+		RTF_EQ_INT(x->priority, y->priority);
+		RTF_EQ_INT(x->cpu, y->cpu);
+		RTF_EQ_INT(x->on_overrun, y->on_overrun);
+		RTF_ASSERT((x->block == NULL) == (y->block == NULL));
+	}
+}
+
+RTF_TEST(save_round_trip)
+{
+	struct rtf_taskset *a = load_ok("good-full.yaml");
+	char p1[4096], p2[4096];
+	snprintf(p1, sizeof(p1), "%s/saved1.yaml", rtf_test_tmpdir());
+	snprintf(p2, sizeof(p2), "%s/saved2.yaml", rtf_test_tmpdir());
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_config_save(a, p1, &d), 0);
+	struct rtf_taskset *b = load_ok_ov(p1, NULL, 0);
+	expect_equal_sets(a, b);
+	check_full(b); /* every block value survived, including floats and flags */
+	/* saving the reloaded set gives the same text, except the source-file comment */
+	RTF_EQ_INT(rtf_config_save(b, p2, &d), 0);
+	char *t1 = slurp(p1), *t2 = slurp(p2);
+	RTF_ASSERT(strchr(t1, '\n') && strchr(t2, '\n'));
+	RTF_EQ_STR(strchr(strchr(t1, '\n') + 1, '\n'), strchr(strchr(t2, '\n') + 1, '\n'));
+	/* durations are exact strings, defaults explicit */
+	RTF_HAS_STR(t1, "bcet: 1500us");
+	RTF_HAS_STR(t1, "duration: 1500ms");
+	RTF_ASSERT(strstr(t1, "deadline: 10ms") != NULL); /* ctl_2's default D, written */
+	free(t1);
+	free(t2);
+	rtf_taskset_free(a);
+	rtf_taskset_free(b);
+}
+
+RTF_TEST(save_round_trip_defaults_and_overrides)
+{
+	struct rtf_override o[] = { { "tasks.a.probe.gain", "0.1" }, { "tasks.a.wcet", "1ms" } };
+	struct rtf_taskset *a = load_ok_ov(fixture("good-minimal.yaml"), o, 2);
+	char p[4096];
+	snprintf(p, sizeof(p), "%s/saved3.yaml", rtf_test_tmpdir());
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_config_save(a, p, &d), 0);
+	struct rtf_taskset *b = load_ok_ov(p, NULL, 0);
+	expect_equal_sets(a, b);
+	RTF_NEAR(probe_of(&b->tasks[0])->gain, 0.1, 0); /* exact double */
+	RTF_ASSERT(!b->cpus_given); /* default cpus stay the default */
+	rtf_taskset_free(a);
+	rtf_taskset_free(b);
+}
+
+RTF_TEST(save_unwritable_path)
+{
+	struct rtf_taskset *a = load_ok("good-minimal.yaml");
+	struct rtf_diag d = { .msg = "" };
+	char p[4096];
+	snprintf(p, sizeof(p), "%s/no/such/dir/x.yaml", rtf_test_tmpdir());
+	RTF_CMP_INT(rtf_config_save(a, p, &d), <, 0);
+	RTF_HAS_STR(d.msg, "x.yaml: cannot write");
+	rtf_taskset_free(a);
+}
+
+/* ---- printing ---- */
+
+RTF_TEST(print_table)
+{
+	struct rtf_taskset *s = load_ok("good-full.yaml");
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *f = open_memstream(&buf, &len);
+	rtf_taskset_print(f, s);
+	fclose(f);
+	RTF_HAS_STR(buf, "task set 'full-set.v2'");
+	RTF_HAS_STR(buf, "scheduler tsched:7, cpus 0-1, duration 1500ms, partition worst-fit");
+	/* plant: C 5ms, T 25ms, D 20ms, offset 1ms, cpu 1, prio -19, U 0.2 */
+	RTF_HAS_STR(buf, "plant            probe       5ms       25ms      20ms      1ms       1    -19   0.2000");
+	RTF_HAS_STR(buf, "ctl_2            other       2ms       10ms      10ms      0ns       -    -     0.2000");
+	RTF_HAS_STR(buf, "idle             bare        -         1s        1s");
+	RTF_HAS_STR(buf, "total utilization 0.4000 over 3 tasks (1 without wcet, counted as 0)");
+	free(buf);
+	rtf_taskset_free(s);
+}
+
+RTF_TEST(free_null_is_safe)
+{
+	rtf_taskset_free(NULL);
+	RTF_EQ_INT(rtf_config_line(NULL, "name"), 0);
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
