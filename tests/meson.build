@@ -34,3 +34,15 @@ test('model', test_model_exe, env : test_env, timeout : 60, suite : 'model')
 test_plant_exe = executable('test_plant', 'test_plant.c', dependencies : [test_dep, m_dep])
 test('plant', test_plant_exe, env : test_env, timeout : 60, suite : 'model',
   depends : rtframe_exe)
+
+# --- YAML task sets (area: config): durations, the loader through its C API (with
+# test-only kinds and scheduler registered in the binary), and `rtframe check`.
+test_time_exe = executable('test_time', 'test_time.c',
+  include_directories : [inc, config_inc],
+  dependencies : [core_dep, test_dep])
+test('time', test_time_exe, env : test_env, timeout : 30, suite : 'config')
+test_config_exe = executable('test_config', 'test_config.c',
+  include_directories : [inc, config_inc],
+  dependencies : [runtime_dep, test_dep])
+test('config', test_config_exe, env : test_env, timeout : 60, suite : 'config',
+  depends : [rtframe_exe])
