@@ -3,8 +3,8 @@
 # Linked whole so every built-in table is in the binary and plugins can see rtf_*.
 sched_sources = files('registry.c', 'fixed_prio.c', 'rm.c', 'dm.c', 'edf.c', 'fifo.c', 'nice.c',
   'other.c')
-analysis_sources = files()
-sim_sources = files()
+analysis_sources = files('analysis.c', 'taskgen.c')
+sim_sources = files('sim.c', 'llf.c')
 sched_lib = static_library('rtf_sched', sched_sources + analysis_sources + sim_sources,
   include_directories : [inc, config_inc],
   dependencies : [m_dep, openmp_dep])

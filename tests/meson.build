@@ -13,6 +13,31 @@ test_dep = declare_dependency(link_with : test_common, include_directories : inc
 # harnesses themselves only with -Dfuzz=true (tests/fuzz/meson.build checks the option).
 subdir('fuzz')
 
+# --- model and quadrotor kind (area: model): the model library plus tasks/quadrotor.c
+# compiled in directly, so this suite does not depend on other kinds being complete.
+test_model_exe = executable('test_model', 'test_model.c', '../tasks/quadrotor.c',
+  include_directories : [inc, config_inc],
+  dependencies : [model_dep, core_dep, cyaml_dep, openmp_dep, m_dep, test_dep])
+test('model', test_model_exe, env : test_env, timeout : 60, suite : 'model')
+test_plant_exe = executable('test_plant', 'test_plant.c', dependencies : [test_dep, m_dep])
+test('plant', test_plant_exe, env : test_env, timeout : 60, suite : 'model',
+  depends : rtframe_exe)
+
+# --- tracing (area: trace): LTTng-UST tracing, session control and the babeltrace2
+# reader. trace_probe drives rtf_trace.h directly (the trace sources are compiled in,
+# so it does not wait for the runtime); test_trace runs it, rtframe run and export.
+if have_lttng and have_bt2
+  trace_probe_exe = executable('trace_probe', 'trace_probe.c', trace_sources,
+    include_directories : [inc, config_inc],
+    dependencies : [core_dep, tcc_dep, lttng_ust_dep, lttng_ctl_dep, cyaml_dep, dl_dep,
+                    thread_dep])
+  test_trace_exe = executable('test_trace', 'test_trace.c',
+    include_directories : [inc, config_inc],
+    dependencies : [core_dep, tcc_dep, lttng_ctl_dep, test_dep])
+  test('trace', test_trace_exe, env : test_env, timeout : 240, suite : 'trace',
+    is_parallel : false, depends : [trace_probe_exe, rtframe_exe])
+endif
+
 # --- TCC analysis (area: tcc): instance records, the TCC math and Table 2 fitter, and
 # `rtframe tcc` through the CLI. Links only core + tcc, never the runtime.
 test_record_exe = executable('test_record', 'test_record.c',
@@ -25,15 +50,24 @@ test_tcc_exe = executable('test_tcc', 'test_tcc.c',
 test('tcc', test_tcc_exe, env : test_env, timeout : 60, suite : 'tcc',
   depends : [rtframe_exe])
 
-# --- model and quadrotor kind (area: model): the model library plus tasks/quadrotor.c
-# compiled in directly, so this suite does not depend on other kinds being complete.
-test_model_exe = executable('test_model', 'test_model.c', '../tasks/quadrotor.c',
+# --- runtime (area: run): the run-directory writer (compiled in, no runtime needed)
+# and `rtframe run` itself (in-process runs with test-only kinds, and the CLI). Runs
+# real SCHED_FIFO / SCHED_DEADLINE threads as root, so not in parallel with others.
+test_rundir_exe = executable('test_rundir', 'test_rundir.c', '../framework/rundir.c',
   include_directories : [inc, config_inc],
-  dependencies : [model_dep, core_dep, cyaml_dep, openmp_dep, m_dep, test_dep])
-test('model', test_model_exe, env : test_env, timeout : 60, suite : 'model')
-test_plant_exe = executable('test_plant', 'test_plant.c', dependencies : [test_dep, m_dep])
-test('plant', test_plant_exe, env : test_env, timeout : 60, suite : 'model',
-  depends : rtframe_exe)
+  dependencies : [core_dep, test_dep])
+test('rundir', test_rundir_exe, env : test_env, timeout : 30, suite : 'run')
+
+# --- schedulability analysis, simulator, taskgen, experiments (area: sim)
+sim_test_deps = [sched_dep, core_dep, tcc_dep, m_dep, thread_dep, openmp_dep, test_dep]
+test_analysis_exe = executable('test_analysis', 'test_analysis.c',
+  include_directories : [inc, config_inc], dependencies : sim_test_deps)
+test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
+test_run_exe = executable('test_run', 'test_run.c',
+  include_directories : [inc, config_inc],
+  dependencies : [runtime_dep, test_dep])
+test('run', test_run_exe, env : test_env, timeout : 180, suite : 'run',
+  is_parallel : false, depends : rtframe_exe)
 
 # --- YAML task sets (area: config): durations, the loader through its C API (with
 # test-only kinds and scheduler registered in the binary), and `rtframe check`.
@@ -46,3 +80,18 @@ test_config_exe = executable('test_config', 'test_config.c',
   dependencies : [runtime_dep, test_dep])
 test('config', test_config_exe, env : test_env, timeout : 60, suite : 'config',
   depends : [rtframe_exe])
+
+# --- scheduler plugins, load and controller kinds, .so plugins (area: sched). The
+# plugin loader is compiled in and the executable exports its symbols, so plugins
+# built from tests/plugin against a `meson install --destdir` tree resolve rtf_*.
+# Not parallel: it saturates SCHED_DEADLINE bandwidth on purpose (EBUSY case).
+test_sched_exe = executable('test_sched', 'test_sched.c', '../framework/plugin.c',
+  include_directories : [inc, config_inc],
+  dependencies : [sched_dep, tasks_dep, core_dep, test_dep, cyaml_dep, thread_dep, dl_dep,
+                  openmp_dep, m_dep],
+  export_dynamic : true)
+test('sched', test_sched_exe, env : test_env, timeout : 120, suite : 'sched',
+  is_parallel : false, depends : [rtframe_exe])
+test_sim_exe = executable('test_sim', 'test_sim.c',
+  include_directories : [inc, config_inc], dependencies : sim_test_deps)
+test('sim', test_sim_exe, env : test_env, timeout : 60, suite : 'sim')

@@ -1,0 +1,123 @@
+/* rtf_sim.h - the discrete-event simulator of assigned task sets.
+ *
+ * A preemptive, event-driven (no time quantum) simulation of a periodic task set on
+ * its CPUs, driven by the set's scheduler plugin through its simulator hooks
+ * (rtf_sched.h): at each decision the ready job with the smallest (sim_key, then
+ * release time - or deadline for dynamic keys -, then task index) runs.
+ *
+ * Placement follows the plugin's assignment: a task with as.cpu = c runs only on c
+ * (partitioned); a task with as.cpu = -1 may run on any CPU of set->cpus (global);
+ * both may be mixed. With one CPU everything is uniprocessor. At every event the
+ * engine repeats until stable: each CPU takes the best job pinned to it if that is
+ * better than what it runs; the best waiting global job takes an idle CPU (its last
+ * one when idle, to avoid migrations) or displaces the worst running job it beats.
+ * Equal keys never preempt.
+ *
+ * Jobs follow the runtime's semantics (one thread per task): job k arrives at
+ * offset + k T, a task's jobs run in order (a late job delays the next; with
+ * on_overrun: skip, releases that passed while a job ran are dropped and counted as
+ * skipped). Releases stop at the duration; released jobs then run to completion
+ * (unless a horizon or a stop condition ends the simulation first).
+ *
+ * Dynamic keys (RTF_SCHED_KEY_DYNAMIC, e.g. llf's laxity d - now - remaining): keys
+ * are re-evaluated at every event, and the engine adds an event where a waiting
+ * job's key reaches a running job's, assuming the key of a waiting job falls by 1 per
+ * ns and a running job's stays constant (true of laxity). Such a crossing preempts
+ * only in favour of the earlier deadline (the rule of modified LLF, Oh & Yang 1998),
+ * which removes LLF's thrashing between jobs of equal laxity.
+ *
+ * Guarantees: deterministic - the same set, options and seed give the same result
+ * on any machine and thread count (execution times come from a per-task
+ * splitmix64 stream seeded by (seed, task name)); no allocation per event or job
+ * (memory is sized when a run starts; records are reserved up front); an engine
+ * (struct rtf_sim) is used by one thread at a time, and any number of engines may
+ * run in parallel.
+ */
+#ifndef RTF_SIM_H
+#define RTF_SIM_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "rtf_error.h"
+#include "rtf_record.h"
+#include "rtf_sched.h"
+#include "rtf_taskset.h"
+
+/* Execution-time models. */
+enum rtf_etm_kind {
+	RTF_ETM_WCET = 0,       /* every job takes its task's wcet (default) */
+	RTF_ETM_UNIFORM = 1,    /* uniform integer ns in [bcet, wcet], seeded */
+	RTF_ETM_TRACE = 2,      /* resampled (uniformly, with replacement) from the
+	                         * measured exec_ns of the same task in a real run */
+};
+
+/* Parse "wcet", "uniform" or "trace:RUN" (*trace_path points into spec). */
+int rtf_etm_parse(const char *spec, enum rtf_etm_kind *kind, const char **trace_path,
+		  struct rtf_diag *diag);
+const char *rtf_etm_name(enum rtf_etm_kind kind);
+
+struct rtf_sim_opts {
+	int64_t duration_ns;    /* releases with arrival < duration; 0: the set's duration */
+	int64_t horizon_ns;     /* > 0: stop at this time even with work left */
+	uint64_t seed;
+	enum rtf_etm_kind etm;
+	const struct rtf_recset *trace; /* RTF_ETM_TRACE: records matched by task name */
+	bool stop_at_first_miss; /* stop when a job misses (ends after, or is still
+	                          * running at, its deadline) */
+	bool stop_at_idle;      /* stop the first time all CPUs are idle with nothing
+	                         * pending after work began (synchronous busy period) */
+};
+
+struct rtf_sim_task_stats {
+	uint64_t jobs;          /* completed */
+	uint64_t misses;        /* completed late, or unfinished past the deadline at a stop */
+	uint64_t skipped;       /* releases dropped (on_overrun: skip) */
+	uint64_t preemptions;   /* a running job taken off its CPU before completion */
+	uint64_t migrations;    /* a job resumed on another CPU than it last ran on */
+	int64_t max_response_ns; /* worst f - l of completed jobs; -1 when none */
+};
+
+struct rtf_sim_result {
+	uint64_t jobs, misses, skipped, preemptions, migrations;
+	uint64_t events;        /* event instants processed */
+	int64_t end_ns;         /* simulated time when it ended */
+	bool truncated;         /* the horizon stopped it with work left */
+	bool stopped_at_miss;
+	int64_t first_miss_ns;  /* deadline of the first miss, -1 when none */
+	unsigned n_tasks;
+	const struct rtf_sim_task_stats *task; /* per task of the set; owned by the engine,
+	                                        * valid until its next run or destroy */
+};
+
+struct rtf_sim;
+
+/* A reusable engine; NULL when out of memory. */
+struct rtf_sim *rtf_sim_create(void);
+void rtf_sim_destroy(struct rtf_sim *sim);
+
+/* Simulate an assigned set under ops (ops->sim_key is required). rs (NULL: count
+ * only) must be freshly initialised; it receives the set's task names in set order
+ * and one record per completed job in completion order, with times in ns since
+ * t = 0 and cpu = the CPU id the job ended on. Returns 0, or <0 with diag for bad
+ * input (no sim_key, missing wcet/bcet, a task absent from the trace, ...). */
+int rtf_sim_exec(struct rtf_sim *sim, const struct rtf_taskset *set,
+		 const struct rtf_sched_ops *ops, const struct rtf_sim_opts *opts,
+		 struct rtf_recset *rs, struct rtf_sim_result *res, struct rtf_diag *diag);
+
+/* The splitmix64 generator the simulator and taskgen use (Steele et al. 2014). */
+static inline uint64_t rtf_splitmix64(uint64_t *state)
+{
+	uint64_t z = (*state += UINT64_C(0x9e3779b97f4a7c15));
+	z = (z ^ (z >> 30)) * UINT64_C(0xbf58476d1ce4e5b9);
+	z = (z ^ (z >> 27)) * UINT64_C(0x94d049bb133111eb);
+	return z ^ (z >> 31);
+}
+
+/* Uniform double in [0, 1) with 53 random bits. */
+static inline double rtf_rand_unit(uint64_t *state)
+{
+	return (double)(rtf_splitmix64(state) >> 11) * 0x1.0p-53;
+}
+
+#endif

@@ -1,0 +1,754 @@
+/* sim.c - the discrete-event simulator (see rtf_sim.h for the model).
+ *
+ * State: every task has at most one active job (its oldest unfinished release; later
+ * releases wait as a backlog count, since a task is one thread). Three kinds of
+ * binary heap, all of task indices and all sized at start:
+ *   rel     next arrival of every task that still releases, by (arrival, index)
+ *   local   per CPU slot, ready jobs pinned to that CPU, by (key, sec, index)
+ *   global  ready jobs that may run on any CPU of the set, same order
+ * Running jobs sit in their CPU slot, not in a heap. An event instant processes, in
+ * order: completions, releases, the dynamic-key refresh, the dispatch decision.
+ * The next instant is the earliest of: next arrival, earliest completion, (dynamic
+ * keys) earliest key crossing, (stop at first miss) earliest active deadline.
+ *
+ *   idle --release--> ready --dispatch--> running --completion--> idle | ready (backlog)
+ *                       ^                    |
+ *                       +----preemption------+
+ */
+#include "rtf_sim.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define INF INT64_MAX
+
+__extension__ typedef unsigned __int128 u128; /* 64x64 -> 128-bit products */
+
+enum { ST_IDLE = 0, ST_READY = 1, ST_RUN = 2 };
+
+struct stask {
+	/* hot: heap comparisons */
+	int64_t key, sec;
+	int64_t next_arr;       /* arrival of release next_k; INF when no more */
+	/* parameters */
+	int64_t T, D, off, C, bcet;
+	int aff;                /* slot index, or -1 for global */
+	int state;
+	int slot;               /* running slot, else last slot; -1 never ran */
+	int skip;               /* on_overrun: skip */
+	int64_t next_k;         /* index of the next release */
+	int64_t pending;        /* released, not yet active */
+	int64_t start_ns;       /* first dispatch of the active job; -1 not yet */
+	int64_t disp_ns;        /* last dispatch */
+	uint64_t rng;
+	const int64_t *samp;
+	size_t n_samp;
+	int rec_task;           /* task index in the recset */
+	struct rtf_sim_job job; /* the active job, as plugins see it */
+};
+
+struct heap {
+	uint32_t *a;
+	unsigned n;
+};
+
+struct slot {
+	int cpu;                /* CPU id */
+	int global_ok;          /* part of set->cpus: global tasks may run here */
+	int run;                /* task index, or -1 idle */
+	int prev;               /* what ran before the current decision */
+	int64_t finish;         /* completion time of the running job */
+	struct heap local;
+};
+
+struct rtf_sim {
+	struct stask *tk;
+	unsigned cap_tasks;
+	struct slot *sl;
+	unsigned cap_slots;
+	uint32_t *heap_mem;     /* (cap_slots + 2) * cap_tasks */
+	size_t cap_heap;
+	int64_t **samples;      /* per task, trace model */
+	size_t *n_samples;
+	unsigned cap_samples;
+	struct rtf_sim_task_stats *st;
+	/* current run */
+	unsigned n, m;
+	struct heap rel, glob;
+	const struct rtf_sched_ops *ops;
+	int dynamic;
+	enum rtf_etm_kind etm;
+	struct rtf_recset *rs;
+	struct rtf_sim_result *res;
+};
+
+/* ---- heaps ------------------------------------------------------------------ */
+
+static inline int job_less(const struct stask *tk, uint32_t x, uint32_t y)
+{
+	const struct stask *a = &tk[x], *b = &tk[y];
+	if (a->key != b->key)
+		return a->key < b->key;
+	if (a->sec != b->sec)
+		return a->sec < b->sec;
+	return x < y;
+}
+
+static inline int rel_less(const struct stask *tk, uint32_t x, uint32_t y)
+{
+	if (tk[x].next_arr != tk[y].next_arr)
+		return tk[x].next_arr < tk[y].next_arr;
+	return x < y;
+}
+
+#define HEAP_OPS(NAME, LESS)                                                          \
+	static void NAME##_up(const struct stask *tk, struct heap *h, unsigned i)     \
+	{                                                                             \
+		uint32_t v = h->a[i];                                                 \
+		while (i) {                                                           \
+			unsigned p = (i - 1) / 2;                                     \
+			if (!LESS(tk, v, h->a[p]))                                    \
+				break;                                                \
+			h->a[i] = h->a[p];                                            \
+			i = p;                                                        \
+		}                                                                     \
+		h->a[i] = v;                                                          \
+	}                                                                             \
+	static void NAME##_down(const struct stask *tk, struct heap *h, unsigned i)   \
+	{                                                                             \
+		uint32_t v = h->a[i];                                                 \
+		for (;;) {                                                            \
+			unsigned c = 2 * i + 1;                                       \
+			if (c >= h->n)                                                \
+				break;                                                \
+			if (c + 1 < h->n && LESS(tk, h->a[c + 1], h->a[c]))           \
+				c++;                                                  \
+			if (!LESS(tk, h->a[c], v))                                    \
+				break;                                                \
+			h->a[i] = h->a[c];                                            \
+			i = c;                                                        \
+		}                                                                     \
+		h->a[i] = v;                                                          \
+	}                                                                             \
+	static inline void NAME##_push(const struct stask *tk, struct heap *h, uint32_t v) \
+	{                                                                             \
+		h->a[h->n] = v;                                                       \
+		NAME##_up(tk, h, h->n++);                                             \
+	}                                                                             \
+	static inline uint32_t NAME##_pop(const struct stask *tk, struct heap *h)    \
+	{                                                                             \
+		uint32_t top = h->a[0];                                               \
+		if (--h->n) {                                                         \
+			h->a[0] = h->a[h->n];                                         \
+			NAME##_down(tk, h, 0);                                        \
+		}                                                                     \
+		return top;                                                           \
+	}
+
+HEAP_OPS(jh, job_less)
+HEAP_OPS(rh, rel_less)
+
+static void jh_heapify(const struct stask *tk, struct heap *h)
+{
+	for (unsigned i = h->n / 2; i-- > 0;)
+		jh_down(tk, h, i);
+}
+
+/* ---- setup ------------------------------------------------------------------ */
+
+struct rtf_sim *rtf_sim_create(void)
+{
+	return calloc(1, sizeof(struct rtf_sim));
+}
+
+static void free_samples(struct rtf_sim *s)
+{
+	for (unsigned i = 0; i < s->cap_samples; i++)
+		free(s->samples[i]);
+	free(s->samples);
+	free(s->n_samples);
+	s->samples = NULL;
+	s->n_samples = NULL;
+	s->cap_samples = 0;
+}
+
+void rtf_sim_destroy(struct rtf_sim *sim)
+{
+	if (!sim)
+		return;
+	free(sim->tk);
+	free(sim->sl);
+	free(sim->heap_mem);
+	free(sim->st);
+	free_samples(sim);
+	free(sim);
+}
+
+static int grow(struct rtf_sim *s, unsigned n, unsigned m)
+{
+	if (n > s->cap_tasks) {
+		void *a = realloc(s->tk, n * sizeof(*s->tk));
+		void *b = a ? realloc(s->st, n * sizeof(*s->st)) : NULL;
+		if (a)
+			s->tk = a;
+		if (b)
+			s->st = b;
+		if (!a || !b)
+			return -ENOMEM;
+		s->cap_tasks = n;
+	}
+	if (m > s->cap_slots) {
+		void *a = realloc(s->sl, m * sizeof(*s->sl));
+		if (!a)
+			return -ENOMEM;
+		s->sl = a;
+		s->cap_slots = m;
+	}
+	size_t need = ((size_t)m + 2) * n;
+	if (need > s->cap_heap) {
+		void *a = realloc(s->heap_mem, need * sizeof(*s->heap_mem));
+		if (!a)
+			return -ENOMEM;
+		s->heap_mem = a;
+		s->cap_heap = need;
+	}
+	return 0;
+}
+
+int rtf_etm_parse(const char *spec, enum rtf_etm_kind *kind, const char **trace_path,
+		  struct rtf_diag *diag)
+{
+	*trace_path = NULL;
+	if (!spec || strcmp(spec, "wcet") == 0) {
+		*kind = RTF_ETM_WCET;
+		return 0;
+	}
+	if (strcmp(spec, "uniform") == 0) {
+		*kind = RTF_ETM_UNIFORM;
+		return 0;
+	}
+	if (strncmp(spec, "trace:", 6) == 0 && spec[6]) {
+		*kind = RTF_ETM_TRACE;
+		*trace_path = spec + 6;
+		return 0;
+	}
+	return rtf_diag_set(diag, -EINVAL, NULL, 0,
+			    "--etm: unknown execution-time model '%s' (wcet, uniform, trace:RUN)",
+			    spec);
+}
+
+const char *rtf_etm_name(enum rtf_etm_kind kind)
+{
+	switch (kind) {
+	case RTF_ETM_UNIFORM: return "uniform";
+	case RTF_ETM_TRACE: return "trace";
+	default: return "wcet";
+	}
+}
+
+static uint64_t fnv1a(const char *s)
+{
+	uint64_t h = UINT64_C(0xcbf29ce484222325);
+	for (; s && *s; s++)
+		h = (h ^ (unsigned char)*s) * UINT64_C(0x100000001b3);
+	return h;
+}
+
+static int load_samples(struct rtf_sim *s, const struct rtf_taskset *set,
+			const struct rtf_recset *tr, struct rtf_diag *diag)
+{
+	free_samples(s);
+	s->samples = calloc(set->n_tasks, sizeof(*s->samples));
+	s->n_samples = calloc(set->n_tasks, sizeof(*s->n_samples));
+	if (!s->samples || !s->n_samples)
+		return -ENOMEM;
+	s->cap_samples = set->n_tasks;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		int ti = -1;
+		for (unsigned k = 0; k < tr->n_tasks; k++)
+			if (strcmp(tr->tasks[k], set->tasks[i].name) == 0)
+				ti = (int)k;
+		size_t cnt = 0;
+		for (size_t r = 0; ti >= 0 && r < tr->n; r++)
+			cnt += tr->rec[r].task == (uint32_t)ti;
+		if (!cnt)
+			return rtf_diag_set(diag, -EINVAL, set->path, set->tasks[i].line,
+					    "task '%s': the trace given to --etm trace: has no "
+					    "records of this task",
+					    set->tasks[i].name);
+		if (!(s->samples[i] = malloc(cnt * sizeof(int64_t))))
+			return -ENOMEM;
+		for (size_t r = 0; r < tr->n; r++)
+			if (tr->rec[r].task == (uint32_t)ti)
+				s->samples[i][s->n_samples[i]++] = tr->rec[r].exec_ns;
+	}
+	return 0;
+}
+
+/* Execution time of the next job of task i. */
+static inline int64_t draw_exec(struct rtf_sim *s, struct stask *t)
+{
+	switch (s->etm) {
+	case RTF_ETM_UNIFORM: {
+		uint64_t span = (uint64_t)(t->C - t->bcet) + 1;
+		uint64_t x = rtf_splitmix64(&t->rng);
+		return t->bcet + (int64_t)(((u128)x * span) >> 64);
+	}
+	case RTF_ETM_TRACE: {
+		uint64_t x = rtf_splitmix64(&t->rng);
+		return t->samp[((u128)x * t->n_samp) >> 64];
+	}
+	default:
+		return t->C;
+	}
+}
+
+/* ---- job life cycle --------------------------------------------------------- */
+
+static inline struct heap *heap_of(struct rtf_sim *s, const struct stask *t)
+{
+	return t->aff >= 0 ? &s->sl[t->aff].local : &s->glob;
+}
+
+static void activate(struct rtf_sim *s, uint32_t i, int64_t k, int64_t now)
+{
+	struct stask *t = &s->tk[i];
+	int64_t arr = t->off + k * t->T;
+	t->job.k = k;
+	t->job.release_ns = arr;
+	t->job.deadline_ns = arr + t->D;
+	t->job.exec_ns = draw_exec(s, t);
+	t->job.remaining_ns = t->job.exec_ns;
+	t->job.cpu = -1;
+	t->start_ns = -1;
+	t->slot = -1;
+	if (s->ops->on_release)
+		s->ops->on_release(&t->job, now);
+	t->key = s->ops->sim_key(&t->job, now);
+	t->sec = s->dynamic ? t->job.deadline_ns : arr;
+	t->state = ST_READY;
+	jh_push(s->tk, heap_of(s, t), i);
+}
+
+static void complete(struct rtf_sim *s, unsigned c, int64_t now)
+{
+	struct slot *sl = &s->sl[c];
+	uint32_t i = (uint32_t)sl->run;
+	struct stask *t = &s->tk[i];
+	struct rtf_sim_task_stats *st = &s->st[i];
+	t->job.remaining_ns = 0;
+	sl->run = -1;
+	t->state = ST_IDLE;
+	st->jobs++;
+	s->res->jobs++;
+	int64_t resp = now - t->job.release_ns;
+	if (resp > st->max_response_ns)
+		st->max_response_ns = resp;
+	if (now > t->job.deadline_ns) {
+		st->misses++;
+		s->res->misses++;
+		if (s->res->first_miss_ns < 0)
+			s->res->first_miss_ns = t->job.deadline_ns;
+	}
+	if (s->rs) {
+		struct rtf_record r = {
+			.task = (uint32_t)t->rec_task,
+			.cpu = sl->cpu,
+			.job = t->job.k,
+			.arrival_ns = t->job.release_ns,
+			.start_ns = t->start_ns,
+			.end_ns = now,
+			.exec_ns = t->job.exec_ns,
+			.deadline_ns = t->job.deadline_ns,
+		};
+		/* room was reserved for every release: this cannot allocate */
+		s->rs->rec[s->rs->n++] = r;
+	}
+	if (s->ops->on_complete)
+		s->ops->on_complete(&t->job, now);
+	if (t->pending > 0) {
+		int64_t k = t->job.k + 1;
+		if (t->skip) { /* releases that passed while this job ran are dropped */
+			st->skipped += (uint64_t)t->pending;
+			s->res->skipped += (uint64_t)t->pending;
+			t->pending = 0;
+		} else {
+			t->pending--;
+			activate(s, i, k, now);
+		}
+	}
+}
+
+static void release(struct rtf_sim *s, uint32_t i, int64_t now, int64_t dur)
+{
+	struct stask *t = &s->tk[i];
+	if (t->state == ST_IDLE && t->pending == 0)
+		activate(s, i, t->next_k, now);
+	else
+		t->pending++;
+	t->next_k++;
+	t->next_arr = t->off + t->next_k * t->T;
+	if (t->next_arr >= dur)
+		t->next_arr = INF;
+}
+
+static inline void run_on(struct rtf_sim *s, unsigned c, uint32_t i, int64_t now)
+{
+	struct stask *t = &s->tk[i];
+	struct slot *sl = &s->sl[c];
+	if (t->start_ns < 0)
+		t->start_ns = now;
+	if (t->job.cpu >= 0 && t->job.cpu != sl->cpu) {
+		s->st[i].migrations++;
+		s->res->migrations++;
+	}
+	t->job.cpu = sl->cpu;
+	t->slot = (int)c;
+	t->state = ST_RUN;
+	t->disp_ns = now;
+	sl->run = (int)i;
+	sl->finish = now + t->job.remaining_ns;
+}
+
+static inline void take_off(struct rtf_sim *s, unsigned c, int64_t now)
+{
+	struct slot *sl = &s->sl[c];
+	uint32_t i = (uint32_t)sl->run;
+	struct stask *t = &s->tk[i];
+	t->job.remaining_ns -= now - t->disp_ns;
+	t->state = ST_READY;
+	sl->run = -1;
+	jh_push(s->tk, heap_of(s, t), i);
+}
+
+/* Does waiting job x beat running job y? Equal keys never preempt; dynamic keys
+ * break ties by the earlier deadline (sec). */
+static inline int beats(const struct rtf_sim *s, uint32_t x, uint32_t y)
+{
+	const struct stask *a = &s->tk[x], *b = &s->tk[y];
+	if (a->key != b->key)
+		return a->key < b->key;
+	return s->dynamic && a->sec < b->sec;
+}
+
+static void decide(struct rtf_sim *s, int64_t now)
+{
+	const unsigned m = s->m;
+	for (unsigned c = 0; c < m; c++)
+		s->sl[c].prev = s->sl[c].run;
+	for (int changed = 1; changed;) {
+		changed = 0;
+		for (unsigned c = 0; c < m; c++) {
+			struct slot *sl = &s->sl[c];
+			if (!sl->local.n)
+				continue;
+			uint32_t top = sl->local.a[0];
+			if (sl->run >= 0 && !beats(s, top, (uint32_t)sl->run))
+				continue;
+			if (sl->run >= 0)
+				take_off(s, c, now);
+			jh_pop(s->tk, &sl->local);
+			run_on(s, c, top, now);
+			changed = 1;
+		}
+		if (!s->glob.n)
+			continue;
+		uint32_t g = s->glob.a[0];
+		int best = -1, last = s->tk[g].slot;
+		if (last >= 0 && s->sl[last].global_ok && s->sl[last].run < 0)
+			best = last;
+		for (unsigned c = 0; c < m && best < 0; c++)
+			if (s->sl[c].global_ok && s->sl[c].run < 0)
+				best = (int)c;
+		if (best < 0) { /* no idle CPU: the worst running job it may displace */
+			for (unsigned c = 0; c < m; c++) {
+				if (!s->sl[c].global_ok)
+					continue;
+				if (best < 0 || job_less(s->tk, (uint32_t)s->sl[best].run,
+							 (uint32_t)s->sl[c].run))
+					best = (int)c;
+			}
+			if (best < 0 || !beats(s, g, (uint32_t)s->sl[best].run))
+				continue;
+			take_off(s, (unsigned)best, now);
+		}
+		jh_pop(s->tk, &s->glob);
+		run_on(s, (unsigned)best, g, now);
+		changed = 1;
+	}
+	for (unsigned c = 0; c < m; c++) {
+		int p = s->sl[c].prev;
+		if (p >= 0 && s->tk[p].state == ST_READY) {
+			s->st[p].preemptions++;
+			s->res->preemptions++;
+		}
+	}
+}
+
+/* Dynamic keys: bring running jobs' remaining time to now, re-evaluate every key. */
+static void refresh_keys(struct rtf_sim *s, int64_t now)
+{
+	for (unsigned c = 0; c < s->m; c++) {
+		int r = s->sl[c].run;
+		if (r < 0)
+			continue;
+		struct stask *t = &s->tk[r];
+		t->job.remaining_ns -= now - t->disp_ns;
+		t->disp_ns = now;
+	}
+	for (unsigned i = 0; i < s->n; i++)
+		if (s->tk[i].state != ST_IDLE)
+			s->tk[i].key = s->ops->sim_key(&s->tk[i].job, now);
+	for (unsigned c = 0; c < s->m; c++)
+		jh_heapify(s->tk, &s->sl[c].local);
+	jh_heapify(s->tk, &s->glob);
+}
+
+/* Earliest time a waiting job's key (falling 1/ns) reaches a running job's key
+ * on a CPU it may use, counting only crossings in favour of an earlier deadline. */
+static int64_t next_crossing(const struct rtf_sim *s, int64_t now)
+{
+	int64_t best = INF;
+	for (unsigned c = 0; c < s->m; c++) {
+		const struct slot *sl = &s->sl[c];
+		if (sl->run < 0)
+			continue;
+		const struct stask *r = &s->tk[sl->run];
+		for (int h = 0; h < 2; h++) {
+			const struct heap *hp = h ? &s->glob : &sl->local;
+			if (h && !sl->global_ok)
+				continue;
+			for (unsigned k = 0; k < hp->n; k++) {
+				const struct stask *w = &s->tk[hp->a[k]];
+				if (w->sec < r->sec && w->key > r->key && now + (w->key - r->key) < best)
+					best = now + (w->key - r->key);
+			}
+		}
+	}
+	return best;
+}
+
+/* ---- the run ---------------------------------------------------------------- */
+
+static int slot_of_cpu(const struct rtf_sim *s, int cpu)
+{
+	for (unsigned c = 0; c < s->m; c++)
+		if (s->sl[c].cpu == cpu)
+			return (int)c;
+	return -1;
+}
+
+static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct rtf_sched_ops *ops,
+		 const struct rtf_sim_opts *o, int64_t dur, struct rtf_diag *diag)
+{
+	const unsigned n = set->n_tasks;
+	unsigned m_max = (set->n_cpus ? set->n_cpus : 1) + n;
+	int rc = grow(s, n ? n : 1, m_max);
+	if (rc < 0)
+		return rc;
+	s->n = n;
+	s->ops = ops;
+	s->dynamic = (ops->flags & RTF_SCHED_KEY_DYNAMIC) != 0;
+	s->etm = o->etm;
+	/* CPU slots: the set's cpus (global tasks may use them), then CPUs that only
+	 * pinned tasks name. */
+	s->m = 0;
+	if (set->n_cpus == 0)
+		s->sl[s->m++] = (struct slot){ .cpu = 0, .global_ok = 1 };
+	for (unsigned c = 0; c < set->n_cpus; c++)
+		if (slot_of_cpu(s, set->cpus[c]) < 0)
+			s->sl[s->m++] = (struct slot){ .cpu = set->cpus[c], .global_ok = 1 };
+	for (unsigned i = 0; i < n; i++)
+		if (set->tasks[i].as.cpu >= 0 && slot_of_cpu(s, set->tasks[i].as.cpu) < 0)
+			s->sl[s->m++] = (struct slot){ .cpu = set->tasks[i].as.cpu, .global_ok = 0 };
+	unsigned n_global_ok = 0;
+	int only_global = -1;
+	uint32_t *mem = s->heap_mem;
+	for (unsigned c = 0; c < s->m; c++) {
+		s->sl[c].run = -1;
+		s->sl[c].prev = -1;
+		s->sl[c].local = (struct heap){ mem, 0 };
+		mem += n;
+		if (s->sl[c].global_ok) {
+			n_global_ok++;
+			only_global = (int)c;
+		}
+	}
+	s->glob = (struct heap){ mem, 0 };
+	mem += n;
+	s->rel = (struct heap){ mem, 0 };
+	if (o->etm == RTF_ETM_TRACE) {
+		if (!o->trace)
+			return rtf_diag_set(diag, -EINVAL, NULL, 0, "--etm trace: no trace given");
+		if ((rc = load_samples(s, set, o->trace, diag)) < 0)
+			return rc;
+	}
+	for (unsigned i = 0; i < n; i++) {
+		const struct rtf_task *rt = &set->tasks[i];
+		struct stask *t = &s->tk[i];
+		memset(t, 0, sizeof(*t));
+		if (rt->period_ns <= 0 || rt->deadline_ns <= 0)
+			return rtf_diag_set(diag, -EINVAL, set->path, rt->line,
+					    "task '%s': period and deadline must be positive", rt->name);
+		if (o->etm != RTF_ETM_TRACE && rt->wcet_ns <= 0)
+			return rtf_diag_set(diag, -EINVAL, set->path, rt->line,
+					    "task '%s': wcet is required to simulate with --etm %s",
+					    rt->name, rtf_etm_name(o->etm));
+		if (o->etm == RTF_ETM_UNIFORM && (rt->bcet_ns <= 0 || rt->bcet_ns > rt->wcet_ns))
+			return rtf_diag_set(diag, -EINVAL, set->path, rt->line,
+					    "task '%s': --etm uniform needs bcet with 0 < bcet <= wcet",
+					    rt->name);
+		t->T = rt->period_ns;
+		t->D = rt->deadline_ns;
+		t->off = rt->offset_ns;
+		t->C = rt->wcet_ns;
+		t->bcet = rt->bcet_ns;
+		t->skip = rt->on_overrun == RTF_OVERRUN_SKIP;
+		t->aff = rt->as.cpu >= 0 ? slot_of_cpu(s, rt->as.cpu)
+					 : (n_global_ok == 1 ? only_global : -1);
+		t->slot = -1;
+		t->start_ns = -1;
+		t->rng = o->seed ^ fnv1a(rt->name);
+		(void)rtf_splitmix64(&t->rng);
+		if (o->etm == RTF_ETM_TRACE) {
+			t->samp = s->samples[i];
+			t->n_samp = s->n_samples[i];
+		}
+		t->job.task = rt;
+		t->job.task_index = i;
+		t->job.cpu = -1;
+		t->next_arr = t->off < dur ? t->off : INF;
+		if (t->next_arr != INF)
+			rh_push(s->tk, &s->rel, i);
+		s->st[i] = (struct rtf_sim_task_stats){ .max_response_ns = -1 };
+	}
+	return 0;
+}
+
+static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int64_t dur)
+{
+	size_t total = 0;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		int rc = rtf_recset_task(s->rs, t->name);
+		if (rc < 0)
+			return rc;
+		s->tk[i].rec_task = rc;
+		if (t->offset_ns < dur)
+			total += (size_t)((dur - t->offset_ns - 1) / t->period_ns + 1);
+	}
+	return rtf_recset_reserve(s->rs, total);
+}
+
+int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
+		 const struct rtf_sched_ops *ops, const struct rtf_sim_opts *o,
+		 struct rtf_recset *rs, struct rtf_sim_result *res, struct rtf_diag *diag)
+{
+	memset(res, 0, sizeof(*res));
+	res->first_miss_ns = -1;
+	if (!RTF_SCHED_HAS(ops, sim_key))
+		return rtf_diag_set(diag, RTF_E_NOTSUP, NULL, 0,
+				    "scheduler '%s' cannot be simulated (it has no sim_key hook)",
+				    ops->name);
+	int64_t dur = o->duration_ns > 0 ? o->duration_ns : set->duration_ns;
+	if (dur <= 0)
+		return rtf_diag_set(diag, -EINVAL, set->path, 0,
+				    "duration: the simulation needs a positive duration");
+	int rc = setup(s, set, ops, o, dur, diag);
+	if (rc < 0)
+		return rc;
+	s->rs = rs;
+	s->res = res;
+	if (rs && (rc = reserve_records(s, set, dur)) < 0)
+		return rc;
+	res->n_tasks = set->n_tasks;
+	res->task = s->st;
+
+	const int64_t horizon = o->horizon_ns > 0 ? o->horizon_ns : INF;
+	int64_t now = 0;
+	int busy = 0;
+	for (;;) {
+		/* the next event instant */
+		int64_t t = s->rel.n ? s->tk[s->rel.a[0]].next_arr : INF;
+		for (unsigned c = 0; c < s->m; c++)
+			if (s->sl[c].run >= 0 && s->sl[c].finish < t)
+				t = s->sl[c].finish;
+		if (s->dynamic) {
+			int64_t x = next_crossing(s, now);
+			if (x < t)
+				t = x;
+		}
+		if (o->stop_at_first_miss) /* an unfinished job at its deadline has missed */
+			for (unsigned i = 0; i < s->n; i++)
+				if (s->tk[i].state != ST_IDLE && s->tk[i].job.deadline_ns < t)
+					t = s->tk[i].job.deadline_ns;
+		if (t == INF)
+			break;
+		if (t > horizon) {
+			now = horizon;
+			res->truncated = 1;
+			break;
+		}
+		now = t;
+		res->events++;
+		for (unsigned c = 0; c < s->m; c++)
+			if (s->sl[c].run >= 0 && s->sl[c].finish == now)
+				complete(s, c, now);
+		while (s->rel.n && s->tk[s->rel.a[0]].next_arr == now) {
+			uint32_t i = s->rel.a[0];
+			release(s, i, now, dur);
+			if (s->tk[i].next_arr == INF)
+				rh_pop(s->tk, &s->rel);
+			else
+				rh_down(s->tk, &s->rel, 0);
+		}
+		if (o->stop_at_first_miss) {
+			if (res->misses)
+				break;
+			int late = 0; /* completions at now are done, so these are unfinished */
+			for (unsigned i = 0; i < s->n; i++)
+				late |= s->tk[i].state != ST_IDLE && s->tk[i].job.deadline_ns <= now;
+			if (late)
+				break;
+		}
+		if (s->dynamic)
+			refresh_keys(s, now);
+		decide(s, now);
+		if (o->stop_at_idle) {
+			int idle = 1;
+			for (unsigned c = 0; c < s->m && idle; c++)
+				idle = s->sl[c].run < 0;
+			if (!idle)
+				busy = 1;
+			else if (busy)
+				break;
+		}
+	}
+	/* Unfinished jobs already past their deadline at the stop are misses too. */
+	for (unsigned i = 0; i < s->n; i++) {
+		struct stask *t = &s->tk[i];
+		if (t->state == ST_IDLE)
+			continue;
+		int64_t late = 0;
+		if (t->job.deadline_ns <= now && t->job.remaining_ns > 0)
+			late++;
+		/* backlog: job.k + 1 .. job.k + pending */
+		for (int64_t p = 1; p <= t->pending; p++)
+			if (t->off + (t->job.k + p) * t->T + t->D <= now)
+				late++;
+			else
+				break;
+		if (late) {
+			s->st[i].misses += (uint64_t)late;
+			res->misses += (uint64_t)late;
+			if (res->first_miss_ns < 0)
+				res->first_miss_ns = t->job.deadline_ns;
+		}
+		if (t->state == ST_RUN) /* bring remaining to now for callers */
+			t->job.remaining_ns -= now - t->disp_ns;
+	}
+	res->stopped_at_miss = o->stop_at_first_miss && res->misses > 0;
+	res->end_ns = now;
+	return 0;
+}

@@ -1,0 +1,551 @@
+/* test_sim.c - the discrete-event simulator, schedules checked job by job.
+ *
+ * Each schedule below is worked out by hand in its comment (times in ms): which job
+ * runs when, where it is preempted, when it ends. The sets go through the real
+ * scheduler plugins (rm, edf, llf) as `rtframe simulate` does. The last cases
+ * cross-check simulation against the analysis on random task sets: with a
+ * synchronous release and D <= T, simulating the first busy period is exact, so the
+ * simulator and RTA / QPA must agree on every set.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rtf_analysis.h"
+#include "rtf_record.h"
+#include "rtf_sched.h"
+#include "rtf_sim.h"
+#include "rtf_taskgen.h"
+#include "rtf_test.h"
+#include "rtf_time.h"
+
+#define MS RTF_NS_PER_MS
+
+struct fx {
+	struct rtf_taskset set;
+	struct rtf_task tasks[16];
+	char names[16][16];
+	int cpus[4];
+};
+
+static void fx_make(struct fx *f, unsigned n, const double *C, const double *T, const double *D,
+		    unsigned ncpu, double duration_ms)
+{
+	memset(f, 0, sizeof(*f));
+	for (unsigned i = 0; i < n; i++) {
+		snprintf(f->names[i], sizeof(f->names[i]), "t%u", i + 1);
+		struct rtf_task *t = &f->tasks[i];
+		t->name = f->names[i];
+		t->period_ns = (int64_t)llround(T[i] * MS);
+		t->deadline_ns = (int64_t)llround((D ? D[i] : T[i]) * MS);
+		t->wcet_ns = (int64_t)llround(C[i] * MS);
+		t->cpu = -1;
+	}
+	for (unsigned c = 0; c < ncpu; c++)
+		f->cpus[c] = (int)c;
+	f->set.name = "fixture";
+	f->set.duration_ns = (int64_t)llround(duration_ms * MS);
+	f->set.tasks = f->tasks;
+	f->set.n_tasks = n;
+	f->set.cpus = f->cpus;
+	f->set.n_cpus = ncpu;
+	f->set.cpus_given = true;
+}
+
+static const struct rtf_sched_ops *assign(struct fx *f, const char *sched)
+{
+	const struct rtf_sched_ops *ops = rtf_sched_find(sched);
+	if (!ops)
+		rtf_test_fail(__FILE__, __LINE__, "scheduler %s is not registered", sched);
+	f->set.scheduler = (char *)sched;
+	struct rtf_sched_ctx ctx = { .prio_min = 10, .prio_max = 89, .set = &f->set };
+	struct rtf_diag d = { "" };
+	int rc = rtf_sched_assign(ops, &f->set, &ctx, &d);
+	if (rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "assign %s: %d %s", sched, rc, d.msg);
+	return ops;
+}
+
+/* Simulate with records; fails the test on error. */
+static void simulate(struct fx *f, const char *sched, const struct rtf_sim_opts *o,
+		     struct rtf_recset *rs, struct rtf_sim_result *res, struct rtf_sim **keep)
+{
+	const struct rtf_sched_ops *ops = assign(f, sched);
+	struct rtf_sim *sim = rtf_sim_create();
+	RTF_ASSERT(sim);
+	struct rtf_diag d = { "" };
+	rtf_recset_init(rs);
+	int rc = rtf_sim_exec(sim, &f->set, ops, o, rs, res, &d);
+	if (rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "simulate: %d %s", rc, d.msg);
+	*keep = sim;
+}
+
+static const struct rtf_record *rec(const struct rtf_recset *rs, unsigned task, int64_t job)
+{
+	for (size_t i = 0; i < rs->n; i++)
+		if (rs->rec[i].task == task && rs->rec[i].job == job)
+			return &rs->rec[i];
+	rtf_test_fail(__FILE__, __LINE__, "no record of task %u job %lld", task, (long long)job);
+}
+
+/* Assert one job: arrival, start, end (ms) and cpu. */
+#define JOB(rs, task, job, arr, st, end, cpu_)                                  \
+	do {                                                                     \
+		const struct rtf_record *r_ = rec(rs, task, job);                \
+		RTF_EQ_INT(r_->arrival_ns, (int64_t)((arr) * MS));               \
+		RTF_EQ_INT(r_->start_ns, (int64_t)((st) * MS));                  \
+		RTF_EQ_INT(r_->end_ns, (int64_t)((end) * MS));                   \
+		RTF_EQ_INT(r_->cpu, cpu_);                                       \
+	} while (0)
+
+/* RM on T = 4, 6, C = 2, 3 (U = 1), 12 ms:
+ *   0-2 t1#0 | 2-4 t2#0 | 4-6 t1#1 preempts t2#0 (1 left) | 6-7 t2#0 ends at 7 > 6: miss
+ *   t2#1 (arrived 6) starts 7 | 8-10 t1#2 preempts it | 10-12 t2#1 ends at 12 = deadline. */
+RTF_TEST(rm_schedule_misses)
+{
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 4, 6 };
+	fx_make(&f, 2, C, T, NULL, 1, 12);
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	RTF_EQ_INT(rs.n, 5);
+	JOB(&rs, 0, 0, 0, 0, 2, 0);
+	JOB(&rs, 0, 1, 4, 4, 6, 0);
+	JOB(&rs, 0, 2, 8, 8, 10, 0);
+	JOB(&rs, 1, 0, 0, 2, 7, 0);
+	JOB(&rs, 1, 1, 6, 7, 12, 0);
+	RTF_EQ_INT(res.jobs, 5);
+	RTF_EQ_INT(res.misses, 1);
+	RTF_EQ_INT(res.task[1].misses, 1);
+	RTF_EQ_INT(res.task[1].preemptions, 2);
+	RTF_EQ_INT(res.task[0].preemptions, 0);
+	RTF_EQ_INT(res.preemptions, 2);
+	RTF_EQ_INT(res.task[1].max_response_ns, 7 * MS);
+	RTF_EQ_INT(res.first_miss_ns, 6 * MS);
+	RTF_EQ_INT(rec(&rs, 1, 0)->exec_ns, 3 * MS);
+	RTF_EQ_INT(rec(&rs, 1, 0)->deadline_ns, 6 * MS);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* EDF on the same set, U = 1, no miss:
+ *   0-2 t1#0 (d4) | 2-5 t2#0 (d6; t1#1 at 4 has d8, no preemption) | 5-7 t1#1 |
+ *   7-10 t2#1 (d12) | t1#2 at 8 has d12 too: equal keys never preempt | 10-12 t1#2. */
+RTF_TEST(edf_schedule_full_utilization)
+{
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 4, 6 };
+	fx_make(&f, 2, C, T, NULL, 1, 12);
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "edf", &o, &rs, &res, &sim);
+	RTF_EQ_INT(rs.n, 5);
+	JOB(&rs, 0, 0, 0, 0, 2, 0);
+	JOB(&rs, 1, 0, 0, 2, 5, 0);
+	JOB(&rs, 0, 1, 4, 5, 7, 0);
+	JOB(&rs, 1, 1, 6, 7, 10, 0);
+	JOB(&rs, 0, 2, 8, 10, 12, 0);
+	RTF_EQ_INT(res.misses, 0);
+	RTF_EQ_INT(res.preemptions, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+	/* and over 100 hyperperiods: still no miss, every job ran */
+	fx_make(&f, 2, C, T, NULL, 1, 1200);
+	o.duration_ns = 0;
+	simulate(&f, "edf", &o, &rs, &res, &sim);
+	RTF_EQ_INT(res.jobs, 300 + 200);
+	RTF_EQ_INT(res.misses, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* EDF with constrained deadlines misses late in the busy period (QPA: h(11) = 12):
+ * t1 C=2 T=4 D=3, t2 C=3 T=6 D=5:
+ *   0-2 t1#0 | 2-5 t2#0 | 5-7 t1#1 (d7) | 7-10 t2#1 (d11) | t1#2 (arr 8, d11) waits:
+ *   equal deadline | 10-12 t1#2 ends 12 > 11. */
+RTF_TEST(edf_constrained_miss_matches_qpa)
+{
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 4, 6 }, D[] = { 3, 5 };
+	fx_make(&f, 2, C, T, D, 1, 12);
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "edf", &o, &rs, &res, &sim);
+	JOB(&rs, 0, 0, 0, 0, 2, 0);
+	JOB(&rs, 1, 0, 0, 2, 5, 0);
+	JOB(&rs, 0, 1, 4, 5, 7, 0);
+	JOB(&rs, 1, 1, 6, 7, 10, 0);
+	JOB(&rs, 0, 2, 8, 10, 12, 0);
+	RTF_EQ_INT(res.misses, 1);
+	RTF_EQ_INT(res.first_miss_ns, 11 * MS);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* Global EDF on 2 CPUs with a migration: A C=2 D=10, B C=4 D=10 at 0, X C=3 D=5 at 1.
+ *   0: A -> cpu0, B -> cpu1 | 1: X (d6) displaces the worse of the equal-deadline pair,
+ *   B (higher index), on cpu1 | 2: A ends, B resumes on the idle cpu0: a migration,
+ *   3 ms left -> ends 5 | X ends 4 on cpu1. */
+RTF_TEST(global_edf_migration)
+{
+	struct fx f;
+	double C[] = { 2, 4, 3 }, T[] = { 10, 10, 10 }, D[] = { 10, 10, 5 };
+	fx_make(&f, 3, C, T, D, 2, 10);
+	f.tasks[2].offset_ns = 1 * MS;
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "edf", &o, &rs, &res, &sim);
+	RTF_EQ_INT(rs.n, 3);
+	JOB(&rs, 0, 0, 0, 0, 2, 0);
+	JOB(&rs, 1, 0, 0, 0, 5, 0);
+	JOB(&rs, 2, 0, 1, 1, 4, 1);
+	RTF_EQ_INT(res.task[1].preemptions, 1);
+	RTF_EQ_INT(res.task[1].migrations, 1);
+	RTF_EQ_INT(res.migrations, 1);
+	RTF_EQ_INT(res.preemptions, 1);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* Partitioned RM: t1, t2 on cpu 0 (the RM-misses pair), t3 alone on cpu 1. */
+RTF_TEST(partitioned_rm)
+{
+	struct fx f;
+	double C[] = { 2, 3, 9 }, T[] = { 4, 6, 10 };
+	fx_make(&f, 3, C, T, NULL, 2, 12);
+	f.tasks[0].cpu = 0;
+	f.tasks[1].cpu = 0;
+	f.tasks[2].cpu = 1;
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	JOB(&rs, 1, 0, 0, 2, 7, 0);
+	JOB(&rs, 2, 0, 0, 0, 9, 1);
+	JOB(&rs, 2, 1, 10, 10, 19, 1); /* released before 12, drained after */
+	RTF_EQ_INT(res.misses, 1);
+	RTF_EQ_INT(res.task[2].misses, 0);
+	RTF_EQ_INT(res.migrations, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* LLF differs from EDF: A C=1 D=4 (laxity 3), B C=5 D=6 (laxity 1), one job each.
+ *   0: B runs (least laxity); A's laxity falls 3 - t and reaches B's 1 at t = 2; A has
+ *   the earlier deadline, so it takes over: 2-3 A | 3-6 B (ends at its deadline).
+ *   While A runs, B's laxity falls below A's, but B's deadline is later: no crossing
+ *   event, no thrashing. EDF instead runs A 0-1, B 1-6. */
+RTF_TEST(llf_schedule)
+{
+	struct fx f;
+	double C[] = { 1, 5 }, T[] = { 100, 100 }, D[] = { 4, 6 };
+	fx_make(&f, 2, C, T, D, 1, 10);
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "llf", &o, &rs, &res, &sim);
+	JOB(&rs, 0, 0, 0, 2, 3, 0);
+	JOB(&rs, 1, 0, 0, 0, 6, 0);
+	RTF_EQ_INT(res.task[1].preemptions, 1);
+	RTF_EQ_INT(res.misses, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+	simulate(&f, "edf", &o, &rs, &res, &sim);
+	JOB(&rs, 0, 0, 0, 0, 1, 0);
+	JOB(&rs, 1, 0, 0, 1, 6, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* LLF never thrashes: on a loaded set the events stay a small multiple of the jobs,
+ * and as an optimal uniprocessor policy it meets every deadline EDF meets. */
+RTF_TEST(llf_no_thrashing)
+{
+	struct fx f;
+	double C[] = { 2, 3, 1.5 }, T[] = { 5, 7, 11 };
+	fx_make(&f, 3, C, T, NULL, 1, 5 * 7 * 11 * 4);
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "llf", &o, &rs, &res, &sim); /* U = 0.4 + 0.4286 + 0.136 = 0.965 */
+	RTF_EQ_INT(res.misses, 0);
+	RTF_CMP_INT(res.events, <, 6 * res.jobs);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+/* on_overrun: skip. RM, A C=3 T=4, B C=3 T=6 (skip), 12 ms:
+ *   0-3 A#0 | 3-4 B#0 | 4-7 A#1 | B#1 arrives 6 while B#0 runs: pending | 7-8 B#0 |
+ *   8-11 A#2 | 11-12 B#0 ends at 12 (miss); B#1's release has passed: skipped.
+ * With continue, B#1 runs 12-15 instead. */
+RTF_TEST(overrun_skip_and_continue)
+{
+	struct fx f;
+	double C[] = { 3, 3 }, T[] = { 4, 6 };
+	fx_make(&f, 2, C, T, NULL, 1, 12);
+	f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
+	struct rtf_sim_opts o = { 0 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	JOB(&rs, 1, 0, 0, 3, 12, 0);
+	RTF_EQ_INT(rs.n, 4);
+	RTF_EQ_INT(res.task[1].skipped, 1);
+	RTF_EQ_INT(res.skipped, 1);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+	fx_make(&f, 2, C, T, NULL, 1, 12);
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	JOB(&rs, 1, 1, 6, 12, 15, 0);
+	RTF_EQ_INT(res.skipped, 0);
+	RTF_EQ_INT(res.task[1].misses, 2);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+static void exec_times(struct fx *f, uint64_t seed, int64_t *out, size_t n_out, unsigned task)
+{
+	struct rtf_sim_opts o = { .etm = RTF_ETM_UNIFORM, .seed = seed };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(f, "edf", &o, &rs, &res, &sim);
+	size_t k = 0;
+	for (int64_t j = 0; k < n_out; j++, k++)
+		out[k] = rec(&rs, task, j)->exec_ns;
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+}
+
+RTF_TEST(uniform_etm_seeded_per_task)
+{
+	struct fx f;
+	double C[] = { 2, 3, 1 }, T[] = { 10, 15, 30 };
+	fx_make(&f, 2, C, T, NULL, 1, 300);
+	f.tasks[0].bcet_ns = 1 * MS;
+	f.tasks[1].bcet_ns = 3 * MS / 2;
+	int64_t a[20], b[20], c[20];
+	exec_times(&f, 7, a, 20, 0);
+	exec_times(&f, 7, b, 20, 0);
+	RTF_ASSERT(memcmp(a, b, sizeof(a)) == 0);
+	int differ = 0;
+	for (int i = 0; i < 20; i++) {
+		RTF_CMP_INT(a[i], >=, 1 * MS);
+		RTF_CMP_INT(a[i], <=, 2 * MS);
+		differ |= a[i] != a[0];
+	}
+	RTF_ASSERT(differ);
+	exec_times(&f, 8, c, 20, 0);
+	RTF_ASSERT(memcmp(a, c, sizeof(a)) != 0);
+	/* a third task does not change t1's stream (per-task streams by name) */
+	fx_make(&f, 3, C, T, NULL, 1, 300);
+	f.tasks[0].bcet_ns = 1 * MS;
+	f.tasks[1].bcet_ns = 3 * MS / 2;
+	f.tasks[2].bcet_ns = 1 * MS / 2;
+	exec_times(&f, 7, c, 20, 0);
+	RTF_ASSERT(memcmp(a, c, sizeof(a)) == 0);
+}
+
+RTF_TEST(trace_etm_resamples_measured_times)
+{
+	struct rtf_recset tr;
+	rtf_recset_init(&tr);
+	int t1 = rtf_recset_task(&tr, "t1");
+	int t2 = rtf_recset_task(&tr, "t2");
+	const int64_t vals[] = { 1100000, 1300000, 1700000 };
+	for (int k = 0; k < 30; k++) {
+		struct rtf_record r = { .task = (uint32_t)(k % 2 ? t2 : t1), .job = k / 2,
+					.exec_ns = k % 2 ? 500000 : vals[(k / 2) % 3] };
+		RTF_EQ_INT(rtf_recset_add(&tr, &r), 0);
+	}
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 10, 15 };
+	fx_make(&f, 2, C, T, NULL, 1, 1000);
+	struct rtf_sim_opts o = { .etm = RTF_ETM_TRACE, .trace = &tr, .seed = 3 };
+	struct rtf_recset rs;
+	struct rtf_sim_result res;
+	struct rtf_sim *sim;
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	int seen[3] = { 0 };
+	for (size_t i = 0; i < rs.n; i++) {
+		const struct rtf_record *r = &rs.rec[i];
+		if (r->task == 1) {
+			RTF_EQ_INT(r->exec_ns, 500000);
+			continue;
+		}
+		int hit = 0;
+		for (int v = 0; v < 3; v++)
+			if (r->exec_ns == vals[v]) {
+				seen[v]++;
+				hit = 1;
+			}
+		RTF_ASSERT(hit);
+	}
+	RTF_ASSERT(seen[0] && seen[1] && seen[2]); /* 100 draws from 3 values */
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+	/* a task the trace does not have is an error naming it */
+	f.tasks[1].name = "nope";
+	const struct rtf_sched_ops *ops = assign(&f, "rm");
+	sim = rtf_sim_create();
+	struct rtf_diag d = { "" };
+	RTF_CMP_INT(rtf_sim_exec(sim, &f.set, ops, &o, NULL, &res, &d), <, 0);
+	RTF_HAS_STR(d.msg, "'nope'");
+	rtf_sim_destroy(sim);
+	rtf_recset_free(&tr);
+}
+
+RTF_TEST(bad_input_is_refused)
+{
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 10, 15 };
+	fx_make(&f, 2, C, T, NULL, 1, 100);
+	const struct rtf_sched_ops *ops = assign(&f, "rm");
+	struct rtf_sim *sim = rtf_sim_create();
+	struct rtf_sim_result res;
+	struct rtf_diag d = { "" };
+	struct rtf_sim_opts o = { .etm = RTF_ETM_UNIFORM };
+	RTF_CMP_INT(rtf_sim_exec(sim, &f.set, ops, &o, NULL, &res, &d), <, 0);
+	RTF_HAS_STR(d.msg, "bcet");
+	d.msg[0] = 0;
+	f.tasks[0].wcet_ns = 0;
+	o.etm = RTF_ETM_WCET;
+	RTF_CMP_INT(rtf_sim_exec(sim, &f.set, ops, &o, NULL, &res, &d), <, 0);
+	RTF_HAS_STR(d.msg, "wcet");
+	d.msg[0] = 0;
+	const struct rtf_sched_ops *other = rtf_sched_find("other");
+	RTF_ASSERT(other);
+	RTF_CMP_INT(rtf_sim_exec(sim, &f.set, other, &o, NULL, &res, &d), <, 0);
+	RTF_HAS_STR(d.msg, "cannot be simulated");
+	enum rtf_etm_kind k;
+	const char *path;
+	d.msg[0] = 0;
+	RTF_EQ_INT(rtf_etm_parse("trace:runs/x", &k, &path, &d), 0);
+	RTF_EQ_INT(k, RTF_ETM_TRACE);
+	RTF_EQ_STR(path, "runs/x");
+	RTF_CMP_INT(rtf_etm_parse("gauss", &k, &path, &d), <, 0);
+	RTF_HAS_STR(d.msg, "gauss");
+	rtf_sim_destroy(sim);
+}
+
+/* The busy-period modes the experiments use: stop at idle, stop at the first miss. */
+RTF_TEST(stop_conditions)
+{
+	struct fx f;
+	double C[] = { 2, 3 }, T[] = { 4, 6 };
+	fx_make(&f, 2, C, T, NULL, 1, 1000);
+	const struct rtf_sched_ops *rm = assign(&f, "rm");
+	struct rtf_sim *sim = rtf_sim_create();
+	struct rtf_sim_result res;
+	struct rtf_diag d = { "" };
+	struct rtf_sim_opts o = { .stop_at_first_miss = true };
+	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o, NULL, &res, &d), 0);
+	RTF_ASSERT(res.stopped_at_miss);
+	RTF_EQ_INT(res.end_ns, 6 * MS); /* t2#0 still has 1 ms left at its deadline 6 */
+	RTF_EQ_INT(res.first_miss_ns, 6 * MS);
+	/* C = 1, 1.5: the synchronous busy period is 1 + 1.5 = 2.5 */
+	double C2[] = { 1, 1.5 };
+	fx_make(&f, 2, C2, T, NULL, 1, 1000);
+	rm = assign(&f, "rm");
+	struct rtf_sim_opts o2 = { .stop_at_idle = true };
+	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o2, NULL, &res, &d), 0);
+	RTF_EQ_INT(res.end_ns, 5 * MS / 2); /* w = 1 + 1.5 = 2.5 */
+	RTF_EQ_INT(res.jobs, 2);
+	struct rtf_sim_opts o3 = { .horizon_ns = 7 * MS };
+	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o3, NULL, &res, &d), 0);
+	RTF_ASSERT(res.truncated);
+	RTF_EQ_INT(res.end_ns, 7 * MS);
+	rtf_sim_destroy(sim);
+}
+
+/* Random sets: simulation of the synchronous busy period agrees with RTA (rm) and QPA
+ * (edf) on every set, and the first job of each task has exactly the RTA response. */
+RTF_TEST(simulation_agrees_with_analysis)
+{
+	struct rtf_taskgen_opts go = { .n = 6, .method = RTF_UTIL_UUNIFAST_DISCARD,
+				       .dist = RTF_PERIOD_LOGUNIFORM, .period_min_ns = 1 * MS,
+				       .period_max_ns = 100 * MS, .granularity_ns = 100 * 1000 };
+	struct rtf_sim *sim = rtf_sim_create();
+	const struct rtf_sched_ops *rm = rtf_sched_find("rm"), *edf = rtf_sched_find("edf");
+	RTF_ASSERT(rm && edf);
+	unsigned agree_rm = 0, agree_edf = 0, sets = 0, rm_yes = 0, rm_no = 0;
+	for (unsigned step = 0; step < 6; step++) {
+		go.util = 0.7 + 0.05 * step; /* up to 0.95: U = 1 has no finite busy period */
+		for (unsigned j = 0; j < 40; j++, sets++) {
+			uint64_t rng = rtf_seed_mix(99, step, j);
+			struct rtf_gen_task g[6];
+			go.constrained = j % 2;
+			RTF_EQ_INT(rtf_taskgen(&go, &rng, g), 0);
+			struct fx f;
+			double C[6], T[6], D[6];
+			for (int i = 0; i < 6; i++) {
+				C[i] = (double)g[i].C / MS;
+				T[i] = (double)g[i].T / MS;
+				D[i] = (double)g[i].D / MS;
+			}
+			fx_make(&f, 6, C, T, D, 1, 1e6);
+			for (int i = 0; i < 6; i++) { /* exact ns, not via double ms */
+				f.tasks[i].wcet_ns = g[i].C;
+				f.tasks[i].period_ns = g[i].T;
+				f.tasks[i].deadline_ns = g[i].D;
+			}
+			int64_t Cs[6], Ts[6], Ds[6], R[6];
+			int rank[6];
+			assign(&f, "rm");
+			for (int i = 0; i < 6; i++) {
+				Cs[i] = g[i].C;
+				Ts[i] = g[i].T;
+				Ds[i] = g[i].D;
+				rank[i] = f.tasks[i].as.rank;
+			}
+			int rta = rtf_rta(6, Cs, Ts, Ds, NULL, NULL, rank, R);
+			struct rtf_sim_opts o = { .stop_at_first_miss = true, .stop_at_idle = true };
+			struct rtf_sim_result res;
+			struct rtf_diag d = { "" };
+			struct rtf_recset rs;
+			rtf_recset_init(&rs);
+			RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o, &rs, &res, &d), 0);
+			int sim_ok = res.misses == 0;
+			agree_rm += sim_ok == rta;
+			rm_yes += rta;
+			rm_no += !rta;
+			if (sim_ok && rta)
+				for (unsigned i = 0; i < 6; i++)
+					RTF_EQ_INT(rec(&rs, i, 0)->end_ns, R[i]); /* critical instant */
+			rtf_recset_free(&rs);
+			assign(&f, "edf");
+			int qpa = rtf_qpa(6, Cs, Ts, Ds, 0, NULL, NULL);
+			RTF_CMP_INT(qpa, >=, 0);
+			struct rtf_sim_opts o2 = { .stop_at_first_miss = true, .stop_at_idle = true,
+						   .horizon_ns = 1000 * RTF_NS_PER_S };
+			RTF_EQ_INT(rtf_sim_exec(sim, &f.set, edf, &o2, NULL, &res, &d), 0);
+			RTF_ASSERT(!res.truncated);
+			agree_edf += (res.misses == 0) == qpa;
+		}
+	}
+	RTF_EQ_INT(agree_rm, sets);
+	RTF_EQ_INT(agree_edf, sets);
+	RTF_CMP_INT(rm_yes, >, 10); /* both outcomes occur, so the agreement means something */
+	RTF_CMP_INT(rm_no, >, 10);
+	rtf_sim_destroy(sim);
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
