@@ -22,7 +22,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	struct rtf_diag diag = { "" };
 	int rc = rtf_config_load(path, NULL, 0, &set, &diag);
 	if (rc < 0) {
-		rtf_fuzz_check_diag(&diag, path, rtf_fuzz_lines(data, size), "rtf_config_load");
+		rtf_fuzz_check_diag(&diag, path, rtf_fuzz_yaml_lines(data, size), "rtf_config_load");
 		return 0;
 	}
 	RTF_FUZZ_ASSERT(rc == 0 && set, "rtf_config_load returned %d, set %p", rc, (void *)set);

@@ -99,7 +99,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (rc < 0) {
 		int from_set = strncmp(diag.msg, "--set", 5) == 0;
 		rtf_fuzz_check_diag(&diag, from_set ? NULL : base_path,
-				    rtf_fuzz_lines((const uint8_t *)base_yaml, sizeof(base_yaml) - 1),
+				    rtf_fuzz_yaml_lines((const uint8_t *)base_yaml, sizeof(base_yaml) - 1),
 				    "rtf_config_load with overrides");
 		free(text);
 		return 0;

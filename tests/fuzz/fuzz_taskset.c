@@ -102,6 +102,7 @@ static void check_equal(const struct rtf_taskset *a, const struct rtf_taskset *b
 	}
 }
 
+/* The file's text without comment lines (a saved file names its source in one). */
 static char *slurp(const char *path, size_t *len)
 {
 	FILE *f = fopen(path, "rb");
@@ -111,10 +112,13 @@ static char *slurp(const char *path, size_t *len)
 	FILE *m = open_memstream(&buf, &cap);
 	if (!m)
 		abort();
-	char tmp[4096];
-	size_t n;
-	while ((n = fread(tmp, 1, sizeof(tmp), f)) > 0)
-		fwrite(tmp, 1, n, m);
+	char *line = NULL;
+	size_t lcap = 0;
+	ssize_t n;
+	while ((n = getline(&line, &lcap, f)) > 0)
+		if (line[0] != '#')
+			fwrite(line, 1, (size_t)n, m);
+	free(line);
 	fclose(f);
 	fclose(m);
 	*len = cap;

@@ -14,7 +14,8 @@
 void rtf_fuzz_check_taskset(const struct rtf_taskset *set);
 
 /* Save set, load the file again, require an equal set, save that one and require
- * the same bytes (which also covers the kind blocks, opaque here). Aborts on any
+ * the same text apart from comment lines (which also covers the kind blocks,
+ * opaque here). Aborts on any
  * difference or failure; frees what it loaded. */
 void rtf_fuzz_check_save_load(const struct rtf_taskset *set);
 

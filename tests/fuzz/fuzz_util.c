@@ -112,6 +112,33 @@ size_t rtf_fuzz_lines(const uint8_t *data, size_t size)
 	return n + (size > 0 && data[size - 1] != '\n');
 }
 
+size_t rtf_fuzz_yaml_lines(const uint8_t *data, size_t size)
+{
+	size_t n = 0, i = 0;
+	int open = 0; /* characters since the last break */
+	while (i < size) {
+		size_t br = 0;
+		if (data[i] == '\r')
+			br = i + 1 < size && data[i + 1] == '\n' ? 2 : 1;
+		else if (data[i] == '\n')
+			br = 1;
+		else if (data[i] == 0xC2 && i + 1 < size && data[i + 1] == 0x85)
+			br = 2;
+		else if (data[i] == 0xE2 && i + 2 < size && data[i + 1] == 0x80 &&
+			 (data[i + 2] == 0xA8 || data[i + 2] == 0xA9))
+			br = 3;
+		if (br) {
+			n++;
+			open = 0;
+			i += br;
+		} else {
+			open = 1;
+			i++;
+		}
+	}
+	return n + (size_t)open;
+}
+
 void rtf_fuzz_check_diag(const struct rtf_diag *diag, const char *path, size_t n_lines,
 			 const char *what)
 {

@@ -45,6 +45,9 @@ char *rtf_fuzz_strdup(const uint8_t *data, size_t size);
 
 /* Number of lines of data[0..size) (a last line without '\n' counts). */
 size_t rtf_fuzz_lines(const uint8_t *data, size_t size);
+/* The same as libyaml counts them: breaks are LF, CR LF, a lone CR, and the UTF-8
+ * NEL (C2 85), LS (E2 80 A8) and PS (E2 80 A9). */
+size_t rtf_fuzz_yaml_lines(const uint8_t *data, size_t size);
 
 /* The diagnostics contract (rtf_error.h) for a failed call on file `path` whose
  * content has n_lines lines: diag->msg is one non-empty line, terminated inside the
