@@ -4,7 +4,10 @@
  * job k computes the state at simulated time (k+1) dt from the one at k dt), for
  * every drone of the fleet, then publishes drone 0's state on "<task>/state".
  * Inputs: the latest command on "<task>/cmd" once a controller has published one
- * (tasks/rtf_quad_link.h), else the block's `forces` / `schedule`.
+ * (tasks/rtf_quad_link.h), else the block's `forces` / `schedule`. Simulated time
+ * counts the steps taken, so releases dropped by `on_overrun: skip` are not
+ * simulated: the plant then lags the release timeline by the skipped periods
+ * (the summary's "steps" says how many were taken).
  *
  * Guarantees:
  *  - the block is validated completely at init; every error is one line
