@@ -1,5 +1,6 @@
 # tasks/: one file per task kind behind struct rtf_task_kind (rtf_task.h).
 tasks_sources = files('registry.c', 'quadrotor.c')
+tasks_sources += files('load.c', 'controller.c')  # load and controller kinds
 tasks_lib = static_library('rtf_tasks', tasks_sources,
   include_directories : [inc, config_inc, model_inc],
   dependencies : [cyaml_dep, m_dep, openmp_dep])
