@@ -36,9 +36,11 @@
  *     region's end barrier while they finish; for a hard guarantee under edf use
  *     threads: 1 (or several load tasks, each with its own reservation);
  *   - under SCHED_FIFO / SCHED_RR (rm, dm, fifo) the helpers adopt the task
- *     thread's policy and priority on the first job (one sched_setscheduler per
- *     helper, once), so the team never waits on lower-priority threads; under
- *     SCHED_OTHER (nice, other, --best-effort) they adopt its nice value;
+ *     thread's policy and priority, as the kernel reports it, on the first job
+ *     (one sched_setscheduler per helper, once), so the team never waits on
+ *     lower-priority threads; under SCHED_OTHER (nice, other, --best-effort) they
+ *     adopt its nice value. The report gives helper 1's resulting policy and
+ *     priority (helper_policy, helper_priority) and the adoption failures;
  *   - helpers keep the CPU mask they were created with (the process's), so a
  *     task pinned to one CPU still spreads its team over the others.
  * The team size every job actually got is recorded and reported (team_min,
@@ -102,6 +104,7 @@ struct load_worker {
 	uint64_t pos;             /* line index within the slice */
 	uint64_t sink;            /* keeps the work observable */
 	int adopt_rc;             /* 0, or -errno of adopting the task's policy */
+	int policy, priority;     /* as the kernel reports them after adopting */
 };
 
 struct load_state {
@@ -383,30 +386,39 @@ static void do_work(const struct load_state *s, unsigned me)
 }
 
 #if LOAD_OPENMP
-/* Once, on the first job: helpers take the task thread's policy (see the header). */
+/* Once, on the first job: helpers take the task thread's policy (see the header).
+ * The kernel's view is read (sched_getscheduler), not glibc's cached thread
+ * attributes, which do not see a policy raised with sched_setattr. */
 static void team_adopt_policy(struct load_state *s)
 {
 	s->team_ready = true;
-	int policy;
-	struct sched_param sp;
-	if (pthread_getschedparam(pthread_self(), &policy, &sp) != 0)
+	int policy = sched_getscheduler(0);
+	struct sched_param sp = { 0 };
+	if (policy < 0 || sched_getparam(0, &sp) != 0)
 		return;
+	policy &= ~SCHED_RESET_ON_FORK;
 	errno = 0;
 	int nice_v = getpriority(PRIO_PROCESS, (id_t)gettid());
 	if (errno != 0)
 		nice_v = 0;
 	bool rt = policy == SCHED_FIFO || policy == SCHED_RR;
 	bool other = policy == SCHED_OTHER || policy == SCHED_BATCH;
-	if (!rt && !other)
-		return; /* SCHED_DEADLINE (or IDLE): helpers stay as they are */
 #pragma omp parallel num_threads(s->threads)
 	{
 		unsigned me = (unsigned)omp_get_thread_num();
+		struct load_worker *w = &s->w[me];
 		if (me != 0) {
-			int rc = rt ? pthread_setschedparam(pthread_self(), policy, &sp)
-				    : (setpriority(PRIO_PROCESS, (id_t)gettid(), nice_v) < 0 ? errno : 0);
-			s->w[me].adopt_rc = -rc;
+			int rc = 0;
+			if (rt)
+				rc = sched_setscheduler(0, policy, &sp) < 0 ? -errno : 0;
+			else if (other)
+				rc = setpriority(PRIO_PROCESS, (id_t)gettid(), nice_v) < 0 ? -errno : 0;
+			/* SCHED_DEADLINE (or IDLE): helpers stay as they were created */
+			w->adopt_rc = rc;
 		}
+		struct sched_param hp = { 0 };
+		w->policy = sched_getscheduler(0) & ~SCHED_RESET_ON_FORK;
+		w->priority = sched_getparam(0, &hp) == 0 ? hp.sched_priority : -1;
 	}
 	for (unsigned i = 1; i < s->threads; i++)
 		if (s->w[i].adopt_rc)
@@ -476,10 +488,12 @@ static void load_report(void *vs, FILE *json)
 	fprintf(json,
 		",\"load\":{\"mode\":\"%s\",\"exec_ns\":%lld,\"loops\":%llu,\"threads\":%u,"
 		"\"team_created\":%u,\"team_min\":%u,\"team_max\":%u,\"policy_adopt_failures\":%u,"
-		"\"memory_bytes\":%llu,\"jobs\":%llu}",
+		"\"helper_policy\":%d,\"helper_priority\":%d,\"memory_bytes\":%llu,\"jobs\":%llu}",
 		s->exec_ns > 0 ? "exec" : "loops", (long long)s->exec_ns,
 		(unsigned long long)s->loops, s->threads, s->team_created,
 		s->jobs ? s->team_min : 0, s->team_max, s->adopt_failures,
+		s->threads > 1 && s->team_ready ? s->w[1].policy : -1,
+		s->threads > 1 && s->team_ready ? s->w[1].priority : -1,
 		(unsigned long long)s->mem_bytes, (unsigned long long)s->jobs);
 }
 

@@ -1086,6 +1086,61 @@ RTF_TEST(load_threads_run_a_team_of_k)
 #endif
 }
 
+#if RTF_HAVE_OPENMP
+struct team_job {
+	struct rtf_taskset *set;
+	void *state;
+	int rc_init, rc_apply;
+	char json[512];
+};
+
+/* The runtime's order on a task thread: thread_init, apply, then jobs. */
+static void *team_main(void *arg)
+{
+	struct team_job *t = arg;
+	t->rc_init = rtf_kind_thread_init(&rtf_kind_load, t->state);
+	struct rtf_diag d = { "" };
+	struct rtf_sched_ctx ctx = { .set = t->set };
+	t->rc_apply = rtf_sched_apply(sched("rm"), &t->set->tasks[0], &ctx, &d);
+	for (int k = 0; k < 2; k++)
+		rtf_kind_load.job(t->state, &(struct rtf_job_info){ .k = k });
+	FILE *f = fmemopen(t->json, sizeof(t->json), "w");
+	rtf_kind_load.report(t->state, f);
+	fclose(f);
+	return NULL;
+}
+#endif
+
+RTF_TEST(load_helpers_adopt_the_task_policy)
+{
+#if RTF_HAVE_OPENMP
+	if (!privileged())
+		return;
+	struct rtf_taskset *s = mkset(1);
+	struct rtf_diag d;
+	RTF_EQ_INT(assign("rm", s, NULL, &d), 0);
+	struct team_job t = { .set = s };
+	RTF_EQ_INT(kind_init(&rtf_kind_load, s, 0, "exec: 1ms\nthreads: 2", &t.state, &d), 0);
+	/* created with explicit SCHED_OTHER attributes, as the runtime does: glibc then
+	 * caches them and pthread_getschedparam no longer shows the raised policy */
+	pthread_attr_t a;
+	pthread_attr_init(&a);
+	pthread_attr_setinheritsched(&a, PTHREAD_EXPLICIT_SCHED);
+	pthread_attr_setschedpolicy(&a, SCHED_OTHER);
+	struct sched_param zero = { 0 };
+	pthread_attr_setschedparam(&a, &zero);
+	pthread_t th;
+	RTF_EQ_INT(pthread_create(&th, &a, team_main, &t), 0);
+	pthread_join(th, NULL);
+	RTF_EQ_INT(t.rc_init, 0);
+	RTF_EQ_INT(t.rc_apply, 0);
+	char want[128];
+	xsnprintf(want, sizeof(want), "\"policy_adopt_failures\":0,\"helper_policy\":%d,"
+		  "\"helper_priority\":%d", SCHED_FIFO, s->tasks[0].as.priority);
+	RTF_HAS_STR(t.json, want);
+#endif
+}
+
 /* ------------------------------------------------------------ controller */
 
 RTF_TEST(controller_mixer_inverts_eq52)
