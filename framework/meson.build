@@ -10,7 +10,8 @@ core_dep = declare_dependency(link_with : core_lib, include_directories : [inc, 
 # YAML task sets (libcyaml), --set overrides
 config_sources = files('config.c', 'config_doc.c', 'config_schema.c', 'config_override.c')
 # threads, periodic release, run directory, summary, plugins
-run_sources = files('plugin.c')
+run_sources = files('plugin.c', 'run.c', 'run_thread.c', 'rundir.c', 'summary.c',
+  'chan_registry.c')
 # tracing: trace_none.c without LTTng, the LTTng-UST provider and session control with it
 if have_lttng
   trace_sources = files('trace_lttng.c', 'trace_tp.c')
@@ -25,6 +26,6 @@ endif
 runtime_sources = config_sources + run_sources + trace_sources
 
 # the rtframe executable: main.c dispatches to one cmd_*.c per subcommand
-cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c')
+cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c', 'cmd_run.c')
 
 plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h', 'rtf_plugin.h')

@@ -35,12 +35,22 @@ struct rtf_run_result {
 	bool real_time;         /* false under --best-effort */
 	uint64_t jobs, misses, skipped;
 	uint64_t trace_discarded; /* events LTTng reported lost */
-	int failed;             /* a task's job returned an error, or a thread failed */
+	int failed;             /* the run failed (exit 1): could not start (no privilege,
+	                         * SCHED_DEADLINE admission, tracing), a job returned an
+	                         * error, the watchdog caught a runaway job, or the output
+	                         * could not be written. 0 with an error return: bad input
+	                         * or usage (exit 2). */
 };
 
-/* Returns 0 when the run completed (misses are results, not failures), <0 with diag
- * when it could not start or failed. The set must not have been assigned yet. */
+/* Returns 0 when the run completed (misses are results, not failures) or was
+ * interrupted (res->interrupted; the run directory is valid and marked so), <0 with
+ * diag when it could not start or failed (res->failed says which kind, see above).
+ * The set must not have been assigned yet; opts->duration_ns > 0 replaces its
+ * duration (and config.yaml records it). */
 int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 		    struct rtf_run_result *res, struct rtf_diag *diag);
+
+/* "SCHED_FIFO", "SCHED_DEADLINE", ... for a Linux policy number ("unknown" else). */
+const char *rtf_sched_policy_name(int policy);
 
 #endif

@@ -4,7 +4,10 @@
  * no symlink inside it is followed for writing (O_NOFOLLOW, openat on the dir fd);
  * each file is written to NAME.tmp and renamed into place only after a checked
  * flush, so a file that exists under its final name is complete. An existing
- * directory is refused unless force is set.
+ * directory is refused unless force is set; with force only rtframe's own entries
+ * (summary.json, instances.csv, config.yaml, trace/, plots/) are removed, summary.json
+ * first. While open, the directory is flock()ed: a second rtframe process writing
+ * into the same directory is refused (EBUSY) instead of corrupting it.
  */
 #ifndef RTF_RUNDIR_H
 #define RTF_RUNDIR_H
@@ -19,6 +22,7 @@
 struct rtf_rundir {
 	char path[PATH_MAX];
 	int fd;                 /* O_DIRECTORY fd of path, -1 when closed */
+	bool created;           /* rtf_rundir_create made the directory (not --force reuse) */
 };
 
 /* "runs/<name>-<UTC time YYYYmmddTHHMMSSZ>" */
@@ -36,6 +40,9 @@ FILE *rtf_rundir_fopen(struct rtf_rundir *rd, const char *name, struct rtf_diag 
 int rtf_rundir_commit(struct rtf_rundir *rd, FILE *f, const char *name, struct rtf_diag *diag);
 /* Abandon a file opened with rtf_rundir_fopen (removes NAME.tmp). */
 void rtf_rundir_abort(struct rtf_rundir *rd, FILE *f, const char *name);
+/* A run that could not start: remove rtframe's own entries again and the directory
+ * itself when rtf_rundir_create made it (and it is empty); closes rd. */
+int rtf_rundir_discard(struct rtf_rundir *rd);
 void rtf_rundir_close(struct rtf_rundir *rd);
 
 #endif

@@ -30,13 +30,31 @@ struct rtf_summary_meta {
 	const uint64_t *skipped;    /* per task (n_tasks entries) or NULL */
 	const char *extra_json;     /* extra top-level members, each starting ',', or NULL */
 	const char *const *task_extra_json; /* per task extra members (',' first) or NULL */
+	/* added by the runtime (older callers leave them zero): */
+	bool failed;                /* status "failed" (watchdog, a job's error, a write error) */
+	const char *error;          /* one line saying why, or NULL */
+	const uint64_t *dropped;    /* per task: releases still pending at the run's end whose
+	                             * deadline had passed (counted in skipped too), or NULL */
 };
 
 /* summary.json: {"file_version":1, "mode", "name", "scheduler", "status":
- * "complete"|"interrupted", "real_time", "overloaded", "duration_ns", "elapsed_ns",
- * "jobs", "misses", "trace": {...}, "tasks": [{"task", "kind", "period_ns",
- * "deadline_ns", "wcet_ns", "jobs", "misses", "skipped", "exec": {min,p50,p90,p99,max,
- * mean}, "response": {...}, "latency": {...}, "hrts", "srts", ...extra}]}.
+ * "complete"|"interrupted"|"failed", "error" (failed only), "real_time", "overloaded",
+ * "utilization", "utilization_measured", "n_cpus", "duration_ns", "elapsed_ns", "jobs", "misses", "skipped",
+ * "warning", "trace": {"traced", "complete", "discarded"}, "tasks": [{"task", "kind",
+ * "period_ns", "deadline_ns", "wcet_ns", "offset_ns", "cpu", "utilization",
+ * "utilization_measured", "jobs",
+ * "misses", "late", "skipped", "dropped_at_end", "exec": {min,p50,p90,p99,max,mean},
+ * "response": {...}, "latency": {...}, "hrts", "srts", ...extra}]}.
+ *   jobs     = jobs that ran (the rows of instances.csv)
+ *   late     = jobs that ran and ended after their deadline (end_ns > deadline_ns)
+ *   skipped  = releases that never ran (each a miss; see rtframe run --help)
+ *   misses   = late + skipped
+ *   hrts     = Definition 1: misses == 0 (null when the task had no release)
+ *   srts     = Definition 2: mean exec < relative deadline (null without jobs)
+ *   utilization = wcet/period (the measured one for a task without wcet);
+ *   utilization_measured = mean exec / period
+ *   overloaded = either total exceeds the number of CPUs the set uses, or any miss
+ * Distributions are null for a task without jobs.
  * The records must be in the set's task order (rs->tasks[i] == set->tasks[i].name). */
 int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
 			   const struct rtf_taskset *set, const struct rtf_recset *rs);

@@ -95,3 +95,17 @@ test('sched', test_sched_exe, env : test_env, timeout : 120, suite : 'sched',
 test_sim_exe = executable('test_sim', 'test_sim.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
 test('sim', test_sim_exe, env : test_env, timeout : 60, suite : 'sim')
+
+# --- runtime (area: run): the run-directory writer (compiled in, no runtime needed)
+# and `rtframe run` itself (in-process runs with test-only kinds, and the CLI). Runs
+# real SCHED_FIFO / SCHED_DEADLINE threads as root, so not in parallel with others.
+test_rundir_exe = executable('test_rundir', 'test_rundir.c', '../framework/rundir.c',
+  include_directories : [inc, config_inc],
+  dependencies : [core_dep, test_dep])
+test('rundir', test_rundir_exe, env : test_env, timeout : 30, suite : 'run')
+
+test_run_exe = executable('test_run', 'test_run.c',
+  include_directories : [inc, config_inc],
+  dependencies : [runtime_dep, test_dep])
+test('run', test_run_exe, env : test_env, timeout : 180, suite : 'run',
+  is_parallel : false, depends : rtframe_exe)

@@ -1,0 +1,342 @@
+/* cmd_run.c - `rtframe run CONFIG`: run a task set for real and write a run directory.
+ *
+ * Parses the command line, loads plugins and the task set (with --set, --scheduler,
+ * --duration overrides), and hands it to rtf_run_execute (run.c). Bad input or usage
+ * is one line on stderr and exit 2; a run that could not start or failed is one
+ * line and exit 1; a completed run exits 0 whatever its misses (they are results).
+ */
+#include <errno.h>
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "rtf_cmd.h"
+#include "rtf_config.h"
+#include "rtf_run.h"
+#include "rtf_time.h"
+
+/* man-page text longer than C99's 4095-character minimum; gcc and clang take it */
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Woverlength-strings"
+static const char help[] =
+	"NAME\n"
+	"    rtframe run - run a task set as real periodic threads and record every job\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe run CONFIG [--out DIR] [--force] [--duration D] [--scheduler NAME[:ARG]]\n"
+	"                [--prio-range LO-HI] [--best-effort] [--no-trace] [--trace-external]\n"
+	"                [--set KEY=VALUE]... [--plugin FILE.so]... [--seed N] [--quiet]\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Runs every task of the YAML task set CONFIG as its own thread (named after\n"
+	"    the task) under the scheduler plugin the set names (rm, dm, edf, fifo, nice,\n"
+	"    other, or one from --plugin). Job k of a task is released at\n"
+	"        l_k = t0 + offset + k * period\n"
+	"    on an absolute CLOCK_MONOTONIC timeline (clock_nanosleep TIMER_ABSTIME), so\n"
+	"    lateness never accumulates. For every job the five time constraints of the\n"
+	"    paper are recorded: arrival l, start s, end f, execution time c (the\n"
+	"    thread's CPU clock, so preemption is not counted) and absolute deadline\n"
+	"    d = l + D, plus the CPU the job ended on. A job misses when f > d.\n"
+	"\n"
+	"    Before the first release: memory is locked (mlockall), record buffers and\n"
+	"    thread stacks are prepared, each thread runs its kind's thread_init and\n"
+	"    only then raises itself to its policy (threads are created SCHED_OTHER with\n"
+	"    explicit attributes, so helper threads never inherit a real-time policy),\n"
+	"    and the kernel's view of every thread's policy and parameters is read\n"
+	"    back (sched_getattr) for the summary. Only when every thread got its\n"
+	"    policy is a common start t0 chosen; if any could not (no privilege,\n"
+	"    SCHED_DEADLINE admission refused), no task is released at all and the run\n"
+	"    fails with one line saying why. The job path allocates, prints and locks\n"
+	"    nothing.\n"
+	"\n"
+	"    Overruns (per task, on_overrun in the YAML file):\n"
+	"      continue  (default) a late job still runs; the next release follows at\n"
+	"                once if it is already due.\n"
+	"      skip      a job whose whole period has elapsed before it could start\n"
+	"                (l_{k+1} <= now) is dropped: it is counted in 'skipped', traced\n"
+	"                (rtframe:skip) and is a miss (its deadline has passed).\n"
+	"    Only releases before the end of the run (t0 + duration, or the moment of\n"
+	"    SIGINT/SIGTERM) belong to it. After the end, a pending job whose deadline\n"
+	"    has already passed is dropped instead of started (counted in 'skipped' and\n"
+	"    in 'dropped_at_end'), so even an overloaded set ends about one period after\n"
+	"    its duration. instances.csv holds one row per job that ran, and only those:\n"
+	"    a skipped job has no row (its job index is simply absent); the summary\n"
+	"    counts it per task. misses = late jobs + skipped releases.\n"
+	"\n"
+	"    SIGINT or SIGTERM stops releasing, lets running jobs finish, writes\n"
+	"    everything and marks the run 'interrupted'. A watchdog thread, above every\n"
+	"    task (SCHED_FIFO, one above the highest task priority), watches the end:\n"
+	"    a task still inside a job one period plus a grace (200 ms, or the longest\n"
+	"    period) after the end of the run is a runaway job; its thread is demoted to\n"
+	"    SCHED_IDLE, the run is marked failed with a message naming the task and\n"
+	"    job, and everything recorded is written. The kernel's RT throttling is left\n"
+	"    as it is (a warning is printed when it is disabled).\n"
+	"\n"
+	"    While running on a terminal, a progress line on stderr shows the elapsed\n"
+	"    time, jobs and misses so far. At the end a summary is printed per task:\n"
+	"    jobs, misses, skipped, execution time, response time (f - l) and release\n"
+	"    latency (s - l) as p50/p99/max, and whether the task behaved as a hard\n"
+	"    real-time system (HRTS, the paper's Definition 1: every job ends by its\n"
+	"    deadline) and a soft one (SRTS, Definition 2: the mean execution time is\n"
+	"    below the deadline).\n"
+	"\n"
+	"OUTPUT\n"
+	"    The run directory (--out, default runs/<name>-<UTC time>) holds:\n"
+	"      config.yaml    the resolved task set (after overrides), loadable again\n"
+	"      instances.csv  task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu\n"
+	"                     (ns since t0), ordered by task (as declared), then job\n"
+	"      summary.json   written last, so its presence means the directory is\n"
+	"                     complete: status (complete | interrupted | failed),\n"
+	"                     real_time, overloaded (utilization above the CPUs used,\n"
+	"                     or any miss), per task the counts and distributions\n"
+	"                     above, the assigned scheduling attributes and the\n"
+	"                     kernel's (\"kernel\": policy, priority, nice, runtime_ns,\n"
+	"                     deadline_ns, period_ns, cpus), and the kind's report\n"
+	"      trace/         the LTTng trace (when built with LTTng, unless --no-trace)\n"
+	"    Files are created 0644 and directories 0755, written as NAME.tmp and\n"
+	"    renamed when complete, never through a symlink.\n"
+	"\n"
+	"OPTIONS\n"
+	"    --out DIR\n"
+	"        Write the run directory here. An existing DIR is refused unless --force.\n"
+	"    --force\n"
+	"        Reuse an existing DIR: rtframe's own files in it (config.yaml,\n"
+	"        instances.csv, summary.json, trace/, plots/) are replaced, nothing else\n"
+	"        is touched.\n"
+	"    --duration D\n"
+	"        Run for D (e.g. 500ms, 2s) instead of the file's duration.\n"
+	"    --scheduler NAME[:ARG]\n"
+	"        Use this scheduler instead of the file's, e.g. rm, edf, nice:19.\n"
+	"    --prio-range LO-HI\n"
+	"        SCHED_FIFO priority band for rm/dm (default 10-89; 1 <= LO <= HI <= 99).\n"
+	"    --best-effort\n"
+	"        Run every task under SCHED_OTHER (no privilege needed); results are\n"
+	"        flagged \"real_time\": false. Memory locking failures become warnings.\n"
+	"    --no-trace\n"
+	"        Do not trace with LTTng.\n"
+	"    --trace-external\n"
+	"        Emit LTTng events but leave session control to your own lttng session.\n"
+	"    --set KEY=VALUE\n"
+	"        Override one value of the task set before it is checked; repeatable\n"
+	"        (see rtframe check --help for the key paths).\n"
+	"    --plugin FILE.so\n"
+	"        Load a scheduler policy or task kind from a shared object; repeatable.\n"
+	"    --seed N\n"
+	"        Seed for the task kinds' random choices (default 1).\n"
+	"    --quiet\n"
+	"        No progress line and no console summary (errors are still printed).\n"
+	"    -h, --help\n"
+	"        Show this text.\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  the run completed (deadline misses are results, not failures)\n"
+	"    1  the run failed or did not complete: it could not start (no privilege for\n"
+	"       the policy, SCHED_DEADLINE admission refused with EBUSY, tracing could\n"
+	"       not start, not enough disk space), a job returned an error, the watchdog\n"
+	"       caught a runaway job, the output could not be written, or SIGINT/SIGTERM\n"
+	"       interrupted it (its directory is still valid, marked interrupted)\n"
+	"    2  bad input or usage: the file, an override, a plugin, an existing --out\n"
+	"       without --force\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe run configs/paper.yaml\n"
+	"    rtframe run configs/mixed-rm.yaml --duration 5s --out runs/rm1\n"
+	"    rtframe run configs/mixed-rm.yaml --scheduler edf --no-trace\n"
+	"    rtframe run configs/priorities.yaml --scheduler nice:-19\n"
+	"    rtframe run configs/paper.yaml --best-effort --set tasks.plant.period=10ms\n";
+#pragma GCC diagnostic pop
+
+/* "--opt VALUE" or "--opt=VALUE"; advances *i past a separate value. */
+static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*bad = 1;
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+static int parse_int_strict(const char *s, long lo, long hi, long *out)
+{
+	if (!s || !*s)
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	long v = strtol(s, &end, 10);
+	if (errno || *end || v < lo || v > hi)
+		return -EINVAL;
+	*out = v;
+	return 0;
+}
+
+static int parse_prio_range(const char *s, int *lo, int *hi)
+{
+	const char *dash = s ? strchr(s, '-') : NULL;
+	if (!dash || dash == s)
+		return -EINVAL;
+	char a[16];
+	size_t n = (size_t)(dash - s);
+	if (n >= sizeof(a))
+		return -EINVAL;
+	memcpy(a, s, n);
+	a[n] = '\0';
+	long l, h;
+	if (parse_int_strict(a, 1, 99, &l) < 0 || parse_int_strict(dash + 1, 1, 99, &h) < 0 ||
+	    l > h)
+		return -EINVAL;
+	*lo = (int)l;
+	*hi = (int)h;
+	return 0;
+}
+
+static int run_main(int argc, char **argv)
+{
+	const char *config = NULL, *scheduler = NULL, *duration = NULL;
+	int bad = 0, rc;
+	struct rtf_run_opts opts = { .seed = 1, .progress = true };
+	struct rtf_override *ov = calloc((size_t)argc + 2, sizeof(*ov));
+	size_t n_ov = 0;
+	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
+	size_t n_plugins = 0;
+	struct rtf_diag diag = { .msg = "" };
+	struct rtf_taskset *set = NULL;
+	if (!ov || !plugins) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	for (int i = 1; i < argc; i++) {
+		const char *v;
+		if (!strcmp(argv[i], "--force")) {
+			opts.force = true;
+		} else if (!strcmp(argv[i], "--best-effort")) {
+			opts.best_effort = true;
+		} else if (!strcmp(argv[i], "--no-trace")) {
+			opts.no_trace = true;
+		} else if (!strcmp(argv[i], "--trace-external")) {
+			opts.trace_external = true;
+		} else if (!strcmp(argv[i], "--quiet")) {
+			opts.quiet = true;
+		} else if ((v = opt_value(argc, argv, &i, "--out", &bad)) != NULL) {
+			if (!*v) {
+				rc = rtf_cli_usage("run", "--out needs a directory name");
+				goto out;
+			}
+			opts.out_dir = v;
+		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad)) != NULL) {
+			duration = v;
+		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
+			scheduler = v;
+		} else if ((v = opt_value(argc, argv, &i, "--prio-range", &bad)) != NULL) {
+			if (parse_prio_range(v, &opts.sched.prio_min, &opts.sched.prio_max) < 0) {
+				rc = rtf_cli_usage("run",
+						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
+						   "HI <= 99 (e.g. 10-89)",
+						   v);
+				goto out;
+			}
+		} else if ((v = opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
+			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
+				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+				goto out;
+			}
+			n_ov++;
+		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
+			plugins[n_plugins++] = v;
+		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad)) != NULL) {
+			char *end;
+			errno = 0;
+			unsigned long long s = strtoull(v, &end, 10);
+			if (!*v || *end || errno || v[0] == '-') {
+				rc = rtf_cli_usage("run", "--seed '%s': expected a non-negative integer",
+						   v);
+				goto out;
+			}
+			opts.seed = (uint64_t)s;
+		} else if (bad) {
+			rc = rtf_cli_usage("run", "option %s needs a value", argv[i]);
+			goto out;
+		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
+			config = argv[++i];
+		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+			rc = rtf_cli_usage("run", "unknown option '%s'", argv[i]);
+			goto out;
+		} else if (!config) {
+			config = argv[i];
+		} else {
+			rc = rtf_cli_usage("run", "one CONFIG only (got '%s' and '%s')", config,
+					   argv[i]);
+			goto out;
+		}
+	}
+	if (!config) {
+		rc = rtf_cli_usage("run", "missing CONFIG (a YAML task-set file)");
+		goto out;
+	}
+	if (duration) {
+		int64_t ns;
+		if (rtf_duration_parse(duration, &ns) < 0 || ns <= 0) {
+			rc = rtf_cli_usage("run",
+					   "--duration '%s': expected a positive duration with a "
+					   "unit (ns, us, ms, s), e.g. 2s",
+					   duration);
+			goto out;
+		}
+		ov[n_ov++] = (struct rtf_override){ .key = "duration", .value = duration };
+	}
+	if (scheduler) /* last, so it wins over any --set scheduler= */
+		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
+	for (size_t i = 0; i < n_plugins; i++) {
+		int prc = rtf_cli_plugin(plugins[i], &diag);
+		if (prc < 0) {
+			rc = rtf_cli_bad_input(&diag, prc);
+			goto out;
+		}
+	}
+	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
+	if (lrc < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	opts.progress = !opts.quiet && isatty(STDERR_FILENO);
+	struct rtf_run_result res;
+	int xrc = rtf_run_execute(set, &opts, &res, &diag);
+	fflush(stdout);
+	if (xrc < 0) {
+		if (!res.failed) {
+			rc = rtf_cli_bad_input(&diag, xrc);
+		} else {
+			fprintf(stderr, "rtframe run: %s\n", diag.msg[0] ? diag.msg : rtf_strerror(xrc));
+			rc = RTF_EXIT_FAIL;
+		}
+		goto out;
+	}
+	if (res.interrupted) {
+		fprintf(stderr, "rtframe run: interrupted; partial results in %s\n", res.out_dir);
+		rc = RTF_EXIT_FAIL;
+		goto out;
+	}
+	if (!opts.quiet)
+		printf("results: %s\n", res.out_dir);
+	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
+out:
+	rtf_taskset_free(set);
+	free(ov);
+	free(plugins);
+	return rc;
+}
+
+const struct rtf_cmd rtf_cmd_run = {
+	.name = "run",
+	.summary = "run a task set as real periodic threads, record and summarise every job",
+	.help = help,
+	.main = run_main,
+};

@@ -1,0 +1,873 @@
+/* run.c - rtf_run_execute: run a task set for real (see rtf_run.h, run_thread.c).
+ *
+ * Order of a run, and what each step guarantees:
+ *   1. scheduler: resolve, configure with the ":ARG", assign, admit (e.g. the
+ *      SCHED_DEADLINE bandwidth); a refusal here starts nothing.
+ *   2. run directory (refused if it exists, unless --force), config.yaml, and a
+ *      check that the disk can hold the records.
+ *   3. mlockall(MCL_CURRENT | MCL_FUTURE), then every kind's init and link, then the
+ *      record buffers (one per task, sized duration/period + 2, prefaulted).
+ *   4. tracing (LTTng session) when built with it and not --no-trace.
+ *   5. one thread per task, created with explicit SCHED_OTHER attributes (so nothing
+ *      inherits a real-time policy from rtframe) and SIGINT/SIGTERM blocked; each
+ *      runs thread_init, then the plugin's apply ("create, then raise"), reads back
+ *      the kernel's view and waits at a gate. Only when every thread applied its
+ *      policy is a common t0 chosen; if any failed, no task releases at all.
+ *   6. the watchdog (SCHED_FIFO above every task), then the release.
+ *   7. the main thread stays SCHED_OTHER: it shows the progress line, turns SIGINT /
+ *      SIGTERM into "stop releasing" and wakes sleeping threads for it.
+ *   8. join, stop tracing, write instances.csv then summary.json (last: its presence
+ *      means every other file is complete), print the console summary.
+ * A thread the watchdog abandoned (runaway job) is never joined and its kind state,
+ * records and channels are deliberately leaked: it may still touch them.
+ */
+#include "rtf_run.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <inttypes.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/statvfs.h>
+#include <unistd.h>
+
+#include "rtf_chan_registry.h"
+#include "rtf_config.h"
+#include "rtf_rundir.h"
+#include "rtf_summary.h"
+#include "rtf_trace.h"
+#include "run_priv.h"
+
+#ifndef SCHED_BATCH
+#define SCHED_BATCH 3
+#endif
+#ifndef SCHED_IDLE
+#define SCHED_IDLE 5
+#endif
+
+const char *rtf_sched_policy_name(int policy)
+{
+	switch (policy) {
+	case SCHED_OTHER: return "SCHED_OTHER";
+	case SCHED_FIFO: return "SCHED_FIFO";
+	case SCHED_RR: return "SCHED_RR";
+	case SCHED_BATCH: return "SCHED_BATCH";
+	case SCHED_IDLE: return "SCHED_IDLE";
+	case SCHED_DEADLINE: return "SCHED_DEADLINE";
+	default: return "unknown";
+	}
+}
+
+/* ---- signals: SIGINT/SIGTERM stop releasing; a private signal wakes sleepers ---- */
+
+static struct run *_Atomic current_run;
+
+static void on_stop_signal(int sig)
+{
+	struct run *r = atomic_load(&current_run);
+	if (!r)
+		return;
+	int none = 0;
+	atomic_compare_exchange_strong(&r->signo, &none, sig);
+	rtf_run_request_stop(r);
+}
+
+static void on_wake_signal(int sig)
+{
+	(void)sig; /* only interrupts clock_nanosleep */
+}
+
+struct saved_signals {
+	struct sigaction intr, term, wake;
+	bool installed;
+};
+
+static void signals_install(struct run *r, struct saved_signals *sv)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof(sa));
+	sigemptyset(&sa.sa_mask);
+	sa.sa_handler = on_stop_signal; /* no SA_RESTART: the main loop's sleep returns */
+	atomic_store(&current_run, r);
+	sigaction(SIGINT, &sa, &sv->intr);
+	sigaction(SIGTERM, &sa, &sv->term);
+	sa.sa_handler = on_wake_signal;
+	sa.sa_flags = SA_RESTART; /* clock_nanosleep returns EINTR regardless */
+	sigaction(r->wake_sig, &sa, &sv->wake);
+	sv->installed = true;
+}
+
+static void signals_restore(struct run *r, struct saved_signals *sv)
+{
+	if (!sv->installed)
+		return;
+	sigaction(SIGINT, &sv->intr, NULL);
+	sigaction(SIGTERM, &sv->term, NULL);
+	sigaction(r->wake_sig, &sv->wake, NULL);
+	atomic_store(&current_run, NULL);
+	sv->installed = false;
+}
+
+/* ---- helpers ---- */
+
+static void warn_add(char *buf, size_t len, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static void warn_add(char *buf, size_t len, const char *fmt, ...)
+{
+	size_t n = strlen(buf);
+	if (n && n + 2 < len) {
+		memcpy(buf + n, "; ", 3);
+		n += 2;
+	}
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf + n, len - n, fmt, ap);
+	va_end(ap);
+}
+
+static size_t releases_of(const struct rtf_task *t, int64_t duration)
+{
+	if (t->period_ns <= 0 || t->offset_ns >= duration)
+		return 0;
+	int64_t span = duration - t->offset_ns;
+	return (size_t)((span + t->period_ns - 1) / t->period_ns); /* l_k < end */
+}
+
+static int64_t read_proc_i64(const char *path, int64_t dflt)
+{
+	FILE *f = fopen(path, "r");
+	long long v;
+	if (!f)
+		return dflt;
+	int ok = fscanf(f, "%lld", &v) == 1;
+	fclose(f);
+	return ok ? (int64_t)v : dflt;
+}
+
+/* SCHED_DEADLINE bandwidth: what the set asks for and what the kernel offers
+ * (sched_rt_runtime_us / sched_rt_period_us per CPU of the root domain). */
+static void dl_bandwidth(const struct rtf_taskset *set, double *asked, double *avail, long *ncpu)
+{
+	*asked = 0;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_assign *a = &set->tasks[i].as;
+		if (a->policy == SCHED_DEADLINE && a->dl_period_ns > 0)
+			*asked += (double)a->dl_runtime_ns / (double)a->dl_period_ns;
+	}
+	int64_t rt = read_proc_i64("/proc/sys/kernel/sched_rt_runtime_us", 950000);
+	int64_t pe = read_proc_i64("/proc/sys/kernel/sched_rt_period_us", 1000000);
+	*ncpu = sysconf(_SC_NPROCESSORS_ONLN);
+	if (*ncpu < 1)
+		*ncpu = 1;
+	*avail = rt < 0 ? (double)*ncpu : (double)rt / (double)(pe > 0 ? pe : 1) * (double)*ncpu;
+}
+
+/* One line for a task whose set-up failed. */
+static int setup_error(struct run *r, struct run_task *rt, struct rtf_diag *diag)
+{
+	const struct rtf_task *t = rt->task;
+	if (rt->init_rc < 0)
+		return rtf_diag_set(diag, rt->init_rc, NULL, 0,
+				    "task '%s': thread_init of kind '%s' failed: %s", t->name,
+				    t->kind->name, rtf_strerror(rt->init_rc));
+	int rc = rt->apply_rc;
+	const char *why = rt->diag.msg[0] ? rt->diag.msg : rtf_strerror(rc);
+	if (rc == -EPERM || rc == RTF_E_NOPRIV) {
+		if (rt->diag.msg[0] && strstr(rt->diag.msg, "--best-effort"))
+			return rtf_diag_set(diag, RTF_E_NOPRIV, NULL, 0, "%s", why);
+		return rtf_diag_set(diag, RTF_E_NOPRIV, NULL, 0,
+				    "task '%s': cannot set its %s scheduling policy (%s): real-time "
+				    "policies need root or CAP_SYS_NICE (for SCHED_FIFO also an "
+				    "rtprio limit, ulimit -r); use --best-effort to run under "
+				    "SCHED_OTHER with results flagged not real-time",
+				    t->name, rtf_sched_policy_name(t->as.policy), why);
+	}
+	if (rc == -EBUSY || rc == RTF_E_UNSCHED) {
+		if (rt->diag.msg[0] && strstr(rt->diag.msg, "bandwidth"))
+			return rtf_diag_set(diag, RTF_E_UNSCHED, NULL, 0, "%s", why);
+		double asked, avail;
+		long ncpu;
+		dl_bandwidth(r->set, &asked, &avail, &ncpu);
+		return rtf_diag_set(diag, RTF_E_UNSCHED, NULL, 0,
+				    "task '%s': the kernel refused SCHED_DEADLINE admission (%s); "
+				    "bandwidth asked %.3f (sum of runtime/period), available %.3f "
+				    "(%ld CPUs x sched_rt_runtime/sched_rt_period), minus what other "
+				    "SCHED_DEADLINE threads hold",
+				    t->name, why, asked, avail, ncpu);
+	}
+	return rtf_diag_set(diag, rc < 0 ? rc : -EIO, NULL, 0,
+			    "task '%s': scheduler '%s' could not apply its policy: %s", t->name,
+			    r->ops->name, why);
+}
+
+/* config.yaml through the run directory (tmp + rename, no symlink followed): the
+ * loader's saver writes by path, so it is handed the already-open tmp file. */
+static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
+			struct rtf_diag *diag)
+{
+	FILE *f = rtf_rundir_fopen(rd, "config.yaml", diag);
+	if (!f)
+		return -EIO;
+	char p[64];
+	snprintf(p, sizeof(p), "/proc/self/fd/%d", fileno(f));
+	char alt[PATH_MAX + 16];
+	if (access(p, W_OK) != 0) {
+		snprintf(alt, sizeof(alt), "%s/config.yaml.tmp", rd->path);
+		snprintf(p, sizeof(p), "%s", "");
+	}
+	int rc = rtf_config_save(set, p[0] ? p : alt, diag);
+	if (rc < 0) {
+		rtf_rundir_abort(rd, f, "config.yaml");
+		return rc;
+	}
+	if (fseek(f, 0, SEEK_END) != 0) /* keep our FILE consistent with the saver's writes */
+		clearerr(f);
+	return rtf_rundir_commit(rd, f, "config.yaml", diag);
+}
+
+/* ",\"assigned\":{...},\"kernel\":{...},..." plus the kind's report, for summary.json */
+static char *task_extra(struct run_task *rt, bool report)
+{
+	char *buf = NULL;
+	size_t len = 0;
+	FILE *m = open_memstream(&buf, &len);
+	if (!m)
+		return NULL;
+	const struct rtf_assign *a = &rt->task->as;
+	fprintf(m,
+		",\"assigned\":{\"policy\":\"%s\",\"priority\":%d,\"nice\":%d,\"cpu\":%d,"
+		"\"runtime_ns\":%" PRId64 ",\"deadline_ns\":%" PRId64 ",\"period_ns\":%" PRId64
+		",\"rank\":%d}",
+		rtf_sched_policy_name(a->policy), a->priority, a->nice, a->cpu, a->dl_runtime_ns,
+		a->dl_deadline_ns, a->dl_period_ns, a->rank);
+	if (rt->created && rt->kattr_rc == 0) {
+		const struct rtf_sched_attr *k = &rt->kattr;
+		fprintf(m,
+			",\"kernel\":{\"policy\":\"%s\",\"policy_id\":%u,\"priority\":%u,\"nice\":%d,"
+			"\"runtime_ns\":%" PRIu64 ",\"deadline_ns\":%" PRIu64 ",\"period_ns\":%" PRIu64
+			",\"flags\":%" PRIu64 ",\"cpus\":[",
+			rtf_sched_policy_name((int)k->sched_policy), k->sched_policy,
+			k->sched_priority, k->sched_nice, k->sched_runtime, k->sched_deadline,
+			k->sched_period, k->sched_flags);
+		for (int c = 0, first = 1; rt->cpus_rc == 0 && c < CPU_SETSIZE; c++)
+			if (CPU_ISSET(c, &rt->cpus)) {
+				fprintf(m, first ? "%d" : ",%d", c);
+				first = 0;
+			}
+		fputs("]}", m);
+	} else {
+		fputs(",\"kernel\":null", m);
+	}
+	fprintf(m, ",\"records_truncated\":%s,\"unrecorded_jobs\":%" PRIu64 ",\"runaway\":%s",
+		atomic_load(&rt->unrecorded) ? "true" : "false", atomic_load(&rt->unrecorded),
+		atomic_load(&rt->abandoned) ? "true" : "false");
+	if (report && rt->inited)
+		rtf_kind_report(rt->task->kind, rt->state, m);
+	if (fclose(m) != 0) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
+}
+
+static void progress_line(struct run *r, bool final)
+{
+	int64_t now = rtf_now_ns(), el = now > r->t0 ? now - r->t0 : 0;
+	if (el > r->end - r->t0)
+		el = r->end - r->t0;
+	uint64_t jobs = 0, miss = 0, skip = 0;
+	for (unsigned i = 0; i < r->n; i++) {
+		jobs += atomic_load_explicit(&r->t[i].jobs, memory_order_relaxed);
+		miss += atomic_load_explicit(&r->t[i].late, memory_order_relaxed);
+		skip += atomic_load_explicit(&r->t[i].skipped, memory_order_relaxed);
+	}
+	char e[16], d[16];
+	rtf_duration_human(el, e, sizeof(e));
+	rtf_duration_human(r->end - r->t0, d, sizeof(d));
+	fprintf(stderr, "\r\033[K%s  %s / %s  jobs %" PRIu64 "  misses %" PRIu64 "%s", r->set->name,
+		e, d, jobs, miss + skip, final ? "\n" : "");
+	fflush(stderr);
+}
+
+static bool task_finished(struct run_task *rt)
+{
+	return !rt->created || atomic_load(&rt->abandoned) ||
+	       atomic_load_explicit(&rt->phase, memory_order_acquire) == RTF_PH_DONE;
+}
+
+/* ---- the run ---- */
+
+int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
+		    struct rtf_run_result *res, struct rtf_diag *diag)
+{
+	memset(res, 0, sizeof(*res));
+	struct run *r = calloc(1, sizeof(*r));
+	if (!r)
+		return rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+	int rc = 0;
+	struct rtf_rundir rd = { .fd = -1 };
+	struct rtf_chan_registry *reg = NULL;
+	struct rtf_trace_session *sess = NULL;
+	struct saved_signals sv = { .installed = false };
+	bool traced = false, locked = false, gate_init = false, leak = false;
+	int64_t t_done = 0;
+	char warning[1024] = "";
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	r->set = set;
+	r->opts = opts;
+	atomic_init(&r->stop_ns, INT64_MAX);
+	r->wake_sig = SIGRTMIN + 6;
+
+	/* 1. scheduler */
+	const char *arg = NULL;
+	r->ops = rtf_sched_resolve(set->scheduler, &arg, diag);
+	if (!r->ops) {
+		free(r);
+		return -EINVAL;
+	}
+	if (!RTF_SCHED_HAS(r->ops, apply)) {
+		rc = rtf_diag_set(diag, RTF_E_NOTSUP, set->path, rtf_config_line(set, "scheduler"),
+				  "scheduler '%s' is simulation-only (it has no apply op); use "
+				  "rtframe simulate",
+				  r->ops->name);
+		free(r);
+		return rc;
+	}
+	r->ctx = opts->sched;
+	r->ctx.arg = arg;
+	r->ctx.set = set;
+	r->ctx.best_effort = opts->best_effort || opts->sched.best_effort;
+	if (!r->ctx.partition)
+		r->ctx.partition = set->partition;
+	if (r->ctx.prio_min == 0 && r->ctx.prio_max == 0) {
+		r->ctx.prio_min = 10;
+		r->ctx.prio_max = 89;
+	}
+	if (RTF_SCHED_HAS(r->ops, configure) && (rc = r->ops->configure(arg, diag)) < 0)
+		goto out_bad;
+	if (opts->duration_ns > 0)
+		set->duration_ns = opts->duration_ns;
+	if (set->duration_ns <= 0) {
+		rc = rtf_diag_set(diag, -EINVAL, set->path, rtf_config_line(set, "duration"),
+				  "duration must be > 0");
+		goto out_bad;
+	}
+	if ((rc = rtf_sched_assign(r->ops, set, &r->ctx, diag)) < 0)
+		goto out_bad;
+	if (!r->ctx.best_effort && (rc = rtf_sched_admit(r->ops, set, diag)) < 0) {
+		if (rc == -EBUSY || rc == RTF_E_UNSCHED || rc == -EPERM || rc == RTF_E_NOPRIV)
+			res->failed = 1;
+		goto out_bad;
+	}
+	r->n = set->n_tasks;
+	r->t = calloc(r->n ? r->n : 1, sizeof(*r->t));
+	if (!r->t) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto out_bad;
+	}
+	int64_t maxT = 0;
+	size_t total_cap = 0;
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		rt->run = r;
+		rt->task = &set->tasks[i];
+		rt->idx = i;
+		rt->cap = releases_of(rt->task, set->duration_ns) + 2;
+		atomic_init(&rt->cur_job, -1);
+		total_cap += rt->cap;
+		if (rt->task->period_ns > maxT)
+			maxT = rt->task->period_ns;
+	}
+	r->grace = maxT > RTF_RUN_GRACE_NS ? maxT : RTF_RUN_GRACE_NS;
+
+	/* 2. run directory */
+	if (opts->out_dir) {
+		rc = rtf_rundir_create(&rd, opts->out_dir, opts->force, diag);
+	} else {
+		char base[PATH_MAX - 8], p[PATH_MAX];
+		if ((rc = rtf_rundir_default_path(base, sizeof(base), set->name)) < 0) {
+			rtf_diag_set(diag, rc, NULL, 0, "cannot make a default output path");
+			goto out_bad;
+		}
+		for (int k = 1; k < 100; k++) {
+			if (k == 1)
+				snprintf(p, sizeof(p), "%s", base);
+			else
+				snprintf(p, sizeof(p), "%s-%d", base, k);
+			struct rtf_diag d2 = { "" };
+			rc = rtf_rundir_create(&rd, p, false, &d2);
+			if (rc != RTF_E_EXISTS) {
+				if (rc < 0)
+					rtf_diag_set(diag, rc, NULL, 0, "%s", d2.msg);
+				break;
+			}
+		}
+	}
+	if (rc < 0)
+		goto out_bad;
+	snprintf(res->out_dir, sizeof(res->out_dir), "%s", rd.path);
+	signals_install(r, &sv);
+	if ((rc = write_config(&rd, set, diag)) < 0) {
+		res->failed = 1;
+		goto out_discard;
+	}
+	struct statvfs vfs;
+	if (fstatvfs(rd.fd, &vfs) == 0) {
+		uint64_t need = (uint64_t)total_cap * 96u + (1u << 20);
+		uint64_t have = (uint64_t)vfs.f_bavail * vfs.f_frsize;
+		if (have < need) {
+			rc = rtf_diag_set(diag, -ENOSPC, NULL, 0,
+					  "%s: not enough free space for this run's records (need "
+					  "about %" PRIu64 " KiB, %" PRIu64 " KiB free)",
+					  rd.path, need / 1024, have / 1024);
+			res->failed = 1;
+			goto out_discard;
+		}
+	}
+
+	/* 3. memory, kinds, record buffers */
+	if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
+		locked = true;
+	} else if (!r->ctx.best_effort) {
+		rc = rtf_diag_set(diag, RTF_E_NOPRIV, NULL, 0,
+				  "mlockall failed (%s): locking memory needs root or CAP_IPC_LOCK "
+				  "(or a large enough ulimit -l); use --best-effort to run anyway",
+				  strerror(errno));
+		res->failed = 1;
+		goto out_discard;
+	} else {
+		warn_add(warning, sizeof(warning), "memory not locked (mlockall: %s)",
+			 strerror(errno));
+	}
+	if (!(reg = rtf_chan_registry_new(set))) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto out_fini;
+	}
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		struct rtf_task_env env;
+		rtf_task_env_init(&env, set, i, opts->seed, reg);
+		rc = rt->task->kind->init(rt->task, &env, &rt->state, diag);
+		if (rc < 0) {
+			rtf_diag_set(diag, rc, set->path, rt->task->line,
+				     "task '%s': kind '%s' init failed: %s", rt->task->name,
+				     rt->task->kind->name, rtf_strerror(rc));
+			goto out_fini; /* bad input: exit 2 */
+		}
+		rt->inited = true;
+	}
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		struct rtf_task_env env;
+		rtf_task_env_init(&env, set, i, opts->seed, reg);
+		if ((rc = rtf_kind_link(rt->task->kind, rt->state, &env, diag)) < 0) {
+			rtf_diag_set(diag, rc, set->path, rt->task->line,
+				     "task '%s': kind '%s' link failed: %s", rt->task->name,
+				     rt->task->kind->name, rtf_strerror(rc));
+			goto out_fini;
+		}
+	}
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		rt->rec = calloc(rt->cap, sizeof(*rt->rec));
+		if (!rt->rec) {
+			rc = rtf_diag_set(diag, -ENOMEM, NULL, 0,
+					  "task '%s': cannot allocate records for %zu jobs "
+					  "(shorten the duration)",
+					  rt->task->name, rt->cap);
+			res->failed = 1;
+			goto out_fini;
+		}
+		memset(rt->rec, 0, rt->cap * sizeof(*rt->rec)); /* prefault */
+	}
+	if (read_proc_i64("/proc/sys/kernel/sched_rt_runtime_us", 0) < 0)
+		warn_add(warning, sizeof(warning),
+			 "kernel RT throttling is disabled (sched_rt_runtime_us = -1): a runaway "
+			 "job holds its CPU until the watchdog demotes it");
+
+	/* 4. tracing */
+	if (!opts->no_trace && rtf_trace_available()) {
+		char abs[PATH_MAX], tdir[PATH_MAX + 8];
+		if (!realpath(rd.path, abs))
+			snprintf(abs, sizeof(abs), "%s", rd.path);
+		snprintf(tdir, sizeof(tdir), "%s/trace", abs);
+		double rate = 0;
+		for (unsigned i = 0; i < r->n; i++)
+			rate += 1e9 / (double)set->tasks[i].period_ns;
+		struct rtf_trace_opts to = { .external = opts->trace_external,
+					     .events_per_sec = rate,
+					     .duration_ns = set->duration_ns };
+		if ((rc = rtf_trace_begin(set, tdir, &to, &sess, diag)) < 0) {
+			struct rtf_diag d2 = { "" };
+			rtf_diag_set(&d2, rc, NULL, 0, "tracing could not start: %s (use --no-trace "
+				     "to run without tracing)", diag->msg[0] ? diag->msg : rtf_strerror(rc));
+			*diag = d2;
+			res->failed = 1;
+			goto out_fini;
+		}
+		traced = true;
+	}
+
+	/* 5. threads */
+	pthread_mutex_init(&r->mu, NULL);
+	pthread_condattr_t ca;
+	pthread_condattr_init(&ca);
+	pthread_condattr_setclock(&ca, CLOCK_MONOTONIC);
+	pthread_cond_init(&r->cv, &ca);
+	pthread_condattr_destroy(&ca);
+	gate_init = true;
+	sigset_t block, old;
+	sigemptyset(&block);
+	sigaddset(&block, SIGINT);
+	sigaddset(&block, SIGTERM);
+	pthread_sigmask(SIG_BLOCK, &block, &old);
+	pthread_attr_t at;
+	pthread_attr_init(&at);
+	pthread_attr_setinheritsched(&at, PTHREAD_EXPLICIT_SCHED);
+	pthread_attr_setschedpolicy(&at, SCHED_OTHER);
+	struct sched_param sp = { .sched_priority = 0 };
+	pthread_attr_setschedparam(&at, &sp);
+	pthread_attr_setstacksize(&at, RTF_RUN_STACK_SIZE);
+	int create_rc = 0;
+	for (unsigned i = 0; i < r->n && create_rc == 0; i++) {
+		struct run_task *rt = &r->t[i];
+		create_rc = -pthread_create(&rt->th, &at, rtf_run_task_main, rt);
+		rt->created = create_rc == 0;
+		if (create_rc < 0)
+			rc = rtf_diag_set(diag, create_rc, NULL, 0, "task '%s': cannot create its "
+					  "thread: %s", rt->task->name, strerror(-create_rc));
+	}
+	pthread_attr_destroy(&at);
+	unsigned n_created = 0;
+	for (unsigned i = 0; i < r->n; i++)
+		n_created += r->t[i].created;
+
+	/* the gate: every created thread has applied its policy (or failed) */
+	pthread_mutex_lock(&r->mu);
+	struct timespec lim = rtf_ns_to_ts(rtf_now_ns() + RTF_RUN_READY_TIMEOUT_NS);
+	int wrc = 0;
+	while (r->ready < n_created && wrc != ETIMEDOUT)
+		wrc = pthread_cond_timedwait(&r->cv, &r->mu, &lim);
+	bool abort_run = create_rc < 0 || r->ready < n_created;
+	if (r->ready < n_created && create_rc == 0)
+		rc = rtf_diag_set(diag, -ETIMEDOUT, NULL, 0,
+				  "%u of %u task threads did not finish set-up (thread_init, apply) "
+				  "within 30 s",
+				  n_created - r->ready, n_created);
+	for (unsigned i = 0; !abort_run && i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		if (rt->init_rc < 0 || rt->apply_rc < 0) {
+			rc = setup_error(r, rt, diag);
+			abort_run = true;
+		}
+	}
+	if (abort_run) {
+		r->go = -1;
+		pthread_cond_broadcast(&r->cv);
+		pthread_mutex_unlock(&r->mu);
+		pthread_sigmask(SIG_SETMASK, &old, NULL);
+		for (unsigned i = 0; i < r->n; i++) {
+			if (!r->t[i].created)
+				continue;
+			struct timespec jl;
+			clock_gettime(CLOCK_REALTIME, &jl);
+			jl.tv_sec += 5;
+			if (pthread_timedjoin_np(r->t[i].th, NULL, &jl) != 0) {
+				pthread_detach(r->t[i].th);
+				leak = true; /* stuck in thread_init: its state stays allocated */
+			}
+		}
+		res->failed = 1;
+		goto out_trace;
+	}
+	/* the kernel's view decides the watchdog's priority and the real_time flag */
+	bool all_rt = !r->ctx.best_effort;
+	int max_prio = 0;
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		uint32_t p = rt->kattr_rc == 0 ? rt->kattr.sched_policy : SCHED_OTHER;
+		if (p == SCHED_FIFO || p == SCHED_RR) {
+			if ((int)rt->kattr.sched_priority > max_prio)
+				max_prio = (int)rt->kattr.sched_priority;
+		} else if (p != SCHED_DEADLINE) {
+			all_rt = false;
+		}
+		if (rt->fallback_other)
+			warn_add(warning, sizeof(warning),
+				 "task '%s': the scheduler's apply failed under --best-effort, "
+				 "plain SCHED_OTHER used",
+				 rt->task->name);
+	}
+	res->real_time = all_rt;
+
+	/* 6. watchdog, then release */
+	pthread_attr_init(&at);
+	pthread_attr_setinheritsched(&at, PTHREAD_EXPLICIT_SCHED);
+	pthread_attr_setstacksize(&at, 256 * 1024);
+	r->t0 = rtf_now_ns() + RTF_RUN_LEAD_NS;
+	r->end = r->t0 + set->duration_ns;
+	int wd_prio = max_prio + 1 > 99 ? 99 : max_prio + 1;
+	if (!r->ctx.best_effort) {
+		pthread_attr_setschedpolicy(&at, SCHED_FIFO);
+		sp.sched_priority = wd_prio;
+		pthread_attr_setschedparam(&at, &sp);
+		r->wd_created = pthread_create(&r->wd, &at, rtf_run_watchdog_main, r) == 0;
+	}
+	if (!r->wd_created) {
+		pthread_attr_setschedpolicy(&at, SCHED_OTHER);
+		sp.sched_priority = 0;
+		pthread_attr_setschedparam(&at, &sp);
+		r->wd_created = pthread_create(&r->wd, &at, rtf_run_watchdog_main, r) == 0;
+		if (!r->ctx.best_effort)
+			warn_add(warning, sizeof(warning),
+				 "the watchdog could not get SCHED_FIFO %d and runs SCHED_OTHER",
+				 wd_prio);
+	}
+	pthread_attr_destroy(&at);
+	if (!r->wd_created)
+		warn_add(warning, sizeof(warning), "no watchdog thread (pthread_create failed)");
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+	rtf_trace_run_begin(set->name, set->scheduler, set->duration_ns);
+	for (unsigned i = 0; i < r->n; i++)
+		rtf_trace_task(i, &set->tasks[i]);
+	r->go = 1;
+	pthread_cond_broadcast(&r->cv);
+	pthread_mutex_unlock(&r->mu);
+
+	/* 7. wait: progress line, stop requests, done */
+	bool progress = opts->progress && !opts->quiet && isatty(STDERR_FILENO);
+	int64_t next_print = r->t0;
+	bool stop_seen = false;
+	for (;;) {
+		bool all = true;
+		for (unsigned i = 0; i < r->n; i++)
+			all &= task_finished(&r->t[i]);
+		if (all)
+			break;
+		if (r->stop_flag) {
+			/* wake the sleepers (again every tick: one may have been between its
+			 * end check and its clock_nanosleep when the last signal came) */
+			for (unsigned i = 0; i < r->n; i++)
+				if (!task_finished(&r->t[i]) &&
+				    atomic_load(&r->t[i].phase) == RTF_PH_SLEEP)
+					pthread_kill(r->t[i].th, r->wake_sig);
+			if (!stop_seen && r->wd_created)
+				pthread_kill(r->wd, r->wake_sig); /* the end moved: recompute */
+			stop_seen = true;
+		}
+		int64_t now = rtf_now_ns();
+		if (progress && now >= next_print) {
+			progress_line(r, false);
+			next_print = now + 250 * RTF_NS_PER_MS;
+		}
+		struct timespec tick = { 0, 50 * 1000 * 1000 };
+		nanosleep(&tick, NULL); /* EINTR on SIGINT/SIGTERM: handled next round */
+	}
+	t_done = rtf_now_ns();
+	if (progress)
+		progress_line(r, true);
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		if (atomic_load(&rt->abandoned)) {
+			pthread_detach(rt->th);
+			leak = true;
+		} else {
+			pthread_join(rt->th, NULL);
+		}
+	}
+	if (r->wd_created) {
+		atomic_store(&r->wd_quit, true);
+		pthread_kill(r->wd, r->wake_sig);
+		pthread_join(r->wd, NULL);
+	}
+	res->interrupted = atomic_load(&r->signo) != 0;
+
+	uint64_t jobs = 0, misses = 0;
+	for (unsigned i = 0; i < r->n; i++) {
+		jobs += atomic_load(&r->t[i].jobs);
+		misses += atomic_load(&r->t[i].late) + atomic_load(&r->t[i].skipped);
+	}
+	rtf_trace_run_end(set->name, jobs, misses, res->interrupted);
+
+out_trace:;
+	struct rtf_trace_stats tst;
+	memset(&tst, 0, sizeof(tst));
+	if (traced) {
+		if (rtf_trace_end(sess, &tst) < 0 && !tst.warning[0])
+			snprintf(tst.warning, sizeof(tst.warning), "tracing did not stop cleanly");
+		sess = NULL;
+		res->trace_discarded = tst.discarded;
+		if (tst.warning[0])
+			warn_add(warning, sizeof(warning), "%s", tst.warning);
+		if (tst.discarded > 0 || tst.lost_packets > 0)
+			warn_add(warning, sizeof(warning),
+				 "the trace LOST %" PRIu64 " events (%" PRIu64
+				 " packets): trace incomplete; instances.csv is complete",
+				 tst.discarded, tst.lost_packets);
+	}
+	if (res->failed && r->go != 1)
+		goto out_fini; /* nothing ran */
+
+	/* 8. results */
+	uint64_t *skipped = calloc(r->n ? r->n : 1, sizeof(*skipped));
+	uint64_t *dropped = calloc(r->n ? r->n : 1, sizeof(*dropped));
+	char **extra = calloc(r->n ? r->n : 1, sizeof(*extra));
+	size_t total = 0;
+	for (unsigned i = 0; i < r->n; i++)
+		total += atomic_load_explicit(&r->t[i].n, memory_order_acquire);
+	if (!skipped || !dropped || !extra || rtf_recset_reserve(&rs, total) < 0) {
+		free(skipped);
+		free(dropped);
+		free(extra);
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory collecting the records");
+		res->failed = 1;
+		goto out_fini;
+	}
+	char failmsg[1024] = "";
+	for (unsigned i = 0; i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		if (rtf_recset_task(&rs, rt->task->name) != (int)i) {
+			rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+			res->failed = 1;
+		}
+		size_t n = atomic_load_explicit(&rt->n, memory_order_acquire);
+		for (size_t j = 0; j < n; j++)
+			rs.rec[rs.n++] = rt->rec[j];
+		skipped[i] = atomic_load(&rt->skipped);
+		dropped[i] = atomic_load(&rt->dropped);
+		res->jobs += atomic_load(&rt->jobs);
+		res->misses += atomic_load(&rt->late) + skipped[i];
+		res->skipped += skipped[i];
+		extra[i] = task_extra(rt, !atomic_load(&rt->abandoned));
+		if (atomic_load(&rt->unrecorded))
+			warn_add(warning, sizeof(warning),
+				 "task '%s': record buffer full, %" PRIu64 " jobs not recorded",
+				 rt->task->name, atomic_load(&rt->unrecorded));
+		if (rt->job_rc < 0 && !failmsg[0])
+			snprintf(failmsg, sizeof(failmsg), "task '%s' job %" PRId64 " failed: %s",
+				 rt->task->name, rt->job_rc_k, rtf_strerror(rt->job_rc));
+		if (rt->loop_rc < 0 && !failmsg[0])
+			snprintf(failmsg, sizeof(failmsg), "task '%s': clock_nanosleep failed: %s",
+				 rt->task->name, rtf_strerror(rt->loop_rc));
+	}
+	if (atomic_load(&r->wd_fired) > 0)
+		snprintf(failmsg, sizeof(failmsg), "%s", r->wd_msg);
+	if (atomic_load(&r->failed) && !failmsg[0])
+		snprintf(failmsg, sizeof(failmsg), "the run failed");
+	res->failed = failmsg[0] != 0;
+
+	struct rtf_summary_meta meta = {
+		.mode = "run",
+		.scheduler = set->scheduler,
+		.duration_ns = set->duration_ns,
+		.elapsed_ns = t_done > r->t0 ? t_done - r->t0 : 0,
+		.interrupted = res->interrupted,
+		.real_time = res->real_time,
+		.traced = traced,
+		.trace_complete = traced && tst.complete && tst.discarded == 0,
+		.trace_discarded = tst.discarded,
+		.warning = warning[0] ? warning : NULL,
+		.skipped = skipped,
+		.task_extra_json = (const char *const *)extra,
+		.failed = res->failed,
+		.error = failmsg[0] ? failmsg : NULL,
+		.dropped = dropped,
+	};
+	char top_extra[256];
+	snprintf(top_extra, sizeof(top_extra),
+		 ",\"best_effort\":%s,\"seed\":%" PRIu64 ",\"t0_monotonic_ns\":%" PRId64, r->ctx.best_effort ? "true" : "false", opts->seed, r->t0);
+	meta.extra_json = top_extra;
+
+	int wrc2 = 0;
+	FILE *f = rtf_rundir_fopen(&rd, "instances.csv", diag);
+	if (!f || (wrc2 = rtf_recset_write_csv(&rs, f)) < 0) {
+		if (f) {
+			rtf_rundir_abort(&rd, f, "instances.csv");
+			rtf_diag_set(diag, wrc2, NULL, 0, "%s/instances.csv: cannot write: %s", rd.path,
+				     strerror(-wrc2));
+		}
+		rc = wrc2 < 0 ? wrc2 : -EIO;
+	} else {
+		rc = rtf_rundir_commit(&rd, f, "instances.csv", diag);
+	}
+	if (rc == 0) {
+		f = rtf_rundir_fopen(&rd, "summary.json", diag);
+		if (!f || (wrc2 = rtf_summary_write_json(f, &meta, set, &rs)) < 0) {
+			if (f) {
+				rtf_rundir_abort(&rd, f, "summary.json");
+				rtf_diag_set(diag, wrc2, NULL, 0, "%s/summary.json: cannot write: %s",
+					     rd.path, rtf_strerror(wrc2));
+			}
+			rc = wrc2 < 0 ? wrc2 : -EIO;
+		} else {
+			rc = rtf_rundir_commit(&rd, f, "summary.json", diag);
+		}
+	}
+	if (!opts->quiet)
+		rtf_summary_print(stdout, &meta, set, &rs);
+	if (traced && (tst.discarded > 0 || tst.lost_packets > 0))
+		fprintf(stderr, "rtframe: WARNING: the trace lost %" PRIu64 " events; %s/trace is "
+			"INCOMPLETE (instances.csv is complete)\n", tst.discarded, rd.path);
+	if (rc < 0) {
+		res->failed = 1; /* a write error: nothing is left looking complete */
+	} else if (res->failed) {
+		rc = rtf_diag_set(diag, atomic_load(&r->wd_fired) ? -ETIMEDOUT : -ECANCELED, NULL,
+				  0, "%s (partial results in %s)", failmsg, rd.path);
+	}
+	for (unsigned i = 0; i < r->n; i++)
+		free(extra[i]);
+	free(extra);
+	free(skipped);
+	free(dropped);
+	goto out_fini_kept;
+
+out_discard:
+	signals_restore(r, &sv);
+	rtf_rundir_discard(&rd);
+	goto out_bad;
+
+out_fini:
+	/* failed before or at the start: nothing ran, nothing of it is kept */
+	if (sess) {
+		struct rtf_trace_stats ignore;
+		rtf_trace_end(sess, &ignore);
+	}
+	rtf_rundir_discard(&rd);
+	res->out_dir[0] = '\0';
+out_fini_kept:
+	signals_restore(r, &sv);
+	for (unsigned i = 0; r->t && i < r->n; i++) {
+		struct run_task *rt = &r->t[i];
+		if (atomic_load(&rt->abandoned) || (rt->created && !task_finished(rt)))
+			continue; /* may still run: leave its state and records alone */
+		if (rt->inited)
+			rtf_kind_fini(rt->task->kind, rt->state);
+		free(rt->rec);
+	}
+	if (!leak) {
+		rtf_chan_registry_free(reg);
+		if (gate_init) {
+			pthread_mutex_destroy(&r->mu);
+			pthread_cond_destroy(&r->cv);
+		}
+	}
+	if (locked)
+		munlockall();
+	rtf_rundir_close(&rd);
+	rtf_recset_free(&rs);
+	if (!leak) {
+		free(r->t);
+		free(r);
+	}
+	return rc;
+
+out_bad:
+	free(r->t);
+	free(r);
+	return rc;
+}

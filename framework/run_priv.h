@@ -1,0 +1,131 @@
+/* run_priv.h - state shared by the runtime's files (run.c: set-up, output; run_thread.c:
+ * the task threads' release loop and the watchdog). Not a public API.
+ *
+ * Ownership rules (what makes the job path lock-free):
+ *  - everything in struct run_task above "job path" is written by the main thread
+ *    before the task's thread exists, or by the task's thread before it reports
+ *    ready at the gate (mutex + condvar, set-up only), and read by main after that;
+ *  - during the run, a task thread writes only its own records and its own atomics;
+ *    the main thread and the watchdog only read them (acquire) or flip the run-wide
+ *    stop state; nobody takes a lock;
+ *  - after the join (or after the watchdog abandoned a thread) main reads records
+ *    [0, n) with acquire ordering, never beyond.
+ */
+#ifndef RTF_RUN_PRIV_H
+#define RTF_RUN_PRIV_H
+
+#include <pthread.h>
+#include <sched.h>
+#include <stdatomic.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "rtf_record.h"
+#include "rtf_run.h"
+#include "rtf_sched.h"
+#include "rtf_sched_os.h"
+#include "rtf_task.h"
+#include "rtf_time.h"
+
+/* Thread stacks: size, and how much of it is touched before the first release (with
+ * mlockall(MCL_FUTURE) the whole mapping is locked and populated anyway). */
+#define RTF_RUN_STACK_SIZE (512u * 1024u)
+#define RTF_RUN_STACK_PREFAULT (256u * 1024u)
+/* Lead time between choosing t0 and the first possible release. */
+#define RTF_RUN_LEAD_NS (50 * RTF_NS_PER_MS)
+/* Watchdog grace after the end of the run plus one period: max(this, longest period). */
+#define RTF_RUN_GRACE_NS (200 * RTF_NS_PER_MS)
+/* How long set-up (thread_init, apply) may take before the run is abandoned. */
+#define RTF_RUN_READY_TIMEOUT_NS (30 * RTF_NS_PER_S)
+
+enum rtf_run_phase {
+	RTF_PH_SETUP = 0, /* thread_init, apply, waiting at the gate */
+	RTF_PH_LOOP,      /* between jobs, deciding */
+	RTF_PH_SLEEP,     /* in clock_nanosleep until the next release */
+	RTF_PH_JOB,       /* inside the kind's job */
+	RTF_PH_DONE,      /* loop left; the thread is about to exit */
+};
+
+struct run;
+
+struct run_task {
+	struct run *run;
+	struct rtf_task *task;
+	unsigned idx;
+	void *state;            /* the kind's state (init) */
+	bool inited;
+	pthread_t th;
+	bool created;
+
+	/* set-up results: written by the task's thread before it reaches the gate */
+	int init_rc;            /* kind thread_init */
+	int apply_rc;           /* scheduler apply */
+	struct rtf_diag diag;   /* apply's message */
+	bool fallback_other;    /* --best-effort: the plugin's apply failed, SCHED_OTHER used */
+	struct rtf_sched_attr kattr; /* the kernel's view after apply (sched_getattr) */
+	int kattr_rc;
+	cpu_set_t cpus;         /* affinity after apply */
+	int cpus_rc;
+
+	/* records: buffer sized before the run, never grown */
+	struct rtf_record *rec;
+	size_t cap;
+
+	/* job path: written by the task's thread only */
+	_Atomic pid_t tid;
+	_Atomic size_t n;       /* records written (release) */
+	_Atomic uint64_t jobs, late, skipped, dropped, unrecorded;
+	_Atomic int64_t cur_job; /* job in progress, -1 none */
+	_Atomic int phase;      /* enum rtf_run_phase */
+	int job_rc;             /* a job's error (<0), read after the thread is done */
+	int64_t job_rc_k;
+	int loop_rc;            /* the release loop's own error (clock_nanosleep) */
+
+	/* watchdog */
+	_Atomic bool abandoned; /* demoted and left running; never joined, state leaked */
+};
+
+struct run {
+	struct rtf_taskset *set;
+	const struct rtf_run_opts *opts;
+	const struct rtf_sched_ops *ops;
+	struct rtf_sched_ctx ctx;
+	struct run_task *t;
+	unsigned n;
+
+	/* the start gate (set-up only; never touched on the job path) */
+	pthread_mutex_t mu;
+	pthread_cond_t cv;
+	unsigned ready;         /* threads that finished set-up */
+	int go;                 /* 0 wait, 1 release, -1 abort */
+
+	int64_t t0;             /* absolute CLOCK_MONOTONIC start of the timeline */
+	int64_t end;            /* t0 + duration */
+	int64_t grace;
+	_Atomic int64_t stop_ns; /* when a stop was requested (INT64_MAX: none) */
+	volatile int stop_flag; /* rtf_sleep_until's stop */
+	_Atomic int signo;      /* SIGINT/SIGTERM that stopped the run, 0 none */
+	_Atomic bool failed;    /* a job's error or the watchdog */
+	int wake_sig;
+
+	/* watchdog */
+	pthread_t wd;
+	bool wd_created;
+	_Atomic bool wd_quit;
+	_Atomic int wd_fired;   /* tasks it abandoned */
+	char wd_msg[512];       /* first runaway, written by the watchdog before wd_fired++ */
+};
+
+/* run_thread.c */
+void *rtf_run_task_main(void *arg);
+void *rtf_run_watchdog_main(void *arg);
+/* Stop releasing (a signal, a job's error, the watchdog): async-signal-safe. */
+void rtf_run_request_stop(struct run *r);
+/* min(end of the run, moment a stop was requested) */
+static inline int64_t rtf_run_end_eff(struct run *r)
+{
+	int64_t s = atomic_load_explicit(&r->stop_ns, memory_order_acquire);
+	return s < r->end ? s : r->end;
+}
+
+#endif

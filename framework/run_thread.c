@@ -1,0 +1,293 @@
+/* run_thread.c - a task's periodic thread (set-up, then the release loop) and the
+ * watchdog thread of a run.
+ *
+ * Release loop (cf. cyclictest's, but counting what cyclictest hides):
+ *   arrival l_k = t0 + offset + k * period, slept to with
+ *   clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME); only releases with l_k before
+ *   the end of the run (t0 + duration, or the moment of a stop) belong to the run.
+ *   Per job: s = now, c0 = thread CPU clock, job(), c1, f = now, cpu = sched_getcpu();
+ *   c = c1 - c0, so preemption is excluded (the paper's execution time), and reading
+ *   s before c0 and f after c1 keeps c <= f - s.
+ *
+ * When a job k is due (l_k <= now) the loop decides:
+ *   on_overrun: continue   it runs, however late (the next one follows at once)
+ *   on_overrun: skip       it is dropped when its whole period has elapsed
+ *                          (l_{k+1} <= now): it can no longer start on time and a newer
+ *                          release is already due; with D <= T its deadline has passed
+ *   either mode, after the end of the run: a pending job whose deadline has passed
+ *                          is dropped instead of started, so the run ends within about
+ *                          one period of its duration even under overload
+ * A dropped job is counted (skipped, and dropped when after the end), traced with
+ * rtf_trace_skip, and is a miss; it has no row in instances.csv, since it never ran.
+ *
+ * The job path (everything after the gate) allocates nothing, prints nothing and
+ * takes no lock: records go into a buffer sized before the run (when full, recording
+ * stops for that task and the summary flags it), counters are atomics.
+ *
+ * Watchdog: a thread above every task (SCHED_FIFO, one above the highest task
+ * priority, capped at 99) that sleeps until the end of the run plus one period plus a
+ * grace, per task. A task whose thread has not finished by then (a runaway job) is
+ * demoted to SCHED_IDLE, abandoned, and the run is marked failed.
+ */
+#include "run_priv.h"
+
+#include <errno.h>
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "rtf_trace.h"
+
+#ifndef SCHED_IDLE
+#define SCHED_IDLE 5
+#endif
+
+void rtf_run_request_stop(struct run *r)
+{
+	int64_t none = INT64_MAX;
+	atomic_compare_exchange_strong(&r->stop_ns, &none, rtf_now_ns());
+	r->stop_flag = 1;
+}
+
+static void __attribute__((noinline)) prefault_stack(void)
+{
+	volatile unsigned char buf[RTF_RUN_STACK_PREFAULT];
+	for (size_t i = 0; i < sizeof(buf); i += 4096)
+		buf[i] = 0;
+	buf[sizeof(buf) - 1] = 0;
+}
+
+static bool policy_is_rt(uint32_t p)
+{
+	return p == SCHED_FIFO || p == SCHED_RR || p == SCHED_DEADLINE;
+}
+
+/* --best-effort when the plugin's apply failed or left a real-time policy: plain
+ * SCHED_OTHER, nice 0, pinned to the assigned CPU if any. */
+static int apply_other(const struct rtf_task *t)
+{
+	struct rtf_sched_attr a = { .size = sizeof(a), .sched_policy = SCHED_OTHER };
+	int rc = rtf_sched_setattr(0, &a, 0);
+	if (rc == 0 && t->as.cpu >= 0) {
+		cpu_set_t set;
+		CPU_ZERO(&set);
+		CPU_SET(t->as.cpu, &set);
+		if (sched_setaffinity(0, sizeof(set), &set) < 0)
+			rc = -errno;
+	}
+	return rc;
+}
+
+/* Set-up on the task's own thread: name, stack, thread_init (before the policy is
+ * raised), apply, and the kernel's view. Returns at the gate's verdict: 1 go, -1 abort. */
+static int thread_setup(struct run_task *rt)
+{
+	struct run *r = rt->run;
+	const struct rtf_task *t = rt->task;
+	atomic_store(&rt->tid, rtf_gettid());
+	char name[16];
+	snprintf(name, sizeof(name), "%s", t->name); /* the kernel keeps 15 chars */
+	pthread_setname_np(pthread_self(), name);
+	prefault_stack();
+
+	rt->init_rc = rtf_kind_thread_init(t->kind, rt->state);
+	if (rt->init_rc == 0) {
+		rt->apply_rc = rtf_sched_apply(r->ops, t, &r->ctx, &rt->diag);
+		if (r->ctx.best_effort) {
+			struct rtf_sched_attr k = { 0 };
+			bool rt_left = rtf_sched_getattr(0, &k) == 0 && policy_is_rt(k.sched_policy);
+			if (rt->apply_rc < 0 || rt_left) {
+				rt->fallback_other = rt->apply_rc < 0;
+				rt->apply_rc = apply_other(t);
+				if (rt->apply_rc == 0)
+					rt->diag.msg[0] = '\0';
+			}
+		}
+	}
+	memset(&rt->kattr, 0, sizeof(rt->kattr));
+	rt->kattr.size = sizeof(rt->kattr);
+	rt->kattr_rc = rtf_sched_getattr(0, &rt->kattr);
+	CPU_ZERO(&rt->cpus);
+	rt->cpus_rc = -pthread_getaffinity_np(pthread_self(), sizeof(rt->cpus), &rt->cpus);
+
+	pthread_mutex_lock(&r->mu);
+	r->ready++;
+	pthread_cond_broadcast(&r->cv);
+	while (r->go == 0)
+		pthread_cond_wait(&r->cv, &r->mu);
+	int go = r->go;
+	pthread_mutex_unlock(&r->mu);
+	return go;
+}
+
+static inline void flush_skips(struct run_task *rt, int64_t *first, int64_t *count)
+{
+	if (*count > 0)
+		rtf_trace_skip(rt->idx, *first, *count);
+	*count = 0;
+}
+
+static void release_loop(struct run_task *rt)
+{
+	struct run *r = rt->run;
+	const struct rtf_task *t = rt->task;
+	const struct rtf_task_kind *kind = t->kind;
+	const int64_t T = t->period_ns, D = t->deadline_ns, t0 = r->t0;
+	const int64_t base = t0 + t->offset_ns;
+	const bool skip_mode = t->on_overrun == RTF_OVERRUN_SKIP;
+	int64_t skip_first = 0, skip_count = 0;
+
+	for (int64_t k = 0;; k++) {
+		const int64_t l = base + k * T; /* the absolute timeline */
+		int64_t end = rtf_run_end_eff(r);
+		if (l >= end)
+			break;
+		int64_t now = rtf_now_ns();
+		if (now < l) {
+			flush_skips(rt, &skip_first, &skip_count);
+			atomic_store_explicit(&rt->phase, RTF_PH_SLEEP, memory_order_relaxed);
+			int rc = rtf_sleep_until(l, &r->stop_flag);
+			atomic_store_explicit(&rt->phase, RTF_PH_LOOP, memory_order_relaxed);
+			if (rc == -EINTR) { /* a stop: look at the end of the run again */
+				k--;
+				continue;
+			}
+			if (rc < 0) {
+				rt->loop_rc = rc;
+				atomic_store(&r->failed, true);
+				rtf_run_request_stop(r);
+				break;
+			}
+			now = rtf_now_ns();
+			end = rtf_run_end_eff(r);
+		}
+		/* job k is released: l <= now */
+		bool after_end = now >= end;
+		if ((skip_mode && l + T <= now) || (after_end && l + D <= now)) {
+			if (skip_count++ == 0)
+				skip_first = k;
+			atomic_fetch_add_explicit(&rt->skipped, 1, memory_order_relaxed);
+			if (after_end)
+				atomic_fetch_add_explicit(&rt->dropped, 1, memory_order_relaxed);
+			continue;
+		}
+		flush_skips(rt, &skip_first, &skip_count);
+
+		const struct rtf_job_info info = {
+			.k = k, .arrival_ns = l, .deadline_ns = l + D, .release_rel_ns = l - t0,
+		};
+		atomic_store_explicit(&rt->cur_job, k, memory_order_relaxed);
+		atomic_store_explicit(&rt->phase, RTF_PH_JOB, memory_order_relaxed);
+		const int64_t s = rtf_now_ns();
+		const int64_t c0 = rtf_thread_cpu_ns();
+		const int jrc = kind->job(rt->state, &info);
+		const int64_t c1 = rtf_thread_cpu_ns();
+		const int64_t f = rtf_now_ns();
+		const int cpu = sched_getcpu();
+		atomic_store_explicit(&rt->phase, RTF_PH_LOOP, memory_order_relaxed);
+
+		rtf_trace_job(rt->idx, k, l - t0, s - t0, f - t0, c1 - c0, l + D - t0, cpu);
+		if (f > l + D) {
+			atomic_fetch_add_explicit(&rt->late, 1, memory_order_relaxed);
+			rtf_trace_overrun(rt->idx, k, f - (l + D));
+		}
+		size_t n = atomic_load_explicit(&rt->n, memory_order_relaxed);
+		if (n < rt->cap) {
+			rt->rec[n] = (struct rtf_record){
+				.task = rt->idx, .cpu = cpu, .job = k, .arrival_ns = l - t0,
+				.start_ns = s - t0, .end_ns = f - t0, .exec_ns = c1 - c0,
+				.deadline_ns = l + D - t0,
+			};
+			atomic_store_explicit(&rt->n, n + 1, memory_order_release);
+		} else {
+			atomic_fetch_add_explicit(&rt->unrecorded, 1, memory_order_relaxed);
+		}
+		atomic_fetch_add_explicit(&rt->jobs, 1, memory_order_release);
+		atomic_store_explicit(&rt->cur_job, -1, memory_order_relaxed);
+		if (jrc < 0) {
+			rt->job_rc = jrc;
+			rt->job_rc_k = k;
+			atomic_store(&r->failed, true);
+			rtf_run_request_stop(r);
+			break;
+		}
+	}
+	flush_skips(rt, &skip_first, &skip_count);
+}
+
+void *rtf_run_task_main(void *arg)
+{
+	struct run_task *rt = arg;
+	if (thread_setup(rt) > 0)
+		release_loop(rt);
+	atomic_store_explicit(&rt->phase, RTF_PH_DONE, memory_order_release);
+	return NULL;
+}
+
+/* Demote a runaway task's thread so it can never hold a CPU again. */
+static void demote(struct run *r, struct run_task *rt, int64_t limit_after_end)
+{
+	struct rtf_sched_attr a = { .size = sizeof(a), .sched_policy = SCHED_IDLE };
+	pid_t tid = atomic_load(&rt->tid);
+	int rc = tid > 0 ? rtf_sched_setattr(tid, &a, 0) : -ESRCH;
+	if (rc < 0) { /* SCHED_IDLE refused: at least plain SCHED_OTHER */
+		a.sched_policy = SCHED_OTHER;
+		a.sched_nice = 19;
+		rc = tid > 0 ? rtf_sched_setattr(tid, &a, 0) : rc;
+	}
+	atomic_store(&rt->abandoned, true);
+	atomic_store(&r->failed, true);
+	rtf_run_request_stop(r);
+	if (atomic_load(&r->wd_fired) == 0) {
+		char lim[16];
+		rtf_duration_human(limit_after_end, lim, sizeof(lim));
+		int64_t k = atomic_load(&rt->cur_job);
+		if (k >= 0)
+			snprintf(r->wd_msg, sizeof(r->wd_msg),
+				 "task '%s' job %lld did not finish %s after the end of the run "
+				 "(one period plus a grace): runaway job; its thread was demoted to "
+				 "%s and abandoned",
+				 rt->task->name, (long long)k, lim,
+				 rc == 0 && a.sched_policy == SCHED_IDLE ? "SCHED_IDLE" : "SCHED_OTHER");
+		else
+			snprintf(r->wd_msg, sizeof(r->wd_msg),
+				 "task '%s' did not stop %s after the end of the run: its thread "
+				 "was demoted and abandoned",
+				 rt->task->name, lim);
+	}
+	atomic_fetch_add(&r->wd_fired, 1);
+}
+
+void *rtf_run_watchdog_main(void *arg)
+{
+	struct run *r = arg;
+	pthread_setname_np(pthread_self(), "rtf-watchdog");
+	for (;;) {
+		if (atomic_load(&r->wd_quit))
+			break;
+		int64_t base = rtf_run_end_eff(r);
+		if (base < r->t0)
+			base = r->t0;
+		int64_t now = rtf_now_ns(), next = INT64_MAX;
+		for (unsigned i = 0; i < r->n; i++) {
+			struct run_task *rt = &r->t[i];
+			if (!rt->created || atomic_load(&rt->abandoned) ||
+			    atomic_load_explicit(&rt->phase, memory_order_acquire) == RTF_PH_DONE)
+				continue;
+			int64_t lim = base + rt->task->period_ns + r->grace;
+			if (now >= lim)
+				demote(r, rt, lim - base);
+			else if (lim < next)
+				next = lim;
+		}
+		if (next == INT64_MAX) {
+			/* every thread is done or abandoned: wait for main to say quit */
+			struct timespec ts = rtf_ns_to_ts(now + 100 * RTF_NS_PER_MS);
+			clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL);
+			continue;
+		}
+		struct timespec ts = rtf_ns_to_ts(next);
+		clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL); /* EINTR: a kick */
+	}
+	return NULL;
+}

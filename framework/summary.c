@@ -1,0 +1,279 @@
+/* summary.c - summary.json and the console summary of a run or a simulation
+ * (see rtf_summary.h for the JSON schema and the meaning of every counter).
+ *
+ * Guarantees: the JSON is one valid object (numbers as plain JSON numbers, ns as
+ * integers, strings escaped); every task of the set appears, in the set's order, even
+ * one without any record; nothing is hidden: late jobs, skipped releases and
+ * dropped-at-end releases are all counted, and each of them is a miss.
+ * HRTS is the paper's Definition 1 (every job ends by its deadline, no release
+ * skipped), SRTS its Definition 2 (mean execution time below the relative deadline).
+ */
+#include "rtf_summary.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "rtf_task.h"
+#include "rtf_time.h"
+
+/* Per-task numbers both outputs need. */
+struct task_sum {
+	struct rtf_task_stats st;
+	bool has;           /* st is valid (the task has records) */
+	uint64_t late;      /* ran and ended after the deadline */
+	uint64_t skipped;   /* releases that never ran */
+	uint64_t dropped;   /* of which: pending at the end of the run */
+	uint64_t misses;    /* late + skipped */
+	double util;        /* declared (wcet) or, without wcet, measured */
+	double mutil;       /* measured: mean exec / period (0 without jobs) */
+};
+
+static int rec_index(const struct rtf_recset *rs, const char *name)
+{
+	for (unsigned i = 0; rs && i < rs->n_tasks; i++)
+		if (strcmp(rs->tasks[i], name) == 0)
+			return (int)i;
+	return -1;
+}
+
+static int task_sums(const struct rtf_summary_meta *meta, const struct rtf_taskset *set,
+		     const struct rtf_recset *rs, struct task_sum *ts)
+{
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		struct task_sum *s = &ts[i];
+		memset(s, 0, sizeof(*s));
+		int ri = rec_index(rs, t->name);
+		if (ri >= 0) {
+			int rc = rtf_task_stats(rs, (unsigned)ri, &s->st);
+			if (rc == -ENOMEM)
+				return rc;
+			s->has = rc == 0;
+		}
+		s->late = s->has ? s->st.misses : 0;
+		s->skipped = meta->skipped ? meta->skipped[i] : 0;
+		s->dropped = meta->dropped ? meta->dropped[i] : 0;
+		s->misses = s->late + s->skipped;
+		if (s->has && t->period_ns > 0)
+			s->mutil = s->st.exec.mean / (double)t->period_ns;
+		s->util = t->wcet_ns > 0 ? rtf_task_util(t) : s->mutil;
+	}
+	return 0;
+}
+
+/* CPUs the set uses: every pinned CPU, plus the set's cpus when a task is unpinned. */
+static unsigned cpus_used(const struct rtf_taskset *set)
+{
+	bool unpinned = false;
+	unsigned n = 0;
+	int seen[256];
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		int c = set->tasks[i].as.cpu >= 0 ? set->tasks[i].as.cpu : set->tasks[i].cpu;
+		if (c < 0) {
+			unpinned = true;
+			continue;
+		}
+		bool dup = false;
+		for (unsigned j = 0; j < n; j++)
+			dup |= seen[j] == c;
+		if (!dup && n < 256)
+			seen[n++] = c;
+	}
+	for (unsigned k = 0; unpinned && k < set->n_cpus; k++) {
+		bool dup = false;
+		for (unsigned j = 0; j < n; j++)
+			dup |= seen[j] == set->cpus[k];
+		if (!dup && n < 256)
+			seen[n++] = set->cpus[k];
+	}
+	if (n == 0)
+		n = set->n_cpus ? set->n_cpus : 1;
+	return n;
+}
+
+static void json_dist(FILE *out, const char *key, const struct rtf_dist *d, bool has)
+{
+	fprintf(out, ",\"%s\":", key);
+	if (!has) {
+		fputs("null", out);
+		return;
+	}
+	fprintf(out,
+		"{\"min\":%" PRId64 ",\"p50\":%" PRId64 ",\"p90\":%" PRId64 ",\"p99\":%" PRId64
+		",\"max\":%" PRId64 ",\"mean\":%.17g}",
+		d->min, d->p50, d->p90, d->p99, d->max, isfinite(d->mean) ? d->mean : 0.0);
+}
+
+static const char *status_of(const struct rtf_summary_meta *m)
+{
+	return m->failed ? "failed" : m->interrupted ? "interrupted" : "complete";
+}
+
+int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
+			   const struct rtf_taskset *set, const struct rtf_recset *rs)
+{
+	struct task_sum *ts = calloc(set->n_tasks ? set->n_tasks : 1, sizeof(*ts));
+	if (!ts)
+		return -ENOMEM;
+	int rc = task_sums(meta, set, rs, ts);
+	if (rc < 0) {
+		free(ts);
+		return rc;
+	}
+	uint64_t jobs = 0, misses = 0, skipped = 0;
+	double util = 0, mutil = 0;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		jobs += ts[i].has ? ts[i].st.jobs : 0;
+		misses += ts[i].misses;
+		skipped += ts[i].skipped;
+		util += ts[i].util;
+		mutil += ts[i].mutil;
+	}
+	unsigned ncpu = cpus_used(set);
+	bool overloaded = util > (double)ncpu || mutil > (double)ncpu || misses > 0;
+
+	fprintf(out, "{\"file_version\":%d,\"mode\":", RTF_SUMMARY_FILE_VERSION);
+	rtf_json_str(out, meta->mode ? meta->mode : "run");
+	fputs(",\"name\":", out);
+	rtf_json_str(out, set->name);
+	fputs(",\"scheduler\":", out);
+	rtf_json_str(out, meta->scheduler ? meta->scheduler : set->scheduler);
+	fprintf(out, ",\"status\":\"%s\"", status_of(meta));
+	if (meta->failed) {
+		fputs(",\"error\":", out);
+		rtf_json_str(out, meta->error ? meta->error : "");
+	}
+	fprintf(out,
+		",\"real_time\":%s,\"overloaded\":%s,\"utilization\":%.17g,"
+		"\"utilization_measured\":%.17g,\"n_cpus\":%u"
+		",\"duration_ns\":%" PRId64 ",\"elapsed_ns\":%" PRId64 ",\"jobs\":%" PRIu64
+		",\"misses\":%" PRIu64 ",\"skipped\":%" PRIu64,
+		meta->real_time ? "true" : "false", overloaded ? "true" : "false", util, mutil, ncpu,
+		meta->duration_ns, meta->elapsed_ns, jobs, misses, skipped);
+	fputs(",\"warning\":", out);
+	if (meta->warning && meta->warning[0])
+		rtf_json_str(out, meta->warning);
+	else
+		fputs("null", out);
+	fprintf(out, ",\"trace\":{\"traced\":%s,\"complete\":%s,\"discarded\":%" PRIu64 "}",
+		meta->traced ? "true" : "false",
+		meta->traced && meta->trace_complete ? "true" : "false", meta->trace_discarded);
+	if (meta->extra_json)
+		fputs(meta->extra_json, out);
+	fputs(",\"tasks\":[", out);
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		const struct task_sum *s = &ts[i];
+		fputs(i ? ",{\"task\":" : "{\"task\":", out);
+		rtf_json_str(out, t->name);
+		fputs(",\"kind\":", out);
+		rtf_json_str(out, t->kind ? t->kind->name : "");
+		fprintf(out,
+			",\"period_ns\":%" PRId64 ",\"deadline_ns\":%" PRId64 ",\"wcet_ns\":%" PRId64
+			",\"offset_ns\":%" PRId64 ",\"cpu\":%d,\"utilization\":%.17g,"
+			"\"utilization_measured\":%.17g,\"jobs\":%zu"
+			",\"misses\":%" PRIu64 ",\"late\":%" PRIu64 ",\"skipped\":%" PRIu64
+			",\"dropped_at_end\":%" PRIu64,
+			t->period_ns, t->deadline_ns, t->wcet_ns, t->offset_ns, t->as.cpu, s->util,
+			s->mutil, s->has ? s->st.jobs : (size_t)0, s->misses, s->late, s->skipped, s->dropped);
+		json_dist(out, "exec", &s->st.exec, s->has);
+		json_dist(out, "response", &s->st.response, s->has);
+		json_dist(out, "latency", &s->st.latency, s->has);
+		if (!s->has && s->skipped == 0)
+			fputs(",\"hrts\":null", out);
+		else
+			fprintf(out, ",\"hrts\":%s", s->misses == 0 ? "true" : "false");
+		if (!s->has)
+			fputs(",\"srts\":null", out);
+		else
+			fprintf(out, ",\"srts\":%s",
+				s->st.exec.mean < (double)t->deadline_ns ? "true" : "false");
+		if (meta->task_extra_json && meta->task_extra_json[i])
+			fputs(meta->task_extra_json[i], out);
+		fputc('}', out);
+	}
+	fputs("]}\n", out);
+	free(ts);
+	return ferror(out) ? -EIO : 0;
+}
+
+static void triple(char *buf, size_t len, const struct rtf_dist *d, bool has)
+{
+	if (!has) {
+		snprintf(buf, len, "-");
+		return;
+	}
+	char a[16], b[16], c[16];
+	rtf_duration_human(d->p50, a, sizeof(a));
+	rtf_duration_human(d->p99, b, sizeof(b));
+	rtf_duration_human(d->max, c, sizeof(c));
+	snprintf(buf, len, "%s/%s/%s", a, b, c);
+}
+
+void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
+		       const struct rtf_taskset *set, const struct rtf_recset *rs)
+{
+	struct task_sum *ts = calloc(set->n_tasks ? set->n_tasks : 1, sizeof(*ts));
+	if (!ts || task_sums(meta, set, rs, ts) < 0) {
+		fprintf(out, "rtframe: out of memory printing the summary\n");
+		free(ts);
+		return;
+	}
+	char dur[16], el[16];
+	rtf_duration_human(meta->duration_ns, dur, sizeof(dur));
+	rtf_duration_human(meta->elapsed_ns, el, sizeof(el));
+	uint64_t jobs = 0, misses = 0, skipped = 0;
+	double util = 0, mutil = 0;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		jobs += ts[i].has ? ts[i].st.jobs : 0;
+		misses += ts[i].misses;
+		skipped += ts[i].skipped;
+		util += ts[i].util;
+		mutil += ts[i].mutil;
+	}
+	unsigned ncpu = cpus_used(set);
+	fprintf(out, "%s %s under %s: %s of %s, %s%s\n", meta->mode ? meta->mode : "run",
+		set->name, meta->scheduler ? meta->scheduler : set->scheduler, el, dur,
+		status_of(meta), meta->real_time ? "" : ", NOT real-time (SCHED_OTHER)");
+	fprintf(out, "%" PRIu64 " jobs, %" PRIu64 " misses, %" PRIu64
+		     " skipped; utilization %.3f (measured %.3f) on %u CPU%s%s\n",
+		jobs, misses, skipped, util, mutil, ncpu, ncpu == 1 ? "" : "s",
+		util > (double)ncpu || mutil > (double)ncpu || misses > 0 ? ", OVERLOADED" : "");
+	int w = 4;
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		int l = (int)strlen(set->tasks[i].name);
+		if (l > w)
+			w = l > 24 ? 24 : l;
+	}
+	fprintf(out, "%-*s %7s %6s %6s  %-22s %-22s %-22s %-4s %-4s\n", w, "task", "jobs", "miss",
+		"skip", "exec p50/p99/max", "response p50/p99/max", "latency p50/p99/max", "HRTS",
+		"SRTS");
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct task_sum *s = &ts[i];
+		char e[64], r[64], l[64];
+		triple(e, sizeof(e), &s->st.exec, s->has);
+		triple(r, sizeof(r), &s->st.response, s->has);
+		triple(l, sizeof(l), &s->st.latency, s->has);
+		const char *h = !s->has && !s->skipped ? "-" : s->misses == 0 ? "yes" : "no";
+		const char *so = !s->has ? "-"
+			       : s->st.exec.mean < (double)set->tasks[i].deadline_ns ? "yes"
+										 : "no";
+		fprintf(out, "%-*.*s %7zu %6" PRIu64 " %6" PRIu64 "  %-22s %-22s %-22s %-4s %-4s\n", w,
+			w, set->tasks[i].name, s->has ? s->st.jobs : (size_t)0, s->misses,
+			s->skipped, e, r, l, h, so);
+	}
+	fputs("HRTS: Definition 1, every job ends by its deadline; SRTS: Definition 2, mean "
+	      "execution time below the deadline.\n",
+	      out);
+	if (meta->traced)
+		fprintf(out, "trace: %s, %" PRIu64 " events discarded\n",
+			meta->trace_complete ? "complete" : "INCOMPLETE", meta->trace_discarded);
+	if (meta->warning && meta->warning[0])
+		fprintf(out, "WARNING: %s\n", meta->warning);
+	if (meta->failed && meta->error)
+		fprintf(out, "FAILED: %s\n", meta->error);
+	free(ts);
+}

@@ -1,0 +1,907 @@
+/* test_run.c - the runtime (framework/run*.c) and `rtframe run`, as root.
+ *
+ * Structural assertions only (counts, order, the timeline's arithmetic, the policy
+ * the kernel reports), never wall-clock thresholds. Most cases run a task set
+ * in-process through rtf_run_execute, with the real load kind and rm/edf plugins plus
+ * test-only kinds registered here:
+ *   probe    spins ~100us; records the policy at thread_init and in a job, the thread
+ *            name and the main thread's policy, and reports them in summary.json
+ *   hang     job 2 never ends (a runaway job for the watchdog)
+ *   failing  job 3 returns -EIO
+ *   selfint  job 10 sends SIGINT to the process (a deterministic "Ctrl-C mid-run")
+ * The CLI cases run $RTFRAME on the shipped configs.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <pthread.h>
+#include <sched.h>
+#include <signal.h>
+#include <linux/capability.h>
+#include <sys/prctl.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "json_mini.h"
+#include "rtf_config.h"
+#include "rtf_record.h"
+#include "rtf_run.h"
+#include "rtf_sched_os.h"
+#include "rtf_task.h"
+#include "rtf_test.h"
+#include "rtf_time.h"
+
+/* ------------------------------------------------------------ test-only kinds */
+
+struct probe_state {
+	int init_policy, job_policy, main_policy;
+	char name[32];
+	int64_t spin_ns;
+	int64_t fail_at, hang_at, int_at;
+};
+
+static pid_t main_tid;
+
+static int probe_init(const struct rtf_task *t, const struct rtf_task_env *env, void **state,
+		      struct rtf_diag *d)
+{
+	struct probe_state *s = calloc(1, sizeof(*s));
+	if (!s)
+		return -ENOMEM;
+	s->init_policy = s->job_policy = s->main_policy = -1;
+	s->spin_ns = 100 * RTF_NS_PER_US;
+	s->fail_at = s->hang_at = s->int_at = -1;
+	const char *k = t->kind->name;
+	if (!strcmp(k, "failing"))
+		s->fail_at = 3;
+	if (!strcmp(k, "hang"))
+		s->hang_at = 2;
+	if (!strcmp(k, "selfint"))
+		s->int_at = 10;
+	*state = s;
+	return 0;
+}
+
+static int probe_thread_init(void *state)
+{
+	struct probe_state *s = state;
+	s->init_policy = sched_getscheduler(0);
+	return 0;
+}
+
+static int probe_job(void *state, const struct rtf_job_info *job)
+{
+	struct probe_state *s = state;
+	if (job->k == 0) {
+		struct rtf_sched_attr a = { .size = sizeof(a) };
+		s->job_policy = rtf_sched_getattr(0, &a) == 0 ? (int)a.sched_policy : -1;
+		s->main_policy = rtf_sched_getattr(main_tid, &a) == 0 ? (int)a.sched_policy : -1;
+		pthread_getname_np(pthread_self(), s->name, sizeof(s->name));
+	}
+	if (job->k == s->int_at)
+		kill(getpid(), SIGINT);
+	if (job->k == s->hang_at)
+		for (volatile int spin = 1; spin;)
+			;
+	int64_t until = rtf_thread_cpu_ns() + s->spin_ns;
+	while (rtf_thread_cpu_ns() < until)
+		;
+	return job->k == s->fail_at ? -EIO : 0;
+}
+
+static void probe_report(void *state, FILE *json)
+{
+	struct probe_state *s = state;
+	fprintf(json, ",\"probe\":{\"init_policy\":%d,\"job_policy\":%d,\"main_policy\":%d,",
+		s->init_policy, s->job_policy, s->main_policy);
+	fputs("\"name\":", json);
+	rtf_json_str(json, s->name);
+	fputc('}', json);
+}
+
+static void probe_fini(void *state)
+{
+	free(state);
+}
+
+#define PROBE_KIND(sym, nm)                                                                \
+	static const struct rtf_task_kind sym = {                                          \
+		.version = RTF_TASK_KIND_VERSION, .name = nm, .summary = "test-only kind", \
+		.init = probe_init, .thread_init = probe_thread_init, .job = probe_job,    \
+		.report = probe_report, .fini = probe_fini,                                \
+	}
+PROBE_KIND(kind_probe, "probe");
+PROBE_KIND(kind_hang, "hang");
+PROBE_KIND(kind_failing, "failing");
+PROBE_KIND(kind_selfint, "selfint");
+
+__attribute__((constructor)) static void register_kinds(void)
+{
+	rtf_kind_register(&kind_probe);
+	rtf_kind_register(&kind_hang);
+	rtf_kind_register(&kind_failing);
+	rtf_kind_register(&kind_selfint);
+}
+
+/* ------------------------------------------------------------ helpers */
+
+static const char *tmp_path(const char *name)
+{
+	static char buf[8][PATH_MAX];
+	static int i;
+	char *p = buf[i++ % 8];
+	snprintf(p, PATH_MAX, "%s/%s", rtf_test_tmpdir(), name);
+	return p;
+}
+
+static const char *write_yaml(const char *name, const char *text)
+{
+	const char *p = tmp_path(name);
+	FILE *f = fopen(p, "w");
+	RTF_ASSERT(f != NULL);
+	fputs(text, f);
+	fclose(f);
+	return p;
+}
+
+static struct rtf_taskset *load_yaml(const char *name, const char *text)
+{
+	struct rtf_taskset *set = NULL;
+	struct rtf_diag d = { "" };
+	int rc = rtf_config_load(write_yaml(name, text), NULL, 0, &set, &d);
+	if (rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "config did not load: %s", d.msg);
+	return set;
+}
+
+struct outcome {
+	int rc;
+	struct rtf_run_result res;
+	struct rtf_diag diag;
+	char dir[PATH_MAX];
+};
+
+/* Run a YAML text in-process into tmp/<name>.out. */
+static struct outcome run_yaml(const char *name, const char *text, bool best_effort)
+{
+	struct outcome o;
+	memset(&o, 0, sizeof(o));
+	main_tid = rtf_gettid();
+	struct rtf_taskset *set = load_yaml(name, text);
+	snprintf(o.dir, sizeof(o.dir), "%s.out", tmp_path(name));
+	struct rtf_run_opts opts = { .out_dir = o.dir, .no_trace = true, .quiet = true,
+				     .best_effort = best_effort, .seed = 1 };
+	o.rc = rtf_run_execute(set, &opts, &o.res, &o.diag);
+	return o;
+}
+
+static struct rtf_recset read_csv(const char *dir)
+{
+	char p[PATH_MAX + 32];
+	snprintf(p, sizeof(p), "%s/instances.csv", dir);
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	if (rtf_recset_read_csv(p, &rs, &d) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "instances.csv unreadable: %s", d.msg);
+	return rs;
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return NULL;
+	fseek(f, 0, SEEK_END);
+	long n = ftell(f);
+	fseek(f, 0, SEEK_SET);
+	char *buf = malloc((size_t)n + 1);
+	size_t got = fread(buf, 1, (size_t)n, f);
+	buf[got] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static struct jm *read_summary(const char *dir)
+{
+	char p[PATH_MAX + 32];
+	snprintf(p, sizeof(p), "%s/summary.json", dir);
+	char *text = slurp(p);
+	if (!text)
+		rtf_test_fail(__FILE__, __LINE__, "%s missing", p);
+	struct jm *v = calloc(1, sizeof(*v));
+	if (!jm_parse(text, v))
+		rtf_test_fail(__FILE__, __LINE__, "%s is not valid JSON", p);
+	return v;
+}
+
+static struct jm *task_json(struct jm *sum, const char *task)
+{
+	struct jm *tasks = jm_get(sum, "tasks");
+	RTF_ASSERT(tasks && tasks->t == JM_ARR);
+	for (size_t i = 0; i < tasks->n; i++) {
+		struct jm *n = jm_get(&tasks->items[i], "task");
+		if (n && n->t == JM_STR && !strcmp(n->str, task))
+			return &tasks->items[i];
+	}
+	rtf_test_fail(__FILE__, __LINE__, "task %s not in summary.json", task);
+}
+
+static double num(struct jm *obj, const char *key)
+{
+	struct jm *v = jm_get(obj, key);
+	if (!v || v->t != JM_NUM)
+		rtf_test_fail(__FILE__, __LINE__, "key %s missing or not a number", key);
+	return v->num;
+}
+
+static const char *str(struct jm *obj, const char *key)
+{
+	struct jm *v = jm_get(obj, key);
+	if (!v || v->t != JM_STR)
+		rtf_test_fail(__FILE__, __LINE__, "key %s missing or not a string", key);
+	return v->str;
+}
+
+static int boolean(struct jm *obj, const char *key)
+{
+	struct jm *v = jm_get(obj, key);
+	if (!v || v->t != JM_BOOL)
+		rtf_test_fail(__FILE__, __LINE__, "key %s missing or not a boolean", key);
+	return v->b;
+}
+
+static int task_index(const struct rtf_recset *rs, const char *name)
+{
+	for (unsigned i = 0; i < rs->n_tasks; i++)
+		if (!strcmp(rs->tasks[i], name))
+			return (int)i;
+	return -1;
+}
+
+static size_t rows_of(const struct rtf_recset *rs, const char *name)
+{
+	int ti = task_index(rs, name);
+	size_t n = 0;
+	for (size_t i = 0; ti >= 0 && i < rs->n; i++)
+		n += rs->rec[i].task == (uint32_t)ti;
+	return n;
+}
+
+static size_t misses_of(const struct rtf_recset *rs, const char *name)
+{
+	int ti = task_index(rs, name);
+	size_t n = 0;
+	for (size_t i = 0; ti >= 0 && i < rs->n; i++)
+		n += rs->rec[i].task == (uint32_t)ti && rtf_record_missed(&rs->rec[i]);
+	return n;
+}
+
+static bool exists(const char *dir, const char *name)
+{
+	char p[PATH_MAX + 64];
+	snprintf(p, sizeof(p), "%s/%s", dir, name);
+	struct stat st;
+	return stat(p, &st) == 0;
+}
+
+static int cli(char *out, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+static int cli(char *out, size_t cap, const char *fmt, ...)
+{
+	char args[2048], cmd[4096];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(args, sizeof(args), fmt, ap);
+	va_end(ap);
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' %s", rtf_test_srcdir(), rtf_test_rtframe(),
+		 args);
+	return rtf_test_run(cmd, out, cap);
+}
+
+/* ------------------------------------------------------------ the timeline */
+
+static const char two_loads[] = "name: timeline\n"
+				"duration: 1s\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: fast\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    wcet: 2ms\n"
+				"    load: {exec: 1ms}\n"
+				"  - name: slow\n"
+				"    kind: load\n"
+				"    period: 25ms\n"
+				"    deadline: 20ms\n"
+				"    offset: 5ms\n"
+				"    load: {exec: 2ms}\n";
+
+RTF_TEST(jobs_follow_the_absolute_timeline)
+{
+	struct outcome o = run_yaml("timeline", two_loads, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	RTF_ASSERT(!o.res.interrupted);
+	RTF_ASSERT(!o.res.failed);
+	struct rtf_recset rs = read_csv(o.dir);
+	const struct {
+		const char *name;
+		int64_t T, D, off;
+		size_t n;
+	} want[] = { { "fast", 10 * RTF_NS_PER_MS, 10 * RTF_NS_PER_MS, 0, 100 },
+		     { "slow", 25 * RTF_NS_PER_MS, 20 * RTF_NS_PER_MS, 5 * RTF_NS_PER_MS, 40 } };
+	struct jm *sum = read_summary(o.dir);
+	for (int w = 0; w < 2; w++) {
+		int ti = task_index(&rs, want[w].name);
+		RTF_ASSERT(ti >= 0);
+		size_t n = rows_of(&rs, want[w].name);
+		/* job count = duration / period (+-1); rows + skipped = releases exactly */
+		RTF_CMP_INT(n + 1, >=, want[w].n);
+		RTF_CMP_INT(n, <=, want[w].n + 1);
+		struct jm *tj = task_json(sum, want[w].name);
+		RTF_EQ_INT(n + (size_t)num(tj, "skipped"), want[w].n);
+		RTF_EQ_INT(num(tj, "jobs"), n);
+		int64_t k = 0;
+		for (size_t i = 0; i < rs.n; i++) {
+			const struct rtf_record *r = &rs.rec[i];
+			if (r->task != (uint32_t)ti)
+				continue;
+			if (num(tj, "skipped") == 0)
+				RTF_EQ_INT(r->job, k); /* consecutive */
+			k = r->job + 1;
+			/* arrivals exactly on l_k = offset + k T (ns since t0) */
+			RTF_EQ_INT(r->arrival_ns, want[w].off + r->job * want[w].T);
+			RTF_EQ_INT(r->deadline_ns, r->arrival_ns + want[w].D);
+			RTF_CMP_INT(r->start_ns, >=, r->arrival_ns);
+			RTF_CMP_INT(r->end_ns, >=, r->start_ns);
+			RTF_CMP_INT(r->exec_ns, <=, r->end_ns - r->start_ns + 20 * RTF_NS_PER_US);
+			RTF_CMP_INT(r->exec_ns, >, 0);
+			RTF_CMP_INT(r->cpu, >=, 0);
+		}
+	}
+	/* records ordered by task (as declared), then job */
+	for (size_t i = 1; i < rs.n; i++) {
+		RTF_CMP_INT(rs.rec[i].task, >=, rs.rec[i - 1].task);
+		if (rs.rec[i].task == rs.rec[i - 1].task)
+			RTF_CMP_INT(rs.rec[i].job, >, rs.rec[i - 1].job);
+	}
+	RTF_EQ_STR(str(sum, "status"), "complete");
+	RTF_EQ_INT(num(sum, "file_version"), 1);
+	RTF_EQ_INT(num(sum, "jobs"), rs.n);
+	RTF_EQ_INT(num(sum, "duration_ns"), RTF_NS_PER_S);
+	RTF_ASSERT(exists(o.dir, "config.yaml"));
+	RTF_ASSERT(!exists(o.dir, "summary.json.tmp"));
+	/* config.yaml is the resolved set and loads again */
+	struct rtf_taskset *again = NULL;
+	char p[PATH_MAX + 32];
+	snprintf(p, sizeof(p), "%s/config.yaml", o.dir);
+	RTF_EQ_INT(rtf_config_load(p, NULL, 0, &again, &o.diag), 0);
+	RTF_EQ_INT(again->n_tasks, 2);
+	RTF_EQ_INT(again->tasks[1].offset_ns, 5 * RTF_NS_PER_MS);
+}
+
+RTF_TEST(rm_kernel_policy_matches_assignment)
+{
+	struct outcome o = run_yaml("rmprio", two_loads, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	RTF_ASSERT(o.res.real_time);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_INT(boolean(sum, "real_time"), 1);
+	int prio[2];
+	const char *names[2] = { "fast", "slow" };
+	for (int i = 0; i < 2; i++) {
+		struct jm *t = task_json(sum, names[i]);
+		struct jm *k = jm_get(t, "kernel"), *a = jm_get(t, "assigned");
+		RTF_ASSERT(k && k->t == JM_OBJ && a && a->t == JM_OBJ);
+		RTF_EQ_STR(str(k, "policy"), "SCHED_FIFO");
+		RTF_EQ_STR(str(a, "policy"), "SCHED_FIFO");
+		RTF_EQ_INT(num(k, "priority"), num(a, "priority"));
+		prio[i] = (int)num(k, "priority");
+		RTF_CMP_INT(prio[i], >=, 10); /* the default band 10..89 */
+		RTF_CMP_INT(prio[i], <=, 89);
+	}
+	/* rate monotonic: the shorter period has the higher priority */
+	RTF_CMP_INT(prio[0], >, prio[1]);
+}
+
+RTF_TEST(prio_range_is_passed_to_the_plugin)
+{
+	struct rtf_taskset *set = load_yaml("band", two_loads);
+	char dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s", tmp_path("band.out"));
+	struct rtf_run_opts opts = { .out_dir = dir, .no_trace = true, .quiet = true,
+				     .duration_ns = 100 * RTF_NS_PER_MS };
+	opts.sched.prio_min = 40;
+	opts.sched.prio_max = 41;
+	struct rtf_run_result res;
+	struct rtf_diag d = { "" };
+	if (rtf_run_execute(set, &opts, &res, &d) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", d.msg);
+	struct jm *sum = read_summary(dir);
+	RTF_EQ_INT(num(jm_get(task_json(sum, "fast"), "kernel"), "priority"), 41);
+	RTF_EQ_INT(num(jm_get(task_json(sum, "slow"), "kernel"), "priority"), 40);
+	RTF_EQ_INT(num(sum, "duration_ns"), 100 * RTF_NS_PER_MS); /* --duration */
+}
+
+RTF_TEST(edf_kernel_reservation_matches_assignment)
+{
+	static const char y[] = "name: edfset\n"
+				"duration: 500ms\n"
+				"scheduler: edf\n"
+				"tasks:\n"
+				"  - name: a\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    deadline: 8ms\n"
+				"    wcet: 2ms\n"
+				"    load: {exec: 500us}\n"
+				"  - name: b\n"
+				"    kind: load\n"
+				"    period: 20ms\n"
+				"    wcet: 3ms\n"
+				"    load: {exec: 1ms}\n";
+	struct outcome o = run_yaml("edf", y, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	struct jm *sum = read_summary(o.dir);
+	const struct {
+		const char *n;
+		int64_t C, D, T;
+	} w[] = { { "a", 2 * RTF_NS_PER_MS, 8 * RTF_NS_PER_MS, 10 * RTF_NS_PER_MS },
+		  { "b", 3 * RTF_NS_PER_MS, 20 * RTF_NS_PER_MS, 20 * RTF_NS_PER_MS } };
+	for (int i = 0; i < 2; i++) {
+		struct jm *k = jm_get(task_json(sum, w[i].n), "kernel");
+		RTF_ASSERT(k && k->t == JM_OBJ);
+		RTF_EQ_STR(str(k, "policy"), "SCHED_DEADLINE");
+		RTF_EQ_INT(num(k, "runtime_ns"), w[i].C);
+		RTF_EQ_INT(num(k, "deadline_ns"), w[i].D);
+		RTF_EQ_INT(num(k, "period_ns"), w[i].T);
+	}
+	struct rtf_recset rs = read_csv(o.dir);
+	RTF_CMP_INT(rows_of(&rs, "a"), >=, 49);
+	RTF_CMP_INT(rows_of(&rs, "b"), >=, 24);
+}
+
+/* ------------------------------------------------------------ threads */
+
+RTF_TEST(threads_named_raised_after_thread_init_helpers_stay_other)
+{
+	static const char y[] = "name: probe\n"
+				"duration: 200ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: a-very-long-task-name\n"
+				"    kind: probe\n"
+				"    period: 10ms\n";
+	struct outcome o = run_yaml("probe", y, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	struct jm *p = jm_get(task_json(read_summary(o.dir), "a-very-long-task-name"), "probe");
+	RTF_ASSERT(p && p->t == JM_OBJ);
+	RTF_EQ_STR(str(p, "name"), "a-very-long-tas"); /* 15 characters */
+	RTF_EQ_INT(num(p, "init_policy"), SCHED_OTHER); /* thread_init before the raise */
+	RTF_EQ_INT(num(p, "job_policy"), SCHED_FIFO);
+	RTF_EQ_INT(num(p, "main_policy"), SCHED_OTHER); /* other threads stay SCHED_OTHER */
+	RTF_EQ_INT(sched_getscheduler(0), SCHED_OTHER);
+}
+
+RTF_TEST(best_effort_runs_sched_other_and_says_so)
+{
+	static const char y[] = "name: be\n"
+				"duration: 200ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: p\n"
+				"    kind: probe\n"
+				"    period: 10ms\n";
+	struct outcome o = run_yaml("be", y, true);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	RTF_ASSERT(!o.res.real_time);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_INT(boolean(sum, "real_time"), 0);
+	struct jm *t = task_json(sum, "p");
+	RTF_EQ_STR(str(jm_get(t, "kernel"), "policy"), "SCHED_OTHER");
+	RTF_EQ_INT(num(jm_get(t, "probe"), "job_policy"), SCHED_OTHER);
+	RTF_CMP_INT(num(t, "jobs"), >=, 19);
+}
+
+/* Keep only the capabilities in keep (a mask of CAP_* bits) across setuid(nobody). */
+static void become_nobody(uint64_t keep)
+{
+	RTF_EQ_INT(prctl(PR_SET_KEEPCAPS, 1, 0, 0, 0), 0);
+	RTF_EQ_INT(setgid(65534), 0);
+	RTF_EQ_INT(setuid(65534), 0);
+	struct __user_cap_header_struct h = { .version = _LINUX_CAPABILITY_VERSION_3 };
+	struct __user_cap_data_struct c[2];
+	memset(c, 0, sizeof(c));
+	c[0].effective = c[0].permitted = (uint32_t)keep;
+	c[1].effective = c[1].permitted = (uint32_t)(keep >> 32);
+	RTF_EQ_INT(syscall(SYS_capset, &h, c), 0);
+}
+
+static const char nopriv_yaml[] = "name: nopriv\n"
+				  "duration: 200ms\n"
+				  "scheduler: rm\n"
+				  "tasks:\n"
+				  "  - name: p\n"
+				  "    kind: probe\n"
+				  "    period: 10ms\n";
+
+/* Without privilege for the policy: a clear error naming it, nothing released,
+ * nothing left; --best-effort still runs. Runs as nobody (in this forked test
+ * process), keeping CAP_IPC_LOCK so that the policy, not mlockall, is what fails. */
+RTF_TEST(no_privilege_for_the_policy_is_a_clear_error)
+{
+	chmod(rtf_test_tmpdir(), 0777);
+	struct rlimit zero = { 0, 0 };
+	RTF_EQ_INT(setrlimit(RLIMIT_RTPRIO, &zero), 0);
+	become_nobody(UINT64_C(1) << CAP_IPC_LOCK);
+	struct outcome o = run_yaml("nopriv", nopriv_yaml, false);
+	RTF_ASSERT(o.rc < 0);
+	RTF_ASSERT(o.res.failed); /* exit 1, not 2 */
+	RTF_HAS_STR(o.diag.msg, "--best-effort");
+	RTF_HAS_STR(o.diag.msg, "CAP_SYS_NICE");
+	RTF_EQ_INT(o.res.jobs, 0);
+	struct stat st;
+	RTF_ASSERT(stat(o.dir, &st) < 0); /* nothing ran, nothing is left behind */
+
+	o = run_yaml("nopriv-be", nopriv_yaml, true);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "best-effort run failed: %s", o.diag.msg);
+	RTF_ASSERT(!o.res.real_time);
+	RTF_CMP_INT(o.res.jobs, >=, 19);
+	RTF_EQ_INT(boolean(read_summary(o.dir), "real_time"), 0);
+}
+
+/* No capabilities at all: memory locking is refused first, with its own message;
+ * --best-effort turns that into a warning and runs. */
+RTF_TEST(no_privilege_at_all_best_effort_still_runs)
+{
+	chmod(rtf_test_tmpdir(), 0777);
+	struct rlimit small = { 64 * 1024, 64 * 1024 }; /* mlockall cannot fit */
+	RTF_EQ_INT(setrlimit(RLIMIT_MEMLOCK, &small), 0);
+	become_nobody(0);
+	struct outcome o = run_yaml("nocap", nopriv_yaml, false);
+	RTF_ASSERT(o.rc < 0);
+	RTF_ASSERT(o.res.failed);
+	RTF_HAS_STR(o.diag.msg, "CAP_IPC_LOCK");
+	RTF_HAS_STR(o.diag.msg, "--best-effort");
+	o = run_yaml("nocap-be", nopriv_yaml, true);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "best-effort run failed: %s", o.diag.msg);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_INT(boolean(sum, "real_time"), 0);
+	RTF_HAS_STR(str(sum, "warning"), "memory not locked");
+	RTF_EQ_STR(str(jm_get(task_json(sum, "p"), "kernel"), "policy"), "SCHED_OTHER");
+}
+
+/* ------------------------------------------------------------ overruns */
+
+RTF_TEST(skip_mode_drops_whole_periods_and_counts_them)
+{
+	static const char y[] = "name: skip\n"
+				"duration: 500ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: hog\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    on_overrun: skip\n"
+				"    load: {exec: 25ms}\n";
+	struct outcome o = run_yaml("skip", y, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	struct rtf_recset rs = read_csv(o.dir);
+	struct jm *t = task_json(read_summary(o.dir), "hog");
+	size_t rows = rows_of(&rs, "hog");
+	size_t skipped = (size_t)num(t, "skipped");
+	RTF_CMP_INT(skipped, >, 0);
+	/* every release is either a row or a skip */
+	RTF_EQ_INT(rows + skipped, 50);
+	/* the skipped ones are exactly the job indices missing from instances.csv */
+	size_t gaps = 0;
+	int64_t next = 0;
+	for (size_t i = 0; i < rs.n; i++) {
+		gaps += (size_t)(rs.rec[i].job - next);
+		next = rs.rec[i].job + 1;
+	}
+	gaps += (size_t)(50 - next);
+	RTF_EQ_INT(gaps, skipped);
+	/* misses = late + skipped, and nothing is hidden */
+	RTF_EQ_INT(num(t, "late"), misses_of(&rs, "hog"));
+	RTF_EQ_INT(num(t, "misses"), misses_of(&rs, "hog") + skipped);
+	RTF_EQ_INT(boolean(t, "hrts"), 0);
+}
+
+RTF_TEST(continue_mode_runs_late_jobs_and_the_run_still_ends)
+{
+	static const char y[] = "name: cont\n"
+				"duration: 300ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: hog\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    load: {exec: 15ms}\n";
+	struct outcome o = run_yaml("cont", y, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	struct rtf_recset rs = read_csv(o.dir);
+	struct jm *sum = read_summary(o.dir);
+	struct jm *t = task_json(sum, "hog");
+	size_t rows = rows_of(&rs, "hog");
+	/* continue: the jobs that ran are consecutive, each started right after the last */
+	for (size_t i = 0; i < rs.n; i++)
+		RTF_EQ_INT(rs.rec[i].job, (int64_t)i);
+	for (size_t i = 1; i < rs.n; i++)
+		RTF_CMP_INT(rs.rec[i].start_ns, >=, rs.rec[i - 1].end_ns);
+	RTF_CMP_INT(misses_of(&rs, "hog"), >, 0);
+	/* the backlog pending at the end is dropped, counted, and a miss */
+	RTF_EQ_INT(rows + (size_t)num(t, "skipped"), 30);
+	RTF_EQ_INT(num(t, "skipped"), num(t, "dropped_at_end"));
+	RTF_EQ_INT(boolean(sum, "overloaded"), 1);
+	RTF_EQ_STR(str(sum, "status"), "complete");
+}
+
+/* ------------------------------------------------------------ faults */
+
+RTF_TEST(sigint_mid_run_leaves_a_valid_partial_run_dir)
+{
+	static const char y[] = "name: intr\n"
+				"duration: 5s\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: stopper\n"
+				"    kind: selfint\n"
+				"    period: 10ms\n"
+				"  - name: other\n"
+				"    kind: load\n"
+				"    period: 20ms\n"
+				"    load: {exec: 100us}\n";
+	struct outcome o = run_yaml("intr", y, false);
+	RTF_EQ_INT(o.rc, 0); /* an interrupted run is not a failed one */
+	RTF_ASSERT(o.res.interrupted);
+	struct rtf_recset rs = read_csv(o.dir);
+	size_t n = rows_of(&rs, "stopper");
+	RTF_CMP_INT(n, >=, 11); /* jobs 0..10 ran, job 10 sent the signal */
+	RTF_CMP_INT(n, <, 500);
+	RTF_CMP_INT(rows_of(&rs, "other"), <, 250);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_STR(str(sum, "status"), "interrupted");
+	RTF_EQ_INT(num(sum, "jobs"), rs.n);
+	/* the signal disposition is restored afterwards */
+	struct sigaction sa;
+	sigaction(SIGINT, NULL, &sa);
+	RTF_ASSERT(sa.sa_handler == SIG_DFL);
+}
+
+RTF_TEST(runaway_job_is_caught_by_the_watchdog)
+{
+	static const char y[] = "name: runaway\n"
+				"duration: 300ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: stuck\n"
+				"    kind: hang\n"
+				"    period: 50ms\n"
+				"  - name: fine\n"
+				"    kind: load\n"
+				"    period: 20ms\n"
+				"    load: {exec: 100us}\n";
+	struct outcome o = run_yaml("runaway", y, false);
+	RTF_ASSERT(o.rc < 0);
+	RTF_ASSERT(o.res.failed);
+	RTF_HAS_STR(o.diag.msg, "task 'stuck' job 2 did not finish");
+	RTF_HAS_STR(o.diag.msg, "SCHED_IDLE");
+	/* everything recorded is written, and says failed */
+	struct rtf_recset rs = read_csv(o.dir);
+	RTF_EQ_INT(rows_of(&rs, "stuck"), 2);
+	RTF_EQ_INT(rows_of(&rs, "fine"), 15);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_STR(str(sum, "status"), "failed");
+	RTF_HAS_STR(str(sum, "error"), "did not finish");
+	RTF_EQ_INT(boolean(task_json(sum, "stuck"), "runaway"), 1);
+}
+
+RTF_TEST(a_jobs_error_fails_the_run_with_its_name)
+{
+	static const char y[] = "name: fails\n"
+				"duration: 2s\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: bad\n"
+				"    kind: failing\n"
+				"    period: 10ms\n";
+	struct outcome o = run_yaml("fails", y, false);
+	RTF_ASSERT(o.rc < 0);
+	RTF_ASSERT(o.res.failed);
+	RTF_HAS_STR(o.diag.msg, "task 'bad' job 3 failed");
+	struct rtf_recset rs = read_csv(o.dir);
+	RTF_EQ_INT(rows_of(&rs, "bad"), 4); /* jobs 0..3: the failing one is recorded */
+	RTF_EQ_STR(str(read_summary(o.dir), "status"), "failed");
+}
+
+RTF_TEST(simulation_only_and_unknown_schedulers_are_bad_input)
+{
+	static const char y[] = "name: x\n"
+				"duration: 100ms\n"
+				"scheduler: rm\n"
+				"tasks:\n"
+				"  - name: p\n"
+				"    kind: probe\n"
+				"    period: 10ms\n";
+	struct rtf_taskset *set = load_yaml("sched", y);
+	free(set->scheduler);
+	set->scheduler = strdup("no-such-policy");
+	struct rtf_run_opts opts = { .out_dir = tmp_path("sched.out"), .no_trace = true,
+				     .quiet = true };
+	struct rtf_run_result res;
+	struct rtf_diag d = { "" };
+	RTF_ASSERT(rtf_run_execute(set, &opts, &res, &d) < 0);
+	RTF_ASSERT(!res.failed); /* bad input: exit 2 */
+	RTF_HAS_STR(d.msg, "no-such-policy");
+	struct stat st;
+	RTF_ASSERT(stat(opts.out_dir, &st) < 0);
+}
+
+/* ------------------------------------------------------------ the command line */
+
+static const char *const shipped[] = { "configs/mixed-rm.yaml", "configs/mixed-edf.yaml",
+				       "configs/overload.yaml", "configs/priorities.yaml" };
+
+RTF_TEST(cli_shipped_configs_check_and_run)
+{
+	char out[16384];
+	for (size_t i = 0; i < sizeof(shipped) / sizeof(shipped[0]); i++) {
+		int rc = cli(out, sizeof(out), "check %s", shipped[i]);
+		if (rc != 0)
+			rtf_test_fail(__FILE__, __LINE__, "check %s: exit %d: %s", shipped[i], rc,
+				      out);
+		char dir[PATH_MAX];
+		snprintf(dir, sizeof(dir), "%s/shipped-%zu", rtf_test_tmpdir(), i);
+		rc = cli(out, sizeof(out), "run %s --duration 500ms --no-trace --out %s",
+			 shipped[i], dir);
+		if (rc != 0)
+			rtf_test_fail(__FILE__, __LINE__, "run %s: exit %d: %s", shipped[i], rc, out);
+		RTF_HAS_STR(out, "HRTS");
+		struct jm *sum = read_summary(dir);
+		RTF_EQ_STR(str(sum, "status"), "complete");
+		struct rtf_recset rs = read_csv(dir);
+		RTF_EQ_INT(num(sum, "jobs"), rs.n);
+	}
+}
+
+RTF_TEST(cli_overload_misses_under_rm_and_edf_and_ends)
+{
+	char out[16384];
+	const char *sched[] = { "rm", "edf" };
+	for (int i = 0; i < 2; i++) {
+		char dir[PATH_MAX];
+		snprintf(dir, sizeof(dir), "%s/overload-%s", rtf_test_tmpdir(), sched[i]);
+		int rc = cli(out, sizeof(out),
+			     "run configs/overload.yaml --scheduler %s --duration 1s --no-trace "
+			     "--quiet --out %s",
+			     sched[i], dir);
+		if (rc != 0)
+			rtf_test_fail(__FILE__, __LINE__, "%s: exit %d: %s", sched[i], rc, out);
+		struct rtf_recset rs = read_csv(dir);
+		size_t miss = 0;
+		for (size_t j = 0; j < rs.n; j++)
+			miss += (size_t)rtf_record_missed(&rs.rec[j]);
+		if (miss == 0)
+			rtf_test_fail(__FILE__, __LINE__, "%s: no late row among %zu", sched[i], rs.n);
+		struct jm *sum = read_summary(dir);
+		RTF_EQ_STR(str(sum, "status"), "complete");
+		RTF_EQ_INT(boolean(sum, "overloaded"), 1);
+		/* every release is accounted for: rows + skipped = duration / period */
+		struct jm *tasks = jm_get(sum, "tasks");
+		for (size_t t = 0; t < tasks->n; t++) {
+			struct jm *tj = &tasks->items[t];
+			int64_t T = (int64_t)num(tj, "period_ns"), off = (int64_t)num(tj, "offset_ns");
+			int64_t releases = (RTF_NS_PER_S - off + T - 1) / T;
+			RTF_EQ_INT(num(tj, "jobs") + num(tj, "skipped"), releases);
+			RTF_EQ_INT(num(tj, "misses"), num(tj, "late") + num(tj, "skipped"));
+		}
+	}
+}
+
+RTF_TEST(cli_existing_out_dir_is_refused_without_force)
+{
+	char out[16384], dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/again", rtf_test_tmpdir());
+	const char *cfg = "configs/priorities.yaml";
+	RTF_EQ_INT(cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
+		       cfg, dir),
+		   0);
+	RTF_EQ_INT(cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
+		       cfg, dir),
+		   2);
+	RTF_HAS_STR(out, "exists");
+	RTF_EQ_INT(cli(out, sizeof(out),
+		       "run %s --duration 100ms --no-trace --quiet --force --out %s", cfg, dir),
+		   0);
+	RTF_ASSERT(exists(dir, "summary.json"));
+}
+
+RTF_TEST(cli_sigint_leaves_partial_run_marked_interrupted)
+{
+	char dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/sigint", rtf_test_tmpdir());
+	char cfg[PATH_MAX];
+	snprintf(cfg, sizeof(cfg), "%s/configs/mixed-rm.yaml", rtf_test_srcdir());
+	pid_t pid = fork();
+	RTF_ASSERT(pid >= 0);
+	if (pid == 0) {
+		int devnull = open("/dev/null", O_WRONLY);
+		dup2(devnull, 1);
+		dup2(devnull, 2);
+		execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s", "--no-trace",
+		      "--out", dir, (char *)NULL);
+		_exit(127);
+	}
+	/* wait until the run directory holds config.yaml (written before the start),
+	 * then a little, then interrupt */
+	for (int i = 0; i < 200 && !exists(dir, "config.yaml"); i++)
+		usleep(50 * 1000);
+	usleep(500 * 1000);
+	kill(pid, SIGINT);
+	int st;
+	RTF_EQ_INT(waitpid(pid, &st, 0), pid);
+	RTF_ASSERT(WIFEXITED(st));
+	RTF_EQ_INT(WEXITSTATUS(st), 1);
+	struct jm *sum = read_summary(dir);
+	RTF_EQ_STR(str(sum, "status"), "interrupted");
+	char p[PATH_MAX + 32];
+	snprintf(p, sizeof(p), "%s/instances.csv", dir);
+	char *csv = slurp(p);
+	RTF_ASSERT(csv != NULL);
+	RTF_ASSERT(strncmp(csv, RTF_CSV_HEADER "\n", strlen(RTF_CSV_HEADER) + 1) == 0);
+	size_t lines = 0;
+	for (char *c = csv; *c; c++)
+		lines += *c == '\n';
+	RTF_EQ_INT(num(sum, "jobs"), lines - 1);
+	RTF_CMP_INT(num(sum, "elapsed_ns"), <, num(sum, "duration_ns"));
+}
+
+RTF_TEST(cli_edf_admission_failure_is_reported_before_anything_runs)
+{
+	static const char y[] = "name: toobig\n"
+				"duration: 1s\n"
+				"scheduler: edf\n"
+				"tasks:\n"
+				"  - {name: a, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n"
+				"  - {name: b, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n"
+				"  - {name: c, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n";
+	const char *cfg = write_yaml("toobig.yaml", y);
+	char out[16384], dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/toobig.out", rtf_test_tmpdir());
+	int rc = cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
+	RTF_EQ_INT(rc, 1);
+	RTF_HAS_STR(out, "bandwidth");
+	struct stat st;
+	RTF_ASSERT(stat(dir, &st) < 0);
+}
+
+RTF_TEST(cli_usage_errors_exit_2)
+{
+	char out[16384];
+	RTF_EQ_INT(cli(out, sizeof(out), "run"), 2);
+	RTF_HAS_STR(out, "missing CONFIG");
+	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --duration 5"), 2);
+	RTF_HAS_STR(out, "--duration");
+	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --prio-range 50-20"), 2);
+	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --bogus"), 2);
+	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --scheduler nosuch"), 2);
+	RTF_HAS_STR(out, "nosuch");
+	RTF_EQ_INT(cli(out, sizeof(out), "run --help"), 0);
+	RTF_HAS_STR(out, "EXIT STATUS");
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}

@@ -1,0 +1,317 @@
+/* test_rundir.c - the run-directory writer (framework/rundir.c): modes, symlinks,
+ * tmp + rename, refusal of an existing directory, --force semantics, the lock, and
+ * write errors leaving nothing that looks complete. */
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rtf_rundir.h"
+#include "rtf_test.h"
+
+static char *path_in(const char *name)
+{
+	static char buf[8][PATH_MAX];
+	static int i;
+	char *p = buf[i++ % 8];
+	snprintf(p, PATH_MAX, "%s/%s", rtf_test_tmpdir(), name);
+	return p;
+}
+
+static void write_file(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f != NULL);
+	fputs(text, f);
+	fclose(f);
+}
+
+static char *read_file(const char *path)
+{
+	static char buf[4096];
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return NULL;
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static int mode_of(const char *path)
+{
+	struct stat st;
+	if (lstat(path, &st) < 0)
+		return -1;
+	return (int)(st.st_mode & 07777);
+}
+
+static bool exists(const char *path)
+{
+	struct stat st;
+	return lstat(path, &st) == 0;
+}
+
+RTF_TEST(default_path_has_name_and_utc_stamp)
+{
+	char p[PATH_MAX];
+	RTF_EQ_INT(rtf_rundir_default_path(p, sizeof(p), "mixed rm/1"), 0);
+	RTF_ASSERT(strncmp(p, "runs/mixed_rm_1-", 16) == 0);
+	/* runs/<name>-YYYYmmddTHHMMSSZ */
+	const char *stamp = p + 16;
+	RTF_EQ_INT(strlen(stamp), 16);
+	RTF_EQ_INT(stamp[8], 'T');
+	RTF_EQ_INT(stamp[15], 'Z');
+	RTF_EQ_INT(rtf_rundir_default_path(p, sizeof(p), "..") , 0);
+	RTF_ASSERT(strncmp(p, "runs/_.", 7) == 0); /* never "runs/..-" */
+}
+
+RTF_TEST(modes_are_0644_and_0755_whatever_the_umask)
+{
+	umask(077);
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("modes/a/b");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	RTF_ASSERT(rd.created);
+	RTF_EQ_INT(mode_of(dir), 0755);
+	RTF_EQ_INT(mode_of(path_in("modes/a")), 0755);
+	FILE *f = rtf_rundir_fopen(&rd, "instances.csv", &d);
+	RTF_ASSERT(f != NULL);
+	fputs("x\n", f);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "instances.csv", &d), 0);
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/instances.csv", dir);
+	RTF_EQ_INT(mode_of(p), 0644);
+	char sub[PATH_MAX];
+	RTF_EQ_INT(rtf_rundir_subdir(&rd, "plots", sub, sizeof(sub), &d), 0);
+	RTF_EQ_INT(mode_of(sub), 0755);
+	f = rtf_rundir_fopen(&rd, "plots/t.svg", &d);
+	RTF_ASSERT(f != NULL);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "plots/t.svg", &d), 0);
+	snprintf(p, sizeof(p), "%s/plots/t.svg", dir);
+	RTF_EQ_INT(mode_of(p), 0644);
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(written_as_tmp_then_renamed)
+{
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("tmp");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	FILE *f = rtf_rundir_fopen(&rd, "summary.json", &d);
+	RTF_ASSERT(f != NULL);
+	fputs("{}\n", f);
+	char fin[PATH_MAX], tmp[PATH_MAX];
+	snprintf(fin, sizeof(fin), "%s/summary.json", dir);
+	snprintf(tmp, sizeof(tmp), "%s/summary.json.tmp", dir);
+	RTF_ASSERT(!exists(fin)); /* not under its final name while being written */
+	RTF_ASSERT(exists(tmp));
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "summary.json", &d), 0);
+	RTF_ASSERT(exists(fin));
+	RTF_ASSERT(!exists(tmp));
+	RTF_EQ_STR(read_file(fin), "{}\n");
+	/* abort leaves nothing */
+	f = rtf_rundir_fopen(&rd, "instances.csv", &d);
+	RTF_ASSERT(f != NULL);
+	rtf_rundir_abort(&rd, f, "instances.csv");
+	snprintf(fin, sizeof(fin), "%s/instances.csv", dir);
+	snprintf(tmp, sizeof(tmp), "%s/instances.csv.tmp", dir);
+	RTF_ASSERT(!exists(fin));
+	RTF_ASSERT(!exists(tmp));
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(symlinks_inside_are_never_followed)
+{
+	char *victim = path_in("victim.txt");
+	write_file(victim, "precious\n");
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("sym");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	char l1[PATH_MAX], l2[PATH_MAX], l3[PATH_MAX];
+	snprintf(l1, sizeof(l1), "%s/instances.csv.tmp", dir); /* planted tmp name */
+	snprintf(l2, sizeof(l2), "%s/summary.json", dir);      /* planted final name */
+	snprintf(l3, sizeof(l3), "%s/plots", dir);             /* planted subdirectory */
+	RTF_EQ_INT(symlink(victim, l1), 0);
+	RTF_EQ_INT(symlink(victim, l2), 0);
+	RTF_EQ_INT(symlink(rtf_test_tmpdir(), l3), 0);
+
+	FILE *f = rtf_rundir_fopen(&rd, "instances.csv", &d);
+	RTF_ASSERT(f != NULL);
+	fputs("mine\n", f);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "instances.csv", &d), 0);
+	f = rtf_rundir_fopen(&rd, "summary.json", &d);
+	RTF_ASSERT(f != NULL);
+	fputs("{}\n", f);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "summary.json", &d), 0);
+	RTF_EQ_STR(read_file(victim), "precious\n");
+	struct stat st;
+	RTF_EQ_INT(lstat(l2, &st), 0);
+	RTF_ASSERT(S_ISREG(st.st_mode)); /* the link was replaced, its target untouched */
+	/* a symlinked subdirectory is refused, nothing written through it */
+	d.msg[0] = '\0';
+	f = rtf_rundir_fopen(&rd, "plots/x.svg", &d);
+	RTF_ASSERT(f == NULL);
+	RTF_HAS_STR(d.msg, "symbolic link");
+	RTF_ASSERT(!exists(path_in("x.svg.tmp")));
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(symlinked_output_dir_is_refused_even_with_force)
+{
+	char *real = path_in("realdir");
+	RTF_EQ_INT(mkdir(real, 0755), 0);
+	char *link = path_in("linkdir");
+	RTF_EQ_INT(symlink(real, link), 0);
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	RTF_ASSERT(rtf_rundir_create(&rd, link, true, &d) < 0);
+	RTF_HAS_STR(d.msg, "symbolic link");
+}
+
+RTF_TEST(existing_dir_refused_without_force)
+{
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("exists");
+	RTF_EQ_INT(mkdir(dir, 0755), 0);
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), RTF_E_EXISTS);
+	RTF_HAS_STR(d.msg, "exists");
+	RTF_HAS_STR(d.msg, "--force");
+	RTF_EQ_INT(rd.fd, -1);
+}
+
+RTF_TEST(force_replaces_only_rtframes_own_files)
+{
+	char *dir = path_in("force");
+	RTF_EQ_INT(mkdir(dir, 0755), 0);
+	char p[PATH_MAX];
+	const char *own[] = { "summary.json", "instances.csv", "config.yaml", "instances.csv.tmp" };
+	for (size_t i = 0; i < 4; i++) {
+		snprintf(p, sizeof(p), "%s/%s", dir, own[i]);
+		write_file(p, "old\n");
+	}
+	snprintf(p, sizeof(p), "%s/trace", dir);
+	RTF_EQ_INT(mkdir(p, 0755), 0);
+	snprintf(p, sizeof(p), "%s/trace/old-channel", dir);
+	write_file(p, "old\n");
+	snprintf(p, sizeof(p), "%s/notes.txt", dir);
+	write_file(p, "the user's\n");
+	/* a symlink named like rtframe's subdirectory: only the link goes */
+	char *keep = path_in("keepme");
+	RTF_EQ_INT(mkdir(keep, 0755), 0);
+	char kf[PATH_MAX];
+	snprintf(kf, sizeof(kf), "%s/file", keep);
+	write_file(kf, "keep\n");
+	snprintf(p, sizeof(p), "%s/plots", dir);
+	RTF_EQ_INT(symlink(keep, p), 0);
+
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, true, &d), 0);
+	RTF_ASSERT(!rd.created);
+	for (size_t i = 0; i < 4; i++) {
+		snprintf(p, sizeof(p), "%s/%s", dir, own[i]);
+		RTF_ASSERT(!exists(p));
+	}
+	snprintf(p, sizeof(p), "%s/trace", dir);
+	RTF_ASSERT(!exists(p));
+	snprintf(p, sizeof(p), "%s/plots", dir);
+	RTF_ASSERT(!exists(p));
+	RTF_EQ_STR(read_file(kf), "keep\n");
+	snprintf(p, sizeof(p), "%s/notes.txt", dir);
+	RTF_EQ_STR(read_file(p), "the user's\n");
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(second_writer_is_locked_out)
+{
+	struct rtf_rundir a, b;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("locked");
+	RTF_EQ_INT(rtf_rundir_create(&a, dir, false, &d), 0);
+	RTF_ASSERT(rtf_rundir_create(&b, dir, true, &d) < 0);
+	RTF_HAS_STR(d.msg, "in use by another rtframe");
+	rtf_rundir_close(&a);
+	d.msg[0] = '\0';
+	RTF_EQ_INT(rtf_rundir_create(&b, dir, true, &d), 0);
+	rtf_rundir_close(&b);
+}
+
+RTF_TEST(write_error_leaves_nothing_complete)
+{
+	/* a file-size limit makes the writes fail like a full disk would */
+	signal(SIGXFSZ, SIG_IGN);
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("full");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	struct rlimit rl = { 4096, 4096 };
+	RTF_EQ_INT(setrlimit(RLIMIT_FSIZE, &rl), 0);
+	FILE *f = rtf_rundir_fopen(&rd, "instances.csv", &d);
+	RTF_ASSERT(f != NULL);
+	for (int i = 0; i < 2000; i++)
+		fputs("a line of records that will not fit\n", f);
+	int rc = rtf_rundir_commit(&rd, f, "instances.csv", &d);
+	RTF_ASSERT(rc < 0);
+	RTF_HAS_STR(d.msg, "instances.csv");
+	RTF_HAS_STR(d.msg, "cannot write");
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/instances.csv", dir);
+	RTF_ASSERT(!exists(p));
+	snprintf(p, sizeof(p), "%s/instances.csv.tmp", dir);
+	RTF_ASSERT(!exists(p));
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(bad_names_are_refused)
+{
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_rundir_create(&rd, path_in("names"), false, &d), 0);
+	const char *bad[] = { "", "/etc/passwd", "../x", "a/../../x", "a//b", "." };
+	for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		d.msg[0] = '\0';
+		FILE *f = rtf_rundir_fopen(&rd, bad[i], &d);
+		if (f)
+			rtf_test_fail(__FILE__, __LINE__, "name '%s' was accepted", bad[i]);
+		RTF_ASSERT(d.msg[0] != '\0');
+	}
+	rtf_rundir_close(&rd);
+}
+
+RTF_TEST(discard_removes_what_it_created)
+{
+	struct rtf_rundir rd;
+	struct rtf_diag d = { "" };
+	char *dir = path_in("discard");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	FILE *f = rtf_rundir_fopen(&rd, "config.yaml", &d);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "config.yaml", &d), 0);
+	RTF_EQ_INT(rtf_rundir_discard(&rd), 0);
+	RTF_ASSERT(!exists(dir));
+	/* a reused (--force) directory stays, with the user's files */
+	RTF_EQ_INT(mkdir(dir, 0755), 0);
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/mine", dir);
+	write_file(p, "x");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, true, &d), 0);
+	f = rtf_rundir_fopen(&rd, "config.yaml", &d);
+	RTF_EQ_INT(rtf_rundir_commit(&rd, f, "config.yaml", &d), 0);
+	RTF_EQ_INT(rtf_rundir_discard(&rd), 0);
+	RTF_ASSERT(exists(p));
+	snprintf(p, sizeof(p), "%s/config.yaml", dir);
+	RTF_ASSERT(!exists(p));
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
