@@ -21,13 +21,19 @@
  *     (largest Cook's distance) the slope is still > 0 and significant. The last
  *     test keeps one late spike from reading as a trend; the size test keeps a
  *     statistically significant drift of a few percent from reading as growth.
+ *     Below loo_min_n points (a sweep: each point the mean of many jobs) the level
+ *     is alpha_few = 0.05, because with df = 2 a 1% test needs R^2 > 0.96 and
+ *     would call ordinary run-to-run noise "no growth"; 5% needs R^2 > 0.81.
  *  2. No class grows: the answer is constant (noisy flat data, or data that falls,
  *     such as cold-start spikes at the beginning, are O(1)).
  *  3. Otherwise, among the growing classes, a richer class replaces a simpler one
  *     only when it fits clearly better: its BIC is lower by more than bic_margin =
  *     10 ("very strong" evidence, Kass & Raftery 1995). All growth models have two
- *     parameters, so this is n ln(SSE_simple / SSE_rich) > 10. The answer is the
- *     simplest growing class that no richer growing class beats this way.
+ *     parameters, so this is n ln(SSE_simple / SSE_rich) > 10, i.e. an SSE ratio
+ *     above e^(10/n). For few points that ratio is huge (12 for n = 4), so the
+ *     ratio asked for is capped at sse_ratio = 2: halving the residual is clearly
+ *     better. The answer is the simplest growing class that no richer growing class
+ *     beats this way.
  *
  * Fewer than 3 points or 3 distinct x values: RTF_CX_UNKNOWN.
  */
@@ -240,15 +246,17 @@ static size_t most_influential(const double *f, const double *y, size_t n, const
 	return best;
 }
 
-/* True when rich fits clearly better than simple (BIC lower by more than margin). */
+/* True when rich fits clearly better than simple: BIC lower by more than margin,
+ * or the SSE divided by at least max_ratio (rule 3). */
 static bool clearly_better(const struct rtf_cx_fit *rich, const struct rtf_cx_fit *simple,
-			   size_t n, double margin)
+			   size_t n, double margin, double max_ratio)
 {
 	if (rich->sse == 0)
 		return simple->sse > 0;
 	if (simple->sse == 0)
 		return false;
-	return (double)n * log(simple->sse / rich->sse) > margin;
+	double ratio = simple->sse / rich->sse;
+	return (double)n * log(ratio) > margin || ratio >= max_ratio;
 }
 
 int rtf_cx_classify(const double *x, const double *y, size_t n, const struct rtf_cx_opts *opts,
@@ -294,6 +302,7 @@ int rtf_cx_classify(const double *x, const double *y, size_t n, const struct rtf
 	fc->r2 = 0;
 	fc->p = 1;
 	fc->loo_ok = true;
+	const double alpha = n >= o->loo_min_n ? o->alpha : o->alpha_few;
 
 	for (int k = RTF_CX_LOGARITHMIC; k < RTF_CX_N; k++) {
 		struct rtf_cx_fit *fit = &res->fit[k];
@@ -329,10 +338,10 @@ int rtf_cx_classify(const double *x, const double *y, size_t n, const struct rtf
 				fit->loo_ok = false;
 			} else {
 				ols_fit(f, y, n, drop, &lo);
-				fit->loo_ok = lo.b > 0 && lo.p < o->alpha;
+				fit->loo_ok = lo.b > 0 && lo.p < alpha;
 			}
 		}
-		fit->grows = fit->b > 0 && fit->p < o->alpha && fit->growth >= o->min_growth &&
+		fit->grows = fit->b > 0 && fit->p < alpha && fit->growth >= o->min_growth &&
 			     fit->loo_ok;
 	}
 	free(f);
@@ -344,7 +353,8 @@ int rtf_cx_classify(const double *x, const double *y, size_t n, const struct rtf
 		bool beaten = false;
 		for (int r = k + 1; r < RTF_CX_N && !beaten; r++)
 			beaten = res->fit[r].grows &&
-				 clearly_better(&res->fit[r], &res->fit[k], n, o->bic_margin);
+				 clearly_better(&res->fit[r], &res->fit[k], n, o->bic_margin,
+						o->sse_ratio);
 		if (!beaten)
 			chosen = k;
 	}
@@ -361,7 +371,7 @@ int rtf_cx_classify(const double *x, const double *y, size_t n, const struct rtf
 		} else {
 			const struct rtf_cx_fit *b = &res->fit[best];
 			const char *reason = b->b <= 0 ? "falls"
-					     : b->p >= o->alpha ? "not significant"
+					     : b->p >= alpha ? "not significant"
 					     : b->growth < o->min_growth ? "rise too small"
 									  : "rests on one point";
 			snprintf(res->why, sizeof(res->why),

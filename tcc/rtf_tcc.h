@@ -51,13 +51,15 @@ enum rtf_cx {
 /* Decision thresholds (the selection rule is spelled out in fit.c's header). */
 struct rtf_cx_opts {
 	double alpha;        /* one-sided significance level of the slope t test */
+	double alpha_few;    /* the same below loo_min_n points (sweeps: a few means) */
 	double min_growth;   /* fitted rise over the x range, as a fraction of mean |y| */
-	double bic_margin;   /* a richer class must lower BIC by more than this */
+	double bic_margin;   /* a richer class must lower BIC by more than this ... */
+	double sse_ratio;    /* ... or, when that needs more, divide the SSE by this */
 	size_t loo_min_n;    /* from this many points on, a trend must survive leaving
 	                      * out its most influential point (Cook's distance) */
 };
-#define RTF_CX_OPTS_DEFAULT { .alpha = 0.01, .min_growth = 0.10, .bic_margin = 10.0, \
-			      .loo_min_n = 10 }
+#define RTF_CX_OPTS_DEFAULT { .alpha = 0.01, .alpha_few = 0.05, .min_growth = 0.10, \
+			      .bic_margin = 10.0, .sse_ratio = 2.0, .loo_min_n = 10 }
 
 /* Least-squares fit y ~ a + b f(x) of one class. */
 struct rtf_cx_fit {

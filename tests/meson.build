@@ -109,3 +109,10 @@ test_run_exe = executable('test_run', 'test_run.c',
   dependencies : [runtime_dep, test_dep])
 test('run', test_run_exe, env : test_env, timeout : 180, suite : 'run',
   is_parallel : false, depends : rtframe_exe)
+# `rtframe compare` and `rtframe sweep` on short real runs (area: tcc); not in parallel
+# with other suites, so the sweep's timing is not disturbed by them.
+test_compare_exe = executable('test_compare', 'test_compare.c',
+  include_directories : [inc, config_inc],
+  dependencies : [test_dep])
+test('compare', test_compare_exe, env : test_env, timeout : 180, suite : 'tcc',
+  is_parallel : false, depends : [rtframe_exe])

@@ -1,0 +1,634 @@
+/* cmd_compare.c - `rtframe compare`: one task set under several schedulers, side by
+ * side; and the multi-run helpers `rtframe sweep` shares (rtf_multirun.h).
+ *
+ * Every variant's set is loaded and validated before anything runs, so a typo in
+ * the last scheduler name costs nothing. Each run goes through rtf_run_execute into
+ * its own run directory under one comparison directory; then each run's
+ * instances.csv is analysed with the TCC code and one table is printed and written
+ * as compare.csv and compare.json (through rtf_rundir: complete or absent).
+ *
+ * The paper's priority experiment (Figures 11-19: nice priorities 19, 9, 0, -9, -19
+ * of the one quadrotor task) is reproduced on this machine by
+ *
+ *     rtframe compare configs/priorities.yaml \
+ *         --schedulers nice:19,nice:9,nice:0,nice:-9,nice:-19 --plot
+ *
+ * which writes one run per priority, the table (c_min and e_GCS,G per priority, the
+ * quantities of Section 4's discussion) and T(n) overlays in plots/.
+ */
+#include <errno.h>
+#include <inttypes.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "rtf_cmd.h"
+#include "rtf_multirun.h"
+#include "rtf_sched.h"
+#include "rtf_time.h"
+
+/* ---- shared with sweep --------------------------------------------------------- */
+
+const char *rtf_mr_human(double ns, char *buf, size_t len)
+{
+	rtf_duration_human(isfinite(ns) ? (int64_t)llround(ns) : 0, buf, len);
+	return buf;
+}
+
+static const char *opt_val(int argc, char **argv, int *i, const char *name, int *missing)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*missing = 1;
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
+{
+	const char *a = argv[*i], *v;
+	int missing = 0;
+	if (!strcmp(a, "--force")) {
+		o->force = true;
+	} else if (!strcmp(a, "--best-effort")) {
+		o->best_effort = true;
+	} else if (!strcmp(a, "--no-trace")) {
+		o->no_trace = true;
+	} else if (!strcmp(a, "--plot")) {
+		o->plot = true;
+	} else if ((v = opt_val(argc, argv, i, "--out", &missing))) {
+		if (!*v)
+			return -rtf_cli_usage(o->cmd, "--out needs a directory name");
+		o->out = v;
+	} else if ((v = opt_val(argc, argv, i, "--duration", &missing))) {
+		int64_t ns;
+		if (rtf_duration_parse(v, &ns) < 0 || ns <= 0)
+			return -rtf_cli_usage(o->cmd, "--duration '%s': expected a positive duration "
+						      "with a unit (e.g. 500ms, 2s)", v);
+		o->duration = v;
+	} else if ((v = opt_val(argc, argv, i, "--c", &missing))) {
+		char *end;
+		errno = 0;
+		double c = strtod(v, &end);
+		if (!*v || *end || errno || !isfinite(c) || !(c > 0))
+			return -rtf_cli_usage(o->cmd, "--c: '%s' is not a number > 0", v);
+		o->tcc.c = c;
+	} else if ((v = opt_val(argc, argv, i, "--seed", &missing))) {
+		char *end;
+		errno = 0;
+		unsigned long long s = strtoull(v, &end, 10);
+		if (!*v || *end || errno || v[0] == '-')
+			return -rtf_cli_usage(o->cmd, "--seed '%s': expected a non-negative integer", v);
+		o->seed = s;
+	} else if ((v = opt_val(argc, argv, i, "--plugin", &missing))) {
+		o->plugins[o->n_plugins++] = v;
+	} else if ((v = opt_val(argc, argv, i, "--set", &missing))) {
+		/* sweep takes lists; compare (and single values in sweep) are plain overrides */
+		const char *eq = strchr(v, '=');
+		bool list = o->multi && eq && (strchr(eq, ',') || strchr(eq, ';'));
+		if (list) {
+			o->multi[o->n_multi++] = (char *)v;
+		} else {
+			struct rtf_diag d = { "" };
+			if (rtf_override_parse((char *)v, &o->ov[o->n_ov], &d) < 0)
+				return -rtf_cli_bad_input(&d, RTF_E_CONFIG);
+			o->n_ov++;
+		}
+	} else if (missing) {
+		return -rtf_cli_usage(o->cmd, "option %s needs a value", a);
+	} else {
+		return 0;
+	}
+	return 1;
+}
+
+/* What the runtime will do first (resolve, configure, assign), on a scratch copy of
+ * the set, so a variant the scheduler plugin rejects (edf without wcet, a bad
+ * partition) is bad input before any variant runs, not a failure half-way. */
+static int check_assign(const struct rtf_mr_opts *o, struct rtf_taskset *set,
+			struct rtf_diag *d)
+{
+	const char *arg = NULL;
+	const struct rtf_sched_ops *ops = rtf_sched_resolve(set->scheduler, &arg, d);
+	if (!ops)
+		return -EINVAL;
+	if (!RTF_SCHED_HAS(ops, apply))
+		return rtf_diag_set(d, RTF_E_NOTSUP, set->path, rtf_config_line(set, "scheduler"),
+				    "scheduler '%s' is simulation-only; use rtframe simulate",
+				    ops->name);
+	struct rtf_sched_ctx ctx = { .prio_min = 10, .prio_max = 89, .arg = arg,
+				     .partition = set->partition, .best_effort = o->best_effort,
+				     .set = set };
+	int rc = 0;
+	if (RTF_SCHED_HAS(ops, configure) && (rc = ops->configure(arg, d)) < 0)
+		return rc;
+	return rtf_sched_assign(ops, set, &ctx, d);
+}
+
+int rtf_mr_load(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n)
+{
+	struct rtf_diag d = { "" };
+	for (size_t i = 0; i < o->n_plugins; i++) {
+		int rc = rtf_cli_plugin(o->plugins[i], &d);
+		if (rc < 0)
+			return rtf_cli_bad_input(&d, rc);
+	}
+	for (size_t k = 0; k < n; k++) {
+		/* the set's own overrides, then the variant's, then --duration/--scheduler */
+		size_t m = o->n_ov + v[k].n_ov + 2, j = 0;
+		struct rtf_override *all = calloc(m, sizeof(*all));
+		if (!all)
+			return rtf_cli_bad_input(NULL, -ENOMEM);
+		for (size_t i = 0; i < o->n_ov; i++)
+			all[j++] = o->ov[i];
+		for (size_t i = 0; i < v[k].n_ov; i++)
+			all[j++] = v[k].ov[i];
+		if (o->duration)
+			all[j++] = (struct rtf_override){ .key = "duration", .value = o->duration };
+		if (o->scheduler)
+			all[j++] = (struct rtf_override){ .key = "scheduler", .value = o->scheduler };
+		d.msg[0] = '\0';
+		struct rtf_taskset *scratch = NULL;
+		int rc = rtf_config_load(o->config, all, j, &v[k].set, &d);
+		if (rc == 0)
+			rc = rtf_config_load(o->config, all, j, &scratch, &d);
+		free(all);
+		if (rc == 0)
+			rc = check_assign(o, scratch, &d);
+		rtf_taskset_free(scratch);
+		if (rc < 0) {
+			fprintf(stderr, "rtframe: %s (in %s variant %s)\n",
+				d.msg[0] ? d.msg : rtf_strerror(rc), o->cmd, v[k].label);
+			return RTF_EXIT_USAGE;
+		}
+		v[k].rc = 1;
+	}
+	return RTF_EXIT_OK;
+}
+
+/* Load one run's records and analyse every task. */
+static int analyse_run(const struct rtf_mr_opts *o, struct rtf_mr_variant *v)
+{
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	int rc = rtf_recset_load(v->res.out_dir, &rs, &d);
+	if (rc < 0) {
+		snprintf(v->error, sizeof(v->error), "%s", d.msg[0] ? d.msg : rtf_strerror(rc));
+		return rc;
+	}
+	v->tasks = calloc(rs.n_tasks ? rs.n_tasks : 1, sizeof(*v->tasks));
+	if (!v->tasks) {
+		rtf_recset_free(&rs);
+		return -ENOMEM;
+	}
+	for (unsigned i = 0; i < rs.n_tasks; i++) {
+		rc = rtf_tcc_task_analyze(&rs, i, &o->tcc, v->res.out_dir, &v->tasks[v->n_tasks], &d);
+		if (rc < 0) {
+			snprintf(v->error, sizeof(v->error), "%s", d.msg[0] ? d.msg : rtf_strerror(rc));
+			break;
+		}
+		v->n_tasks++;
+	}
+	rtf_recset_free(&rs);
+	return rc;
+}
+
+int rtf_mr_run_all(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n,
+		   struct rtf_rundir *rd)
+{
+	struct rtf_diag d = { "" };
+	char path[PATH_MAX];
+	if (o->out) {
+		snprintf(path, sizeof(path), "%s", o->out);
+	} else {
+		char name[200];
+		snprintf(name, sizeof(name), "%s-%s", v[0].set->name ? v[0].set->name : "run", o->cmd);
+		if (rtf_rundir_default_path(path, sizeof(path), name) < 0)
+			return rtf_cli_usage(o->cmd, "cannot make a default --out name");
+	}
+	int rc = rtf_rundir_create(rd, path, o->force, &d);
+	if (rc < 0)
+		return rtf_cli_bad_input(&d, rc);
+	int status = RTF_EXIT_OK;
+	for (size_t k = 0; k < n; k++) {
+		char sub[PATH_MAX + 300];
+		snprintf(sub, sizeof(sub), "%s/%s", rd->path, v[k].dirname);
+		fprintf(stderr, "rtframe %s: [%zu/%zu] %s -> %s\n", o->cmd, k + 1, n, v[k].label, sub);
+		struct rtf_run_opts ro = { .out_dir = sub, .force = o->force,
+					   .best_effort = o->best_effort, .no_trace = o->no_trace,
+					   .quiet = true, .seed = o->seed };
+		d.msg[0] = '\0';
+		v[k].rc = rtf_run_execute(v[k].set, &ro, &v[k].res, &d);
+		if (v[k].rc < 0) {
+			snprintf(v[k].error, sizeof(v[k].error), "%s",
+				 d.msg[0] ? d.msg : rtf_strerror(v[k].rc));
+			fprintf(stderr, "rtframe %s: %s: %s\n", o->cmd, v[k].label, v[k].error);
+			if (v[k].res.failed) { /* a failed run: the others may still work */
+				status = RTF_EXIT_FAIL;
+				continue;
+			}
+			/* bad input only a task kind's init can see (e.g. a block value): the
+			 * same typo would stop every later variant, so stop here */
+			fprintf(stderr, "rtframe %s: bad input in variant %s; the remaining "
+					"variants were not run\n", o->cmd, v[k].label);
+			status = RTF_EXIT_USAGE;
+			break;
+		}
+		if (analyse_run(o, &v[k]) < 0) {
+			fprintf(stderr, "rtframe %s: %s: %s\n", o->cmd, v[k].label, v[k].error);
+			status = RTF_EXIT_FAIL;
+		}
+		if (v[k].res.interrupted) {
+			fprintf(stderr, "rtframe %s: interrupted during %s; the remaining variants "
+					"were not run\n", o->cmd, v[k].label);
+			status = RTF_EXIT_FAIL;
+			break;
+		}
+	}
+	return status;
+}
+
+void rtf_mr_free(struct rtf_mr_variant *v, size_t n)
+{
+	for (size_t k = 0; k < n; k++) {
+		for (unsigned i = 0; i < v[k].n_tasks; i++)
+			rtf_tcc_task_free(&v[k].tasks[i]);
+		free(v[k].tasks);
+		free(v[k].ov);
+		rtf_taskset_free(v[k].set);
+	}
+	free(v);
+}
+
+/* ---- compare ------------------------------------------------------------------- */
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Woverlength-strings" /* man page; gcc and clang take it */
+static const char compare_help[] =
+	"NAME\n"
+	"    rtframe compare - run one task set under several schedulers, side by side\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe compare CONFIG --schedulers S1,S2,... [--out DIR] [--force]\n"
+	"                    [--duration D] [--set KEY=VALUE]... [--plot] [--best-effort]\n"
+	"                    [--no-trace] [--c C] [--seed N] [--plugin FILE.so]\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Runs the task set CONFIG once per scheduler (each as `rtframe run` would, with\n"
+	"    scheduler: replaced), one run directory each under one comparison directory,\n"
+	"    analyses every run with the TCC method (see rtframe tcc --help) and prints one\n"
+	"    table: per scheduler and task, jobs, misses, execution time p50/p99/max,\n"
+	"    response time (f - l) p50/p99/max, release latency (s - l) p99, the TCC class\n"
+	"    (HRTS-TCC / SRTS-TCC / none), c_min (the tightest intrinsic bound constant)\n"
+	"    and e_GCS,G = (c - 1) g(N) (Eq. 72). The same table is written to DIR/compare.csv\n"
+	"    and DIR/compare.json.\n"
+	"\n"
+	"    Every variant is loaded and validated before the first run starts. A run that\n"
+	"    fails (e.g. SCHED_DEADLINE admission) is reported and the others still run.\n"
+	"\n"
+	"    The paper's priority experiment (Figures 11-19: the quadrotor task at nice\n"
+	"    priorities 19, 9, 0, -9, -19) on this machine:\n"
+	"        rtframe compare configs/priorities.yaml \\\n"
+	"            --schedulers nice:19,nice:9,nice:0,nice:-9,nice:-19 --plot\n"
+	"    (on Linux nice -19 is the most favoured of the five, 19 the least).\n"
+	"\n"
+	"OPTIONS\n"
+	"    --schedulers LIST  comma-separated scheduler specs as in `scheduler:` (rm, dm,\n"
+	"                  edf, fifo, nice:N, other, or a plugin's name); required\n"
+	"    --out DIR     the comparison directory (default runs/NAME-compare-UTCTIME);\n"
+	"                  runs go to DIR/SCHED (':' written as '_', e.g. DIR/nice_19)\n"
+	"    --force       reuse an existing DIR, replacing rtframe's files in it\n"
+	"    --duration D  run each variant for D (e.g. 2s) instead of the set's duration\n"
+	"    --set KEY=VALUE  override a key of the set for every run (as in rtframe run)\n"
+	"    --plot        DIR/plots/TASK-overlay.svg: T(n) and g(n) of each task under\n"
+	"                  every scheduler (gnuplot; the .dat and .gp are always written)\n"
+	"    --best-effort run under SCHED_OTHER (results flagged as not real-time)\n"
+	"    --no-trace    do not record LTTng traces\n"
+	"    --c C         the TCC constant c of g_D(n) = c g(n) (default 1.5)\n"
+	"    --seed N      seed of the task kinds' random choices (default 1)\n"
+	"    --plugin FILE.so  load a scheduler or task-kind plugin first\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  every run completed (misses are results)\n"
+	"    1  a run failed or was interrupted (completed runs are still tabulated)\n"
+	"    2  bad input: CONFIG, a --set, an unknown scheduler, or a usage error\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe compare configs/mixed-rm.yaml --schedulers rm,edf --duration 5s\n"
+	"    rtframe compare configs/priorities.yaml --schedulers nice:19,nice:0,nice:-19 \\\n"
+	"        --out runs/prio --plot\n";
+#pragma GCC diagnostic pop
+
+static void label_dir(const char *spec, char *buf, size_t len)
+{
+	rtf_plot_stem(spec, buf, len); /* "nice:19" -> "nice_19", "nice:-9" -> "nice_-9" */
+}
+
+static void write_csv(FILE *f, const struct rtf_mr_variant *v, size_t n)
+{
+	fputs("scheduler,task,jobs,misses,exec_p50_ns,exec_p99_ns,exec_max_ns,response_p50_ns,"
+	      "response_p99_ns,response_max_ns,latency_p99_ns,rt_class,c_min,e_gcs_g_ns,bound,n0,"
+	      "complexity\n", f);
+	for (size_t k = 0; k < n; k++)
+		for (unsigned i = 0; i < v[k].n_tasks; i++) {
+			const struct rtf_tcc_task *t = &v[k].tasks[i];
+			const struct rtf_task_stats *s = &t->st;
+			fprintf(f, "%s,%s,%zu,%zu,%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64
+				   ",%" PRId64 ",%" PRId64 ",%" PRId64 ",%s,%.9g,%.3f,%s,%zu,%s\n",
+				v[k].label, t->name, s->jobs, s->misses, s->exec.p50, s->exec.p99,
+				s->exec.max, s->response.p50, s->response.p99, s->response.max,
+				s->latency.p99, rtf_rt_class_name(t->rt_class), t->tcc.c_min,
+				t->tcc.e_gcs_g_ns, rtf_tcc_bound_name(t->tcc.bound), t->tcc.n0,
+				rtf_cx_name(t->tcc.cx.cls));
+		}
+}
+
+static void json_dist(FILE *f, const char *key, const struct rtf_dist *d)
+{
+	fprintf(f, "\"%s\": {\"min\": %" PRId64 ", \"p50\": %" PRId64 ", \"p90\": %" PRId64
+		   ", \"p99\": %" PRId64 ", \"max\": %" PRId64 ", \"mean\": %.3f}",
+		key, d->min, d->p50, d->p90, d->p99, d->max, d->mean);
+}
+
+static void write_json(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr_variant *v,
+		       size_t n)
+{
+	fputs("{\"file_version\": 1, \"config\": ", f);
+	rtf_json_str(f, o->config);
+	fputs(", \"c\": ", f);
+	rtf_json_num(f, o->tcc.c);
+	fputs(", \"schedulers\": [", f);
+	for (size_t k = 0; k < n; k++) {
+		fputs(k ? ",\n  {\"scheduler\": " : "\n  {\"scheduler\": ", f);
+		rtf_json_str(f, v[k].label);
+		fputs(", \"run_dir\": ", f);
+		if (v[k].rc == 0)
+			rtf_json_str(f, v[k].res.out_dir);
+		else
+			fputs("null", f);
+		fprintf(f, ", \"status\": \"%s\", \"real_time\": %s, \"error\": ",
+			v[k].rc == 1 ? "not run" : v[k].rc < 0 ? "failed"
+					    : v[k].res.interrupted ? "interrupted" : "complete",
+			v[k].rc == 0 && v[k].res.real_time ? "true" : "false");
+		if (v[k].error[0])
+			rtf_json_str(f, v[k].error);
+		else
+			fputs("null", f);
+		fputs(", \"tasks\": [", f);
+		for (unsigned i = 0; i < v[k].n_tasks; i++) {
+			const struct rtf_tcc_task *t = &v[k].tasks[i];
+			const struct rtf_task_stats *s = &t->st;
+			fputs(i ? ", {\"task\": " : "{\"task\": ", f);
+			rtf_json_str(f, t->name);
+			fprintf(f, ", \"jobs\": %zu, \"misses\": %zu, ", s->jobs, s->misses);
+			json_dist(f, "exec", &s->exec);
+			fputs(", ", f);
+			json_dist(f, "response", &s->response);
+			fputs(", ", f);
+			json_dist(f, "latency", &s->latency);
+			fprintf(f, ", \"latency_p99_ns\": %" PRId64 ", \"hrts\": %s, \"srts\": %s"
+				   ", \"rt_class\": \"%s\", \"c_min\": ",
+				s->latency.p99, s->hrts ? "true" : "false", t->srts ? "true" : "false",
+				rtf_rt_class_name(t->rt_class));
+			rtf_json_num(f, t->tcc.c_min);
+			fprintf(f, ", \"e_gcs_g_ns\": %.3f, \"min_deadline_ns\": %.3f, \"bound\": \"%s\""
+				   ", \"n0\": %zu, \"complexity\": \"%s\", \"notation\": \"%s\"}",
+				t->tcc.e_gcs_g_ns, t->tcc.min_deadline_ns,
+				rtf_tcc_bound_name(t->tcc.bound), t->tcc.n0, rtf_cx_name(t->tcc.cx.cls),
+				rtf_tcc_notation_name(&t->tcc.notation));
+		}
+		fputs("]}", f);
+	}
+	fputs("\n]}\n", f);
+}
+
+static void print_table(FILE *out, const struct rtf_mr_variant *v, size_t n)
+{
+	size_t ws = 9, wt = 4;
+	for (size_t k = 0; k < n; k++) {
+		ws = strlen(v[k].label) > ws ? strlen(v[k].label) : ws;
+		for (unsigned i = 0; i < v[k].n_tasks; i++)
+			wt = strlen(v[k].tasks[i].name) > wt ? strlen(v[k].tasks[i].name) : wt;
+	}
+	fprintf(out, "%-*s  %-*s  %6s %6s  %8s %8s %8s  %8s %8s %8s  %8s  %-8s %7s %8s\n",
+		(int)ws, "scheduler", (int)wt, "task", "jobs", "misses", "exec p50", "p99", "max",
+		"resp p50", "p99", "max", "lat p99", "class", "c_min", "e_GCS,G");
+	for (size_t k = 0; k < n; k++) {
+		if (v[k].rc != 0 || v[k].n_tasks == 0) {
+			fprintf(out, "%-*s  %s\n", (int)ws, v[k].label,
+				v[k].rc == 1 ? "(not run)" : v[k].error[0] ? v[k].error : "(no jobs)");
+			continue;
+		}
+		for (unsigned i = 0; i < v[k].n_tasks; i++) {
+			const struct rtf_tcc_task *t = &v[k].tasks[i];
+			const struct rtf_task_stats *s = &t->st;
+			char b[10][32];
+			fprintf(out,
+				"%-*s  %-*s  %6zu %6zu  %8s %8s %8s  %8s %8s %8s  %8s  %-8s %7.3f %8s\n",
+				(int)ws, i == 0 ? v[k].label : "", (int)wt, t->name, s->jobs, s->misses,
+				rtf_mr_human((double)s->exec.p50, b[0], 32),
+				rtf_mr_human((double)s->exec.p99, b[1], 32),
+				rtf_mr_human((double)s->exec.max, b[2], 32),
+				rtf_mr_human((double)s->response.p50, b[3], 32),
+				rtf_mr_human((double)s->response.p99, b[4], 32),
+				rtf_mr_human((double)s->response.max, b[5], 32),
+				rtf_mr_human((double)s->latency.p99, b[6], 32),
+				rtf_rt_class_name(t->rt_class), t->tcc.c_min,
+				rtf_mr_human(t->tcc.e_gcs_g_ns, b[7], 32));
+		}
+	}
+}
+
+static int write_outputs(struct rtf_rundir *rd, const struct rtf_mr_opts *o,
+			 const struct rtf_mr_variant *v, size_t n)
+{
+	struct rtf_diag d = { "" };
+	FILE *f = rtf_rundir_fopen(rd, "compare.csv", &d);
+	if (!f || (write_csv(f, v, n), rtf_rundir_commit(rd, f, "compare.csv", &d) < 0)) {
+		fprintf(stderr, "rtframe compare: %s\n", d.msg);
+		return RTF_EXIT_FAIL;
+	}
+	f = rtf_rundir_fopen(rd, "compare.json", &d);
+	if (!f || (write_json(f, o, v, n), rtf_rundir_commit(rd, f, "compare.json", &d) < 0)) {
+		fprintf(stderr, "rtframe compare: %s\n", d.msg);
+		return RTF_EXIT_FAIL;
+	}
+	return RTF_EXIT_OK;
+}
+
+/* T(n) of each task under every scheduler that ran it. */
+static int plot_overlays(const struct rtf_rundir *rd, const struct rtf_mr_variant *v, size_t n)
+{
+	char dir[PATH_MAX + 16];
+	snprintf(dir, sizeof(dir), "%s/plots", rd->path);
+	struct rtf_plot_dir pd;
+	struct rtf_diag d = { "" };
+	if (rtf_plot_dir_open(&pd, dir, &d) < 0) {
+		fprintf(stderr, "rtframe compare: %s\n", d.msg);
+		return RTF_EXIT_FAIL;
+	}
+	struct rtf_plot_series *s = calloc(n, sizeof(*s));
+	struct rtf_plot_status ps = { 0 };
+	int status = RTF_EXIT_OK;
+	for (size_t k = 0; k < n && s; k++)
+		for (unsigned i = 0; i < v[k].n_tasks; i++) {
+			const char *name = v[k].tasks[i].name;
+			bool seen = false; /* plotted with an earlier variant already */
+			for (size_t e = 0; e < k && !seen; e++)
+				for (unsigned j = 0; j < v[e].n_tasks && !seen; j++)
+					seen = strcmp(v[e].tasks[j].name, name) == 0;
+			if (seen)
+				continue;
+			unsigned m = 0;
+			for (size_t e = k; e < n; e++)
+				for (unsigned j = 0; j < v[e].n_tasks; j++)
+					if (strcmp(v[e].tasks[j].name, name) == 0)
+						s[m++] = (struct rtf_plot_series){
+							.label = v[e].label, .exec = v[e].tasks[j].exec,
+							.n = v[e].tasks[j].st.jobs };
+			if (rtf_plot_overlay(&pd, name, s, m, &ps, &d) < 0) {
+				fprintf(stderr, "rtframe compare: %s\n", d.msg);
+				d.msg[0] = '\0';
+				status = RTF_EXIT_FAIL;
+			}
+		}
+	free(s);
+	if (ps.rendered)
+		printf("plots: %s (%u SVG)\n", dir, ps.rendered);
+	if (ps.hint[0])
+		fprintf(stderr, "rtframe compare: %s\n", ps.hint);
+	if (ps.failed)
+		status = RTF_EXIT_FAIL;
+	rtf_plot_dir_close(&pd);
+	return status;
+}
+
+static int compare_main(int argc, char **argv)
+{
+	struct rtf_mr_opts o = { .cmd = "compare", .seed = 1, .tcc = RTF_TCC_PARAMS_DEFAULT };
+	o.ov = calloc((size_t)argc + 1, sizeof(*o.ov));
+	o.plugins = calloc((size_t)argc + 1, sizeof(*o.plugins));
+	char *list = NULL;
+	struct rtf_mr_variant *v = NULL;
+	size_t n = 0;
+	int rc = RTF_EXIT_USAGE;
+	if (!o.ov || !o.plugins) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	const char *scheds = NULL;
+	for (int i = 1; i < argc; i++) {
+		int missing = 0;
+		const char *val = opt_val(argc, argv, &i, "--schedulers", &missing);
+		if (val) {
+			scheds = val;
+			continue;
+		}
+		if (missing) {
+			rc = rtf_cli_usage("compare", "--schedulers needs a list (e.g. rm,edf)");
+			goto out;
+		}
+		int p = rtf_mr_parse_opt(&o, argc, argv, &i);
+		if (p < 0) {
+			rc = -p;
+			goto out;
+		}
+		if (p > 0)
+			continue;
+		if (!strcmp(argv[i], "--") && i + 1 < argc && !o.config) {
+			o.config = argv[++i];
+		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+			rc = rtf_cli_usage("compare", "unknown option '%s'", argv[i]);
+			goto out;
+		} else if (!o.config) {
+			o.config = argv[i];
+		} else {
+			rc = rtf_cli_usage("compare", "one CONFIG only (got '%s' and '%s')", o.config,
+					   argv[i]);
+			goto out;
+		}
+	}
+	if (!o.config) {
+		rc = rtf_cli_usage("compare", "missing CONFIG (a YAML task-set file)");
+		goto out;
+	}
+	if (!scheds || !*scheds) {
+		rc = rtf_cli_usage("compare", "missing --schedulers LIST (e.g. --schedulers rm,edf)");
+		goto out;
+	}
+	if (!(list = strdup(scheds)) || !(v = calloc(strlen(scheds) / 2 + 2, sizeof(*v)))) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	for (char *save = NULL, *tok = strtok_r(list, ",", &save); tok;
+	     tok = strtok_r(NULL, ",", &save)) {
+		for (size_t k = 0; k < n; k++)
+			if (strcmp(v[k].label, tok) == 0) {
+				rc = rtf_cli_usage("compare", "--schedulers: '%s' given twice", tok);
+				goto out;
+			}
+		snprintf(v[n].label, sizeof(v[n].label), "%s", tok);
+		label_dir(tok, v[n].dirname, sizeof(v[n].dirname));
+		for (size_t k = 0; k < n; k++)
+			if (strcmp(v[k].dirname, v[n].dirname) == 0) {
+				rc = rtf_cli_usage("compare", "--schedulers: '%s' and '%s' would share "
+							      "the directory %s", v[k].label, tok,
+						   v[n].dirname);
+				goto out;
+			}
+		v[n].ov = calloc(1, sizeof(*v[n].ov));
+		if (!v[n].ov) {
+			rc = rtf_cli_bad_input(NULL, -ENOMEM);
+			goto out;
+		}
+		v[n].ov[0] = (struct rtf_override){ .key = "scheduler", .value = v[n].label };
+		v[n].n_ov = 1;
+		n++;
+	}
+	if (n == 0) {
+		rc = rtf_cli_usage("compare", "--schedulers: empty list");
+		goto out;
+	}
+	if ((rc = rtf_mr_load(&o, v, n)) != RTF_EXIT_OK)
+		goto out;
+	struct rtf_rundir rd = { .fd = -1 };
+	int run_rc = rtf_mr_run_all(&o, v, n, &rd);
+	if (rd.fd < 0) { /* the comparison directory could not be created */
+		rc = run_rc;
+		goto out;
+	}
+	printf("rtframe compare: %s under %zu scheduler%s (c = %.3g)\n\n", o.config, n,
+	       n == 1 ? "" : "s", o.tcc.c);
+	print_table(stdout, v, n);
+	int w = write_outputs(&rd, &o, v, n);
+	int p = o.plot ? plot_overlays(&rd, v, n) : RTF_EXIT_OK;
+	printf("\nresults: %s (compare.csv, compare.json, one run directory per scheduler)\n",
+	       rd.path);
+	rtf_rundir_close(&rd);
+	rc = run_rc != RTF_EXIT_OK ? run_rc : w != RTF_EXIT_OK ? w : p;
+	if (fflush(stdout) != 0 && rc == RTF_EXIT_OK)
+		rc = RTF_EXIT_FAIL;
+out:
+	if (v)
+		rtf_mr_free(v, n);
+	free(list);
+	free(o.ov);
+	free(o.plugins);
+	return rc;
+}
+
+const struct rtf_cmd rtf_cmd_compare = {
+	.name = "compare",
+	.summary = "run one task set under several schedulers and tabulate them side by side",
+	.help = compare_help,
+	.main = compare_main,
+};

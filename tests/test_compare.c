@@ -1,0 +1,274 @@
+/* test_compare.c - `rtframe compare` and `rtframe sweep` on short real runs (0.5 s).
+ *
+ * Structural checks only: the table and files hold one row per scheduler/variant
+ * and task, the JSON parses with the documented keys, runs land in their own
+ * directories, bad input is refused before anything runs (exit 2, no output
+ * directory), and a fleet of N quadrotors per job comes out linear in N.
+ * Needs root for SCHED_FIFO / SCHED_DEADLINE; otherwise runs with --best-effort.
+ */
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "json_mini.h"
+#include "rtf_test.h"
+
+static char out[1 << 17];
+
+static const char *be(void)
+{
+	return geteuid() == 0 ? "" : " --best-effort";
+}
+
+static int rtframe(const char *args)
+{
+	char cmd[8192];
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' %s%s", rtf_test_srcdir(), rtf_test_rtframe(),
+		 args, be());
+	return rtf_test_run(cmd, out, sizeof(out));
+}
+
+static bool exists(const char *path)
+{
+	struct stat st;
+	return lstat(path, &st) == 0;
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "cannot open %s", path);
+	static char buf[1 << 18];
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+static int count_lines(const char *text)
+{
+	int n = 0;
+	for (const char *p = text; *p; p++)
+		n += *p == '\n';
+	return n;
+}
+
+RTF_TEST(compare_rm_edf_table_csv_json)
+{
+	char dir[1024], args[4096], p[1200];
+	snprintf(dir, sizeof(dir), "%s/cmp", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm,edf --duration 500ms "
+		 "--no-trace --out '%s'", dir);
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	/* the table: a header and a row per scheduler and task */
+	RTF_HAS_STR(out, "scheduler");
+	RTF_HAS_STR(out, "e_GCS,G");
+	RTF_HAS_STR(out, "\nrm ");
+	RTF_HAS_STR(out, "\nedf ");
+	RTF_HAS_STR(out, " plant ");
+	RTF_HAS_STR(out, " load ");
+	/* one run directory each */
+	snprintf(p, sizeof(p), "%s/rm/instances.csv", dir);
+	RTF_ASSERT(exists(p));
+	snprintf(p, sizeof(p), "%s/edf/instances.csv", dir);
+	RTF_ASSERT(exists(p));
+	/* compare.csv: header + 2 schedulers x 2 tasks */
+	snprintf(p, sizeof(p), "%s/compare.csv", dir);
+	const char *csv = slurp(p);
+	RTF_EQ_INT(count_lines(csv), 5);
+	RTF_HAS_STR(csv, "scheduler,task,jobs,misses,exec_p50_ns,exec_p99_ns,exec_max_ns,"
+			 "response_p50_ns,response_p99_ns,response_max_ns,latency_p99_ns,rt_class,"
+			 "c_min,e_gcs_g_ns");
+	RTF_HAS_STR(csv, "\nrm,plant,");
+	RTF_HAS_STR(csv, "\nedf,load,");
+	/* compare.json */
+	snprintf(p, sizeof(p), "%s/compare.json", dir);
+	struct jm o;
+	if (!jm_parse(slurp(p), &o))
+		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	RTF_EQ_INT(jm_get(&o, "file_version")->num, 1);
+	struct jm *s = jm_get(&o, "schedulers");
+	RTF_ASSERT(s && s->t == JM_ARR);
+	RTF_EQ_INT(s->n, 2);
+	const char *names[] = { "rm", "edf" };
+	for (size_t i = 0; i < 2; i++) {
+		struct jm *e = &s->items[i];
+		RTF_EQ_STR(jm_get(e, "scheduler")->str, names[i]);
+		RTF_EQ_STR(jm_get(e, "status")->str, "complete");
+		struct jm *tasks = jm_get(e, "tasks");
+		RTF_ASSERT(tasks && tasks->t == JM_ARR);
+		RTF_EQ_INT(tasks->n, 2);
+		for (size_t k = 0; k < tasks->n; k++) {
+			struct jm *t = &tasks->items[k];
+			static const char *const num[] = { "jobs", "misses", "latency_p99_ns", "c_min",
+							   "e_gcs_g_ns" };
+			for (int q = 0; q < 5; q++)
+				if (!jm_get(t, num[q]) || jm_get(t, num[q])->t != JM_NUM)
+					rtf_test_fail(__FILE__, __LINE__, "%s: %s missing", names[i],
+						      num[q]);
+			RTF_ASSERT(jm_get(jm_get(t, "exec"), "p99"));
+			RTF_ASSERT(jm_get(jm_get(t, "response"), "max"));
+			RTF_EQ_INT(jm_get(t, "rt_class")->t, JM_STR);
+			/* 500 ms: plant 10 ms -> 50 jobs, load 20 ms -> 25 jobs (+-1) */
+			double jobs = jm_get(t, "jobs")->num;
+			bool plant = strcmp(jm_get(t, "task")->str, "plant") == 0;
+			RTF_NEAR(jobs, plant ? 50 : 25, 1);
+		}
+	}
+}
+
+RTF_TEST(compare_bad_input_runs_nothing)
+{
+	char dir[1024], args[4096];
+	snprintf(dir, sizeof(dir), "%s/cmp-bad", rtf_test_tmpdir());
+	/* unknown scheduler, last in the list */
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm,nosuch --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "nosuch");
+	RTF_ASSERT(!exists(dir));
+	/* edf needs wcet: refused at validation, before rm runs */
+	snprintf(args, sizeof(args),
+		 "compare configs/paper.yaml --schedulers rm,edf --duration 500ms --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "wcet");
+	RTF_HAS_STR(out, "(in compare variant edf)");
+	RTF_ASSERT(!exists(dir));
+	/* a bad --set path */
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm --set tasks.nosuch.period=5ms "
+		 "--out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "nosuch");
+	RTF_ASSERT(!exists(dir));
+	/* usage */
+	RTF_EQ_INT(rtframe("compare tests/data/tcc/compare.yaml"), 2);
+	RTF_HAS_STR(out, "missing --schedulers");
+	RTF_EQ_INT(rtframe("compare tests/data/tcc/compare.yaml --schedulers rm,rm"), 2);
+	RTF_HAS_STR(out, "'rm' given twice");
+	RTF_EQ_INT(rtframe("compare --schedulers rm"), 2);
+	RTF_HAS_STR(out, "missing CONFIG");
+	RTF_EQ_INT(rtframe("compare tests/data/tcc/compare.yaml --schedulers rm --duration 5"), 2);
+	RTF_HAS_STR(out, "--duration '5'");
+}
+
+RTF_TEST(compare_plot_overlays)
+{
+	if (rtf_test_run("command -v gnuplot >/dev/null", NULL, 0) != 0) {
+		printf("gnuplot not installed: skipped\n");
+		return;
+	}
+	char dir[1024], args[4096], p[1200];
+	snprintf(dir, sizeof(dir), "%s/cmp-plot", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm,nice:0 --duration 500ms "
+		 "--no-trace --plot --out '%s'", dir);
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	snprintf(p, sizeof(p), "%s/nice_0/instances.csv", dir);
+	RTF_ASSERT(exists(p));
+	const char *files[] = { "plant-overlay.svg", "load-overlay.svg", "plant.rm.dat",
+				"plant.nice_0.dat", "plant-overlay.gp" };
+	for (int i = 0; i < 5; i++) {
+		snprintf(p, sizeof(p), "%s/plots/%s", dir, files[i]);
+		if (!exists(p))
+			rtf_test_fail(__FILE__, __LINE__, "%s missing", p);
+	}
+}
+
+RTF_TEST(sweep_fleet_is_linear)
+{
+	char dir[1024], args[4096], p[1200];
+	snprintf(dir, sizeof(dir), "%s/sweep", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "sweep tests/data/tcc/fleet.yaml --set tasks.plant.quadrotor.fleet=1,50,100,200 "
+		 "--duration 500ms --no-trace --out '%s'", dir);
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "task plant vs tasks.plant.quadrotor.fleet: linear");
+	snprintf(p, sizeof(p), "%s/v003-fleet_200/instances.csv", dir);
+	RTF_ASSERT(exists(p));
+	snprintf(p, sizeof(p), "%s/sweep.csv", dir);
+	const char *csv = slurp(p);
+	RTF_EQ_INT(count_lines(csv), 5);
+	RTF_HAS_STR(csv, "variant,tasks.plant.quadrotor.fleet,task,jobs,misses,mean_exec_ns");
+	RTF_HAS_STR(csv, "\nv002,100,plant,");
+	snprintf(p, sizeof(p), "%s/sweep.json", dir);
+	struct jm o;
+	if (!jm_parse(slurp(p), &o))
+		rtf_test_fail(__FILE__, __LINE__, "sweep.json is not JSON");
+	RTF_EQ_INT(jm_get(&o, "file_version")->num, 1);
+	RTF_EQ_INT(jm_get(&o, "variants")->n, 4);
+	struct jm *fits = jm_get(&o, "fits");
+	RTF_ASSERT(fits && fits->n == 1);
+	RTF_EQ_STR(jm_get(&fits->items[0], "task")->str, "plant");
+	RTF_EQ_STR(jm_get(&fits->items[0], "key")->str, "tasks.plant.quadrotor.fleet");
+	RTF_EQ_STR(jm_get(&fits->items[0], "complexity")->str, "linear");
+	struct jm *pts = jm_get(&fits->items[0], "points");
+	RTF_EQ_INT(pts->n, 4);
+	RTF_NEAR(pts->items[3].items[0].num, 200, 0);
+	/* the slope is positive: more drones, more time per job */
+	RTF_CMP_INT(jm_get(&fits->items[0], "b")->num, >, 0);
+}
+
+RTF_TEST(sweep_bad_input_names_the_path)
+{
+	char dir[1024], args[4096];
+	snprintf(dir, sizeof(dir), "%s/sweep-bad", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "sweep tests/data/tcc/fleet.yaml --set tasks.nosuch.period=1ms,2ms --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "tasks.nosuch");
+	RTF_ASSERT(!exists(dir));
+	snprintf(args, sizeof(args),
+		 "sweep tests/data/tcc/fleet.yaml --set tasks.plant.quadrotor.fleet=1,abc,2 "
+		 "--duration 100ms --no-trace --out '%s'", dir);
+	/* the kind validates its block when the variant starts: exit 2, named, and the
+	 * variants after it do not run */
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "tasks.plant.quadrotor.fleet: 'abc'");
+	RTF_HAS_STR(out, "bad input in variant fleet=abc; the remaining variants were not run");
+	char p[1200];
+	snprintf(p, sizeof(p), "%s/v002-fleet_2", dir);
+	RTF_ASSERT(!exists(p));
+	snprintf(dir, sizeof(dir), "%s/sweep-bad2", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "sweep tests/data/tcc/fleet.yaml --set tasks.plant.quadrotor.fleet=abc,1,2 "
+		 "--duration 100ms --no-trace --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	snprintf(p, sizeof(p), "%s/v001-fleet_1", dir);
+	RTF_ASSERT(!exists(p));
+	RTF_EQ_INT(rtframe("sweep tests/data/tcc/fleet.yaml --set duration=1s"), 2);
+	RTF_HAS_STR(out, "nothing to sweep");
+	RTF_EQ_INT(rtframe("sweep tests/data/tcc/fleet.yaml --set tasks.plant.period=1ms,1ms"), 2);
+	RTF_HAS_STR(out, "given twice");
+	RTF_EQ_INT(rtframe("sweep tests/data/tcc/fleet.yaml --set duration=1s,2s "
+			   "--set duration=3s,4s"), 2);
+	RTF_HAS_STR(out, "swept twice");
+}
+
+RTF_TEST(help_pages)
+{
+	const char *cmds[] = { "compare", "sweep" };
+	for (int i = 0; i < 2; i++) {
+		char args[64];
+		snprintf(args, sizeof(args), "%s --help", cmds[i]);
+		RTF_EQ_INT(rtframe(args), 0);
+		static const char *const sec[] = { "NAME", "SYNOPSIS", "DESCRIPTION", "OPTIONS",
+						   "EXIT STATUS", "EXAMPLES" };
+		for (int k = 0; k < 6; k++)
+			RTF_HAS_STR(out, sec[k]);
+	}
+	RTF_EQ_INT(rtframe("compare --help"), 0);
+	RTF_HAS_STR(out, "--schedulers nice:19,nice:9,nice:0,nice:-9,nice:-19");
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
