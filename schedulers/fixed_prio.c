@@ -110,7 +110,7 @@ int rtf_prio_band(const struct rtf_sched_ctx *ctx, int *lo, int *hi, struct rtf_
 	}
 	if (a < 1 || b > 99 || a > b)
 		return rtf_diag_set(d, -EINVAL, NULL, 0,
-				    "--prio-range %d..%d: needs 1 <= MIN <= MAX <= 99 "
+				    "--prio-range %d-%d: needs 1 <= MIN <= MAX <= 99 "
 				    "(SCHED_FIFO priorities)",
 				    a, b);
 	*lo = a;

@@ -24,6 +24,7 @@
 #include "rtf_chan.h"
 #include "rtf_cmd.h"
 #include "rtf_controller.h"
+#include "json_mini.h"
 #include "rtf_fixed_prio.h"
 #include "rtf_load.h"
 #include "rtf_plugin.h"
@@ -281,7 +282,7 @@ RTF_TEST(monotonic_band_limits)
 	/* bad bands */
 	struct rtf_sched_ctx bad1 = { .prio_min = 0, .prio_max = 5 };
 	RTF_CMP_INT(assign("rm", s, &bad1, &d), <, 0);
-	RTF_HAS_STR(d.msg, "--prio-range 0..5");
+	RTF_HAS_STR(d.msg, "--prio-range 0-5");
 	struct rtf_sched_ctx bad2 = { .prio_min = 50, .prio_max = 40 };
 	RTF_CMP_INT(assign("dm", s, &bad2, &d), <, 0);
 	RTF_HAS_STR(d.msg, "1 <= MIN <= MAX <= 99");
@@ -939,6 +940,245 @@ RTF_TEST(plugin_loader_refuses_bad_plugins_whole)
 	char cmd[1200];
 	xsnprintf(cmd, sizeof(cmd), "rm -rf '%s'", tmp);
 	rtf_test_run(cmd, out, sizeof(out));
+}
+
+/* ------------------------------------------------------------ through the CLI */
+
+static void write_file(const char *path, const char *text)
+{
+	FILE *f = fopen(path, "w");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "cannot write %s", path);
+	fputs(text, f);
+	fclose(f);
+}
+
+static struct jm *read_summary(const char *dir)
+{
+	char path[1200];
+	xsnprintf(path, sizeof(path), "%s/summary.json", dir);
+	FILE *f = fopen(path, "r");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "no %s", path);
+	static char text[1 << 20];
+	size_t n = fread(text, 1, sizeof(text) - 1, f);
+	fclose(f);
+	text[n] = '\0';
+	struct jm *v = calloc(1, sizeof(*v));
+	if (!jm_parse(text, v))
+		rtf_test_fail(__FILE__, __LINE__, "%s is not valid JSON", path);
+	return v;
+}
+
+static struct jm *summary_task(struct jm *sum, const char *name)
+{
+	struct jm *tasks = jm_get(sum, "tasks");
+	RTF_ASSERT(tasks && tasks->t == JM_ARR);
+	for (size_t i = 0; i < tasks->n; i++) {
+		struct jm *t = jm_get(&tasks->items[i], "task");
+		if (t && t->t == JM_STR && strcmp(t->str, name) == 0)
+			return &tasks->items[i];
+	}
+	rtf_test_fail(__FILE__, __LINE__, "summary has no task %s", name);
+}
+
+static double jm_num(struct jm *obj, const char *key)
+{
+	struct jm *v = jm_get(obj, key);
+	if (!v || v->t != JM_NUM)
+		rtf_test_fail(__FILE__, __LINE__, "key %s is not a number", key);
+	return v->num;
+}
+
+/* Run `rtframe run` (as root under the set's policy, else --best-effort). */
+static int cli_run(const char *args, char *out, size_t cap)
+{
+	char cmd[4096];
+	xsnprintf(cmd, sizeof(cmd), "'%s' run %s --no-trace --quiet%s", rtf_test_rtframe(), args,
+		  privileged() ? "" : " --best-effort");
+	return rtf_test_run(cmd, out, cap);
+}
+
+RTF_TEST(cli_runs_the_out_of_tree_plugin)
+{
+	const char *tmp = rtf_test_tmpdir();
+	char pcdir[1024], env[2400], cmd[6000], out[16384];
+	install_tree(tmp, true, pcdir, sizeof(pcdir));
+	pkg_env(tmp, pcdir, env, sizeof(env));
+	xsnprintf(cmd, sizeof(cmd),
+		  "%s meson setup '%s/pbuild' '%s/tests/plugin' >/dev/null && ninja -C '%s/pbuild'",
+		  env, tmp, rtf_test_srcdir(), tmp);
+	if (rtf_test_run(cmd, out, sizeof(out)) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "building the plugin failed: %s", out);
+	char yaml[1200], so[1200], dir[1200];
+	xsnprintf(yaml, sizeof(yaml), "%s/plug.yaml", tmp);
+	xsnprintf(so, sizeof(so), "%s/pbuild/rtframe-example.so", tmp);
+	xsnprintf(dir, sizeof(dir), "%s/run", tmp);
+	write_file(yaml, "name: plug\n"
+			 "duration: 300ms\n"
+			 "scheduler: rr\n"
+			 "tasks:\n"
+			 "  - name: c1\n"
+			 "    kind: counter\n"
+			 "    period: 10ms\n"
+			 "    counter: {step: 2}\n"
+			 "  - name: spin\n"
+			 "    kind: load\n"
+			 "    period: 20ms\n"
+			 "    load: {exec: 1ms}\n");
+	/* without the plugin its kind and policy are unknown: bad input */
+	xsnprintf(cmd, sizeof(cmd), "'%s' check '%s'", rtf_test_rtframe(), yaml);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	xsnprintf(cmd, sizeof(cmd), "'%s' check '%s' --plugin '%s'", rtf_test_rtframe(), yaml, so);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "scheduler rr");
+	RTF_HAS_STR(out, "counter");
+	xsnprintf(cmd, sizeof(cmd), "'%s' --plugin '%s' --out '%s'", yaml, so, dir);
+	int rc = cli_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe run failed (%d): %s", rc, out);
+	struct jm *sum = read_summary(dir);
+	struct jm *c1 = summary_task(sum, "c1");
+	double jobs = jm_num(c1, "jobs");
+	RTF_CMP_INT(jobs, >=, 29);
+	struct jm *counter = jm_get(c1, "counter");
+	RTF_ASSERT(counter != NULL);
+	RTF_EQ_INT(jm_num(counter, "value"), 2 * jobs); /* the plugin's job ran every time */
+	if (privileged()) {
+		struct jm *k = jm_get(c1, "kernel");
+		RTF_ASSERT(k && jm_get(k, "policy"));
+		RTF_EQ_STR(jm_get(k, "policy")->str, "SCHED_RR");
+		/* rate monotonic: the 10 ms counter above the 20 ms load */
+		struct jm *k2 = jm_get(summary_task(sum, "spin"), "kernel");
+		RTF_CMP_INT(jm_num(k, "priority"), >, jm_num(k2, "priority"));
+	}
+	xsnprintf(cmd, sizeof(cmd), "rm -rf '%s'", tmp);
+	rtf_test_run(cmd, out, sizeof(out));
+}
+
+static const char hover_yaml[] =
+	"name: hover\n"
+	"duration: 3s\n"
+	"scheduler: rm\n"
+	"tasks:\n"
+	"  - name: drone\n"
+	"    kind: quadrotor\n"
+	"    period: 5ms\n"
+	"    wcet: 1ms\n"
+	"    quadrotor:\n"
+	"      initial: {position: [0, 0, 1], attitude: [0.1, 0.04, -0.04]}\n"
+	"      forces: [3.4335, 3.4335, 3.4335, 3.4335]\n";
+static const char hover_ctl_yaml[] =
+	"  - name: ctl\n"
+	"    kind: controller\n"
+	"    period: 5ms\n"
+	"    wcet: 1ms\n"
+	"    controller:\n"
+	"      plant: drone\n"
+	"      setpoint: {position: [0, 0, 1], yaw: 0}\n";
+
+/* Largest position error and |yaw| of the drone's final state in a run. */
+static void final_error(const char *dir, double *pos, double *yaw)
+{
+	struct jm *fs = jm_get(summary_task(read_summary(dir), "drone"), "final_state");
+	RTF_ASSERT(fs != NULL);
+	struct jm *q = jm_get(fs, "q");
+	RTF_ASSERT(q && q->t == JM_ARR && q->n == 6);
+	const double sp[3] = { 0, 0, 1 };
+	*pos = 0;
+	for (int i = 0; i < 3; i++)
+		*pos = fmax(*pos, fabs(q->items[i].num - sp[i]));
+	*yaw = fabs(q->items[3].num);
+}
+
+RTF_TEST(cli_closed_loop_holds_hover_and_open_loop_drifts)
+{
+	const char *tmp = rtf_test_tmpdir();
+	char yaml[1200], dir[1200], args[4096], out[16384], text[2048];
+	double pos, yaw;
+
+	xsnprintf(yaml, sizeof(yaml), "%s/closed.yaml", tmp);
+	xsnprintf(text, sizeof(text), "%s%s", hover_yaml, hover_ctl_yaml);
+	write_file(yaml, text);
+	xsnprintf(dir, sizeof(dir), "%s/closed", tmp);
+	xsnprintf(args, sizeof(args), "'%s' --out '%s'", yaml, dir);
+	int rc = cli_run(args, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "closed-loop run failed (%d): %s", rc, out);
+	struct jm *ctl = jm_get(summary_task(read_summary(dir), "ctl"), "controller");
+	RTF_ASSERT(ctl != NULL);
+	RTF_CMP_INT(jm_num(ctl, "commands"), >=, 590);
+	final_error(dir, &pos, &yaw);
+	if (!(pos < 0.05 && yaw < 0.02))
+		rtf_test_fail(__FILE__, __LINE__, "closed loop: position error %.3g m, yaw %.3g rad",
+			      pos, yaw);
+
+	/* the same start without the controller: the tilt carries it away */
+	xsnprintf(yaml, sizeof(yaml), "%s/open.yaml", tmp);
+	write_file(yaml, hover_yaml);
+	xsnprintf(dir, sizeof(dir), "%s/open", tmp);
+	xsnprintf(args, sizeof(args), "'%s' --out '%s' --duration 1s", yaml, dir);
+	RTF_EQ_INT(cli_run(args, out, sizeof(out)), 0);
+	final_error(dir, &pos, &yaw);
+	if (!(pos > 0.1 && yaw > 0.05))
+		rtf_test_fail(__FILE__, __LINE__, "open loop: position error %.3g m, yaw %.3g rad",
+			      pos, yaw);
+	xsnprintf(args, sizeof(args), "rm -rf '%s'", tmp);
+	rtf_test_run(args, out, sizeof(out));
+}
+
+RTF_TEST(cli_kernel_reports_edf_and_nice_assignments)
+{
+	const char *tmp = rtf_test_tmpdir();
+	char yaml[1200], dir[1200], args[4096], out[16384];
+	xsnprintf(yaml, sizeof(yaml), "%s/set.yaml", tmp);
+	write_file(yaml, "name: two\n"
+			 "duration: 200ms\n"
+			 "scheduler: edf\n"
+			 "tasks:\n"
+			 "  - name: fast\n"
+			 "    kind: load\n"
+			 "    period: 10ms\n"
+			 "    deadline: 8ms\n"
+			 "    wcet: 2ms\n"
+			 "    load: {exec: 1ms}\n"
+			 "  - name: slow\n"
+			 "    kind: load\n"
+			 "    period: 20ms\n"
+			 "    wcet: 3ms\n"
+			 "    priority: 5\n"
+			 "    load: {loops: 1000}\n");
+	xsnprintf(dir, sizeof(dir), "%s/edf", tmp);
+	xsnprintf(args, sizeof(args), "'%s' --out '%s'", yaml, dir);
+	int rc = cli_run(args, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "edf run failed (%d): %s", rc, out);
+	if (privileged()) {
+		struct jm *k = jm_get(summary_task(read_summary(dir), "fast"), "kernel");
+		RTF_ASSERT(k != NULL);
+		RTF_EQ_STR(jm_get(k, "policy")->str, "SCHED_DEADLINE");
+		RTF_EQ_INT(jm_num(k, "runtime_ns"), 2 * MS);
+		RTF_EQ_INT(jm_num(k, "deadline_ns"), 8 * MS);
+		RTF_EQ_INT(jm_num(k, "period_ns"), 10 * MS);
+	}
+	/* nice:N overrides every task's priority; without :N the priorities are used */
+	xsnprintf(dir, sizeof(dir), "%s/nice", tmp);
+	xsnprintf(args, sizeof(args), "'%s' --out '%s' --scheduler nice:7", yaml, dir);
+	RTF_EQ_INT(cli_run(args, out, sizeof(out)), 0);
+	struct jm *sum = read_summary(dir);
+	RTF_EQ_INT(jm_num(jm_get(summary_task(sum, "fast"), "kernel"), "nice"), privileged() ? 7 : 0);
+	RTF_EQ_INT(jm_num(jm_get(summary_task(sum, "slow"), "kernel"), "nice"), privileged() ? 7 : 0);
+	/* bad argument: bad input, exit 2, before anything runs */
+	xsnprintf(dir, sizeof(dir), "%s/nice2", tmp);
+	xsnprintf(args, sizeof(args), "'%s' --out '%s' --scheduler nice:40", yaml, dir);
+	RTF_EQ_INT(cli_run(args, out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "nice:40");
+	/* nice without :N needs every task's priority */
+	xsnprintf(args, sizeof(args), "'%s' --out '%s' --scheduler nice", yaml, dir);
+	RTF_EQ_INT(cli_run(args, out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "tasks.fast.priority: missing");
+	xsnprintf(args, sizeof(args), "rm -rf '%s'", tmp);
+	rtf_test_run(args, out, sizeof(out));
 }
 
 /* ------------------------------------------------------------ load kind */
