@@ -782,7 +782,9 @@ RTF_TEST(install_tree_has_binary_headers_and_pkgconfig)
 	rtf_test_run(cmd, out, sizeof(out));
 }
 
-RTF_TEST(out_of_tree_plugin_builds_loads_and_works)
+static void plugin_through_cli(const char *tmp, const char *so);
+
+RTF_TEST(out_of_tree_plugin_builds_loads_and_runs)
 {
 	const char *tmp = rtf_test_tmpdir();
 	char pcdir[1024], env[2400], cmd[6000], out[16384];
@@ -836,6 +838,8 @@ RTF_TEST(out_of_tree_plugin_builds_loads_and_works)
 	RTF_HAS_STR(json, "\"value\":12");
 	RTF_CMP_INT(kind_init(counter, s, 0, "step: 3x", &st, &d), <, 0);
 	RTF_HAS_STR(d.msg, "set.yaml:42: tasks.t0.counter.step:");
+
+	plugin_through_cli(tmp, so);
 
 	xsnprintf(cmd, sizeof(cmd), "rm -rf '%s'", tmp);
 	rtf_test_run(cmd, out, sizeof(out));
@@ -999,20 +1003,12 @@ static int cli_run(const char *args, char *out, size_t cap)
 	return rtf_test_run(cmd, out, cap);
 }
 
-RTF_TEST(cli_runs_the_out_of_tree_plugin)
+/* The example plugin's policy and kind through `rtframe check` and `rtframe run`. */
+static void plugin_through_cli(const char *tmp, const char *so)
 {
-	const char *tmp = rtf_test_tmpdir();
-	char pcdir[1024], env[2400], cmd[6000], out[16384];
-	install_tree(tmp, true, pcdir, sizeof(pcdir));
-	pkg_env(tmp, pcdir, env, sizeof(env));
-	xsnprintf(cmd, sizeof(cmd),
-		  "%s meson setup '%s/pbuild' '%s/tests/plugin' >/dev/null && ninja -C '%s/pbuild'",
-		  env, tmp, rtf_test_srcdir(), tmp);
-	if (rtf_test_run(cmd, out, sizeof(out)) != 0)
-		rtf_test_fail(__FILE__, __LINE__, "building the plugin failed: %s", out);
-	char yaml[1200], so[1200], dir[1200];
+	char cmd[6000], out[16384];
+	char yaml[1200], dir[1200];
 	xsnprintf(yaml, sizeof(yaml), "%s/plug.yaml", tmp);
-	xsnprintf(so, sizeof(so), "%s/pbuild/rtframe-example.so", tmp);
 	xsnprintf(dir, sizeof(dir), "%s/run", tmp);
 	write_file(yaml, "name: plug\n"
 			 "duration: 300ms\n"
@@ -1052,8 +1048,6 @@ RTF_TEST(cli_runs_the_out_of_tree_plugin)
 		struct jm *k2 = jm_get(summary_task(sum, "spin"), "kernel");
 		RTF_CMP_INT(jm_num(k, "priority"), >, jm_num(k2, "priority"));
 	}
-	xsnprintf(cmd, sizeof(cmd), "rm -rf '%s'", tmp);
-	rtf_test_run(cmd, out, sizeof(out));
 }
 
 static const char hover_yaml[] =
