@@ -191,11 +191,15 @@ static int analyse_run(const struct rtf_mr_opts *o, struct rtf_mr_variant *v)
 		return -ENOMEM;
 	}
 	for (unsigned i = 0; i < rs.n_tasks; i++) {
-		rc = rtf_tcc_task_analyze(&rs, i, &o->tcc, v->res.out_dir, &v->tasks[v->n_tasks], &d);
+		struct rtf_tcc_task *t = &v->tasks[v->n_tasks];
+		rc = rtf_tcc_task_analyze(&rs, i, &o->tcc, v->res.out_dir, t, &d);
 		if (rc < 0) {
 			snprintf(v->error, sizeof(v->error), "%s", d.msg[0] ? d.msg : rtf_strerror(rc));
 			break;
 		}
+		uint64_t skipped; /* dropped releases are misses too (summary.json) */
+		if (rtf_tcc_summary_skipped(v->res.out_dir, t->name, &skipped) == 0)
+			rtf_tcc_task_add_skipped(t, skipped);
 		v->n_tasks++;
 	}
 	rtf_recset_free(&rs);
@@ -389,7 +393,8 @@ static void write_json(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr
 			const struct rtf_task_stats *s = &t->st;
 			fputs(i ? ", {\"task\": " : "{\"task\": ", f);
 			rtf_json_str(f, t->name);
-			fprintf(f, ", \"jobs\": %zu, \"misses\": %zu, ", s->jobs, s->misses);
+			fprintf(f, ", \"jobs\": %zu, \"misses\": %zu, \"skipped\": %llu, ", s->jobs,
+				s->misses, (unsigned long long)t->skipped);
 			json_dist(f, "exec", &s->exec);
 			fputs(", ", f);
 			json_dist(f, "response", &s->response);

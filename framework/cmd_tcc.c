@@ -28,7 +28,9 @@ static const char tcc_help[] =
 	"    Applies Section 4 of Delgado-Reyes et al. (Mathematics 2022, 10, 2032) to the\n"
 	"    execution times of every task in INPUT: a run directory (its instances.csv),\n"
 	"    a trace directory (LTTng, when built with babeltrace2) or an instance CSV\n"
-	"    (header task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu).\n"
+	"    (header task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu). For a\n"
+	"    run directory, releases dropped by on_overrun: skip (counted in its\n"
+	"    summary.json, absent from the records) count as misses.\n"
 	"\n"
 	"    With the jobs of a task in order n = 1..N and T(n) = c_n their execution\n"
 	"    times (Definition 3), it computes\n"
@@ -48,7 +50,8 @@ static const char tcc_help[] =
 	"                quadratic, exponential): least-squares fits of a + b f(n); a class\n"
 	"                needs a significant (p < 0.01), robust rise of at least 10% of the\n"
 	"                mean, and a richer class wins only when its BIC is lower by more\n"
-	"                than 10; noisy flat data and early spikes are constant\n"
+	"                than 10 (or it halves the residual); noisy flat data, one late\n"
+	"                spike and early spikes are constant (rules: tcc/fit.c)\n"
 	"      notation  big O / little o: c g(n) >= / > T(n) past n0 (Definitions 10, 11);\n"
 	"                big Omega / little omega: c_lower g(n) <= / < T(n) past the lower\n"
 	"                n0 (Definitions 12, 13); Theta when O and Omega hold (Def. 14)\n"
@@ -69,7 +72,7 @@ static const char tcc_help[] =
 	"    --c-lower CL  the constant of the lower bound c_lower g(n) (Definition 6), > 0;\n"
 	"                  default 1/c\n"
 	"    --json        print {\"file_version\": 1, \"input\", \"trace_discarded\", \"tasks\": [...]}\n"
-	"                  with, per task: task, n, misses, hrts, srts, rel_deadline_ns,\n"
+	"                  with, per task: task, n, misses, skipped, hrts, srts, rel_deadline_ns,\n"
 	"                  mean_exec_ns, min_exec_ns, max_exec_ns, exec_p50_ns, exec_p90_ns,\n"
 	"                  exec_p99_ns, g_final_ns, c, n0, bound, bound_limit_ns, e_gcs_g_ns,\n"
 	"                  c_min, n_c_min, min_deadline_ns, c_lower, n0_lower, bound_lower,\n"
@@ -223,6 +226,9 @@ static int tcc_main(int argc, char **argv)
 			}
 			return rtf_cli_bad_input(&diag, rc);
 		}
+		uint64_t skipped; /* a run directory's summary counts dropped releases */
+		if (rtf_tcc_summary_skipped(input, t.name, &skipped) == 0)
+			rtf_tcc_task_add_skipped(&t, skipped);
 		if (json) {
 			fputs(done ? ",\n  " : "\n  ", stdout);
 			rtf_tcc_report_json(stdout, &t);

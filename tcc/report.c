@@ -85,9 +85,13 @@ void rtf_tcc_report_text(FILE *out, const struct rtf_tcc_task *t)
 		human(s->exec.mean, a, sizeof(a)), human((double)s->exec.min, b, sizeof(b)),
 		human((double)s->exec.p50, c, sizeof(c)), human((double)s->exec.p90, d, sizeof(d)),
 		human((double)s->exec.p99, e, sizeof(e)), human((double)s->exec.max, f, sizeof(f)));
-	fprintf(out, "  deadlines       %zu miss%s: HRTS (Definition 1) %s; SRTS (Definition 2) %s, "
+	char skip[64] = "";
+	if (t->skipped)
+		snprintf(skip, sizeof(skip), " (%llu skipped releases)",
+			 (unsigned long long)t->skipped);
+	fprintf(out, "  deadlines       %zu miss%s%s: HRTS (Definition 1) %s; SRTS (Definition 2) %s, "
 		     "g(N) = %s %s %s\n",
-		s->misses, s->misses == 1 ? "" : "es", yesno(s->hrts), yesno(t->srts),
+		s->misses, s->misses == 1 ? "" : "es", skip, yesno(s->hrts), yesno(t->srts),
 		human(r->g_final, a, sizeof(a)), t->srts ? "<" : ">=",
 		human((double)s->rel_deadline_ns, b, sizeof(b)));
 	fprintf(out, "  g_D(n) = c g(n) c = %.3g: lim g_D = %s (Eq. 80), e_GCS,G = %s (Eq. 72)\n",
@@ -145,8 +149,8 @@ void rtf_tcc_report_json(FILE *out, const struct rtf_tcc_task *t)
 	const struct rtf_task_stats *s = &t->st;
 	fputs("{\"task\": ", out);
 	rtf_json_str(out, t->name);
-	fprintf(out, ", \"n\": %zu, \"misses\": %zu, \"hrts\": %s, \"srts\": %s", s->jobs, s->misses,
-		jbool(s->hrts), jbool(t->srts));
+	fprintf(out, ", \"n\": %zu, \"misses\": %zu, \"skipped\": %llu, \"hrts\": %s, \"srts\": %s",
+		s->jobs, s->misses, (unsigned long long)t->skipped, jbool(s->hrts), jbool(t->srts));
 	fprintf(out, ", \"rel_deadline_ns\": %" PRId64, s->rel_deadline_ns);
 	fputs(", \"mean_exec_ns\": ", out);
 	json_ns(out, s->exec.mean);

@@ -161,6 +161,7 @@ struct rtf_tcc_task {
 	struct rtf_tcc tcc;
 	bool srts;                 /* g(N) < relative deadline (Definition 2) */
 	enum rtf_rt_class rt_class;
+	uint64_t skipped;          /* releases dropped (on_overrun: skip), not in records */
 };
 
 /* Analyse task index ti of rs. Records of the task may come in any order; they
@@ -170,6 +171,14 @@ int rtf_tcc_task_analyze(const struct rtf_recset *rs, unsigned ti,
 			 const struct rtf_tcc_params *p, const char *src,
 			 struct rtf_tcc_task *out, struct rtf_diag *diag);
 void rtf_tcc_task_free(struct rtf_tcc_task *t);
+/* Releases a run dropped (`on_overrun: skip`) have no instance record; a run
+ * directory's summary.json counts them per task. Reads "skipped" of task from
+ * DIR/summary.json: 0, -ENOENT (no summary, e.g. a CSV or trace input, or no such
+ * task), -EINVAL (unreadable). */
+int rtf_tcc_summary_skipped(const char *run_dir, const char *task, uint64_t *skipped);
+/* Count skipped releases as misses (each one is, Definition 1): misses += skipped,
+ * HRTS false when any, rt_class recomputed. */
+void rtf_tcc_task_add_skipped(struct rtf_tcc_task *t, uint64_t skipped);
 
 /* ---- reports (report.c) -------------------------------------------------------- */
 

@@ -32,6 +32,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -242,5 +243,90 @@ int rtf_tcc_task_analyze(const struct rtf_recset *rs, unsigned ti,
 fail:
 	free(v);
 	rtf_tcc_task_free(out);
+	return rc;
+}
+
+void rtf_tcc_task_add_skipped(struct rtf_tcc_task *t, uint64_t skipped)
+{
+	t->skipped += skipped;
+	t->st.misses += (size_t)skipped;
+	if (skipped)
+		t->st.hrts = false;
+	t->rt_class = rtf_tcc_rt_class(t->st.hrts, t->srts, t->tcc.bound);
+}
+
+/* A JSON string at p (after its opening quote) equal to s? Handles \" and \\. */
+static bool json_str_is(const char *p, const char *s, const char **end)
+{
+	bool eq = true;
+	while (*p && *p != '"') {
+		char c = *p++;
+		if (c == '\\' && *p)
+			c = *p++;
+		if (!*s || *s++ != c)
+			eq = false;
+	}
+	*end = p;
+	return eq && !*s && *p == '"';
+}
+
+int rtf_tcc_summary_skipped(const char *run_dir, const char *task, uint64_t *skipped)
+{
+	*skipped = 0;
+	char path[4200];
+	snprintf(path, sizeof(path), "%s/summary.json", run_dir);
+	FILE *f = fopen(path, "r");
+	if (!f)
+		return -ENOENT;
+	char *buf = NULL;
+	size_t cap = 0, len = 0;
+	for (;;) {
+		if (len + 4096 + 1 > cap) {
+			char *nb = realloc(buf, cap = (cap ? 2 * cap : 65536));
+			if (!nb) {
+				free(buf);
+				fclose(f);
+				return -ENOMEM;
+			}
+			buf = nb;
+		}
+		size_t r = fread(buf + len, 1, cap - len - 1, f);
+		len += r;
+		if (r == 0)
+			break;
+	}
+	bool err = ferror(f);
+	fclose(f);
+	if (!buf || err) {
+		free(buf);
+		return -EINVAL;
+	}
+	buf[len] = '\0';
+	/* rtf_summary.h: "tasks":[{"task":NAME,...,"skipped":N,...}, ...]; "skipped" comes
+	 * before any member a task kind adds, so the first one after the name is its own */
+	int rc = -ENOENT;
+	const char *p = strstr(buf, "\"tasks\":[");
+	for (p = p ? strstr(p, "{\"task\":\"") : NULL; p; p = strstr(p, "{\"task\":\"")) {
+		const char *end;
+		p += strlen("{\"task\":\"");
+		if (!json_str_is(p, task, &end)) {
+			p = end;
+			continue;
+		}
+		const char *next = strstr(end, "{\"task\":\"");
+		const char *k = strstr(end, "\"skipped\":");
+		if (!k || (next && k > next)) {
+			rc = -EINVAL;
+			break;
+		}
+		char *e;
+		errno = 0;
+		unsigned long long v = strtoull(k + strlen("\"skipped\":"), &e, 10);
+		rc = errno || e == k + strlen("\"skipped\":") ? -EINVAL : 0;
+		if (rc == 0)
+			*skipped = v;
+		break;
+	}
+	free(buf);
 	return rc;
 }

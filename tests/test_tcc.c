@@ -539,7 +539,7 @@ static void check_task_json(struct jm *o)
 	static const char *const strs[] = { "task", "bound", "bound_lower", "rt_class", "complexity",
 					    "notation", "conclusion" };
 	static const char *const bools[] = { "hrts", "srts" };
-	static const char *const ints[] = { "n", "misses", "n0", "n_c_min", "n0_lower",
+	static const char *const ints[] = { "n", "misses", "skipped", "n0", "n_c_min", "n0_lower",
 					    "max_exec_ns", "min_exec_ns", "exec_p50_ns",
 					    "exec_p90_ns", "exec_p99_ns", "rel_deadline_ns" };
 	static const char *const nums[] = { "mean_exec_ns", "g_final_ns", "c", "bound_limit_ns",
@@ -750,6 +750,48 @@ RTF_TEST(cli_run_directory_input)
 	snprintf(args, sizeof(args), "'%s' --task plant", dir);
 	RTF_EQ_INT(cli(args), 0);
 	RTF_HAS_STR(out, "task plant: 12 jobs");
+}
+
+RTF_TEST(skipped_releases_in_a_run_directory_are_misses)
+{
+	char dir[1024], cmd[4096];
+	snprintf(dir, sizeof(dir), "%s/run-skip", rtf_test_tmpdir());
+	snprintf(cmd, sizeof(cmd), "mkdir -p '%s' && cp '%s' '%s/instances.csv'", dir,
+		 data("good.csv"), dir);
+	RTF_EQ_INT(rtf_test_run(cmd, NULL, 0), 0);
+	/* the shape of summary.json (rtf_summary.h), with a kind's nested extras */
+	snprintf(cmd, sizeof(cmd), "%s/summary.json", dir);
+	FILE *f = fopen(cmd, "w");
+	fputs("{\"file_version\":1,\"tasks\":[{\"task\":\"plant\",\"jobs\":12,\"misses\":3,"
+	      "\"late\":0,\"skipped\":3,\"x\":{\"skipped\":99}},"
+	      "{\"task\":\"lo\\\"ad\",\"skipped\":7},{\"task\":\"load\",\"skipped\":0}]}\n", f);
+	fclose(f);
+	uint64_t sk = 42;
+	RTF_EQ_INT(rtf_tcc_summary_skipped(dir, "plant", &sk), 0);
+	RTF_EQ_INT(sk, 3);
+	RTF_EQ_INT(rtf_tcc_summary_skipped(dir, "lo\"ad", &sk), 0);
+	RTF_EQ_INT(sk, 7);
+	RTF_EQ_INT(rtf_tcc_summary_skipped(dir, "load", &sk), 0);
+	RTF_EQ_INT(sk, 0);
+	RTF_EQ_INT(rtf_tcc_summary_skipped(dir, "nosuch", &sk), -ENOENT);
+	RTF_EQ_INT(rtf_tcc_summary_skipped(rtf_test_tmpdir(), "plant", &sk), -ENOENT);
+	char args[2048];
+	snprintf(args, sizeof(args), "'%s' --json", dir);
+	RTF_EQ_INT(cli(args), 0);
+	struct jm o;
+	RTF_ASSERT(jm_parse(out, &o));
+	struct jm *plant = &jm_get(&o, "tasks")->items[0];
+	RTF_EQ_STR(jm_get(plant, "task")->str, "plant");
+	RTF_EQ_INT(jm_get(plant, "misses")->num, 3);
+	RTF_EQ_INT(jm_get(plant, "skipped")->num, 3);
+	RTF_ASSERT(!jm_get(plant, "hrts")->b);
+	RTF_EQ_STR(jm_get(plant, "rt_class")->str, "none"); /* intrinsic, but not HRTS */
+	struct jm *load = &jm_get(&o, "tasks")->items[1];
+	RTF_EQ_INT(jm_get(load, "misses")->num, 0);
+	RTF_ASSERT(jm_get(load, "hrts")->b);
+	snprintf(args, sizeof(args), "'%s' --task plant", dir);
+	RTF_EQ_INT(cli(args), 0);
+	RTF_HAS_STR(out, "3 misses (3 skipped releases): HRTS (Definition 1) no");
 }
 
 static int file_mode(const char *dir, const char *name, off_t *size)
