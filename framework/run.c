@@ -6,7 +6,8 @@
  *   2. run directory (refused if it exists, unless --force), config.yaml, and a
  *      check that the disk can hold the records.
  *   3. mlockall(MCL_CURRENT | MCL_FUTURE), then every kind's init and link, then the
- *      record buffers (one per task, sized duration/period + 2, prefaulted).
+ *      record buffers (one per task, sized duration/period + 2, prefaulted), then
+ *      /dev/cpu_dma_latency held at 0 (as cyclictest does) for a real-time run.
  *   4. tracing (LTTng session) when built with it and not --no-trace.
  *   5. one thread per task, created with explicit SCHED_OTHER attributes (so nothing
  *      inherits a real-time policy from rtframe) and SIGINT/SIGTERM blocked; each
@@ -94,7 +95,11 @@ static void signals_install(struct run *r, struct saved_signals *sv)
 	sa.sa_handler = on_stop_signal; /* no SA_RESTART: the main loop's sleep returns */
 	atomic_store(&current_run, r);
 	sigaction(SIGINT, &sa, &sv->intr);
+	if (sv->intr.sa_handler == SIG_IGN) /* started ignoring ^C (a background job): keep */
+		sigaction(SIGINT, &sv->intr, NULL);
 	sigaction(SIGTERM, &sa, &sv->term);
+	if (sv->term.sa_handler == SIG_IGN)
+		sigaction(SIGTERM, &sv->term, NULL);
 	sa.sa_handler = on_wake_signal;
 	sa.sa_flags = SA_RESTART; /* clock_nanosleep returns EINTR regardless */
 	sigaction(r->wake_sig, &sa, &sv->wake);
@@ -164,6 +169,22 @@ static void dl_bandwidth(const struct rtf_taskset *set, double *asked, double *a
 	if (*ncpu < 1)
 		*ncpu = 1;
 	*avail = rt < 0 ? (double)*ncpu : (double)rt / (double)(pe > 0 ? pe : 1) * (double)*ncpu;
+}
+
+/* Like cyclictest: while a real-time run lasts, ask the PM QoS layer for zero CPU
+ * wake-up latency (no deep C-states) by holding /dev/cpu_dma_latency open with 0
+ * written to it; closing the fd drops the request. -1 when not possible. */
+static int dma_latency_hold(void)
+{
+	int fd = open("/dev/cpu_dma_latency", O_WRONLY | O_CLOEXEC);
+	if (fd < 0)
+		return -1;
+	int32_t zero = 0;
+	if (write(fd, &zero, sizeof(zero)) != (ssize_t)sizeof(zero)) {
+		close(fd);
+		return -1;
+	}
+	return fd;
 }
 
 /* One line for a task whose set-up failed. */
@@ -314,6 +335,7 @@ int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 	struct rtf_trace_session *sess = NULL;
 	struct saved_signals sv = { .installed = false };
 	bool traced = false, locked = false, gate_init = false, leak = false;
+	int dma_fd = -1;
 	int64_t t_done = 0;
 	char warning[1024] = "";
 	struct rtf_recset rs;
@@ -489,6 +511,11 @@ int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 		warn_add(warning, sizeof(warning),
 			 "kernel RT throttling is disabled (sched_rt_runtime_us = -1): a runaway "
 			 "job holds its CPU until the watchdog demotes it");
+
+	if (!r->ctx.best_effort && (dma_fd = dma_latency_hold()) < 0)
+		warn_add(warning, sizeof(warning),
+			 "could not hold /dev/cpu_dma_latency at 0: CPU idle states may add "
+			 "wake-up latency");
 
 	/* 4. tracing */
 	if (!opts->no_trace && rtf_trace_available()) {
@@ -761,11 +788,14 @@ out_trace:;
 		snprintf(failmsg, sizeof(failmsg), "the run failed");
 	res->failed = failmsg[0] != 0;
 
+	/* the run lasted until its end (or the stop), or until its last job ended */
+	int64_t until = rtf_run_end_eff(r) > t_done ? rtf_run_end_eff(r) : t_done;
+	int64_t elapsed = until > r->t0 ? until - r->t0 : 0;
 	struct rtf_summary_meta meta = {
 		.mode = "run",
 		.scheduler = set->scheduler,
 		.duration_ns = set->duration_ns,
-		.elapsed_ns = t_done > r->t0 ? t_done - r->t0 : 0,
+		.elapsed_ns = elapsed,
 		.interrupted = res->interrupted,
 		.real_time = res->real_time,
 		.traced = traced,
@@ -780,7 +810,10 @@ out_trace:;
 	};
 	char top_extra[256];
 	snprintf(top_extra, sizeof(top_extra),
-		 ",\"best_effort\":%s,\"seed\":%" PRIu64 ",\"t0_monotonic_ns\":%" PRId64, r->ctx.best_effort ? "true" : "false", opts->seed, r->t0);
+		 ",\"best_effort\":%s,\"memory_locked\":%s,\"cpu_dma_latency_zero\":%s,"
+		 "\"seed\":%" PRIu64 ",\"t0_monotonic_ns\":%" PRId64,
+		 r->ctx.best_effort ? "true" : "false", locked ? "true" : "false",
+		 dma_fd >= 0 ? "true" : "false", opts->seed, r->t0);
 	meta.extra_json = top_extra;
 
 	int wrc2 = 0;
@@ -856,6 +889,8 @@ out_fini_kept:
 			pthread_cond_destroy(&r->cv);
 		}
 	}
+	if (dma_fd >= 0)
+		close(dma_fd);
 	if (locked)
 		munlockall();
 	rtf_rundir_close(&rd);

@@ -35,6 +35,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/prctl.h>
 
 #include "rtf_trace.h"
 
@@ -88,6 +89,8 @@ static int thread_setup(struct run_task *rt)
 	char name[16];
 	snprintf(name, sizeof(name), "%s", t->name); /* the kernel keeps 15 chars */
 	pthread_setname_np(pthread_self(), name);
+	/* releases on time under SCHED_OTHER too (real-time policies ignore the slack) */
+	prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);
 	prefault_stack();
 
 	rt->init_rc = rtf_kind_thread_init(t->kind, rt->state);

@@ -239,7 +239,7 @@ void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 		set->name, meta->scheduler ? meta->scheduler : set->scheduler, el, dur,
 		status_of(meta), meta->real_time ? "" : ", NOT real-time (SCHED_OTHER)");
 	fprintf(out, "%" PRIu64 " jobs, %" PRIu64 " misses, %" PRIu64
-		     " skipped; utilization %.3f (measured %.3f) on %u CPU%s%s\n",
+		     " skipped; utilization %.3g (measured %.3g) on %u CPU%s%s\n",
 		jobs, misses, skipped, util, mutil, ncpu, ncpu == 1 ? "" : "s",
 		util > (double)ncpu || mutil > (double)ncpu || misses > 0 ? ", OVERLOADED" : "");
 	int w = 4;
