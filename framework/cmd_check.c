@@ -16,9 +16,6 @@
 #include "rtf_config.h"
 #include "rtf_task.h"
 
-/* framework/plugin.c provides rtf_cli_plugin; weak until it is in every build */
-#pragma weak rtf_cli_plugin
-
 static const char help[] =
 	"NAME\n"
 	"    rtframe check - validate a task set and print it resolved\n"
@@ -201,12 +198,6 @@ static int check_main(int argc, char **argv)
 		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
 
 	for (size_t i = 0; i < n_plugins; i++) {
-		if (!rtf_cli_plugin) {
-			rtf_diag_set(&diag, RTF_E_PLUGIN, plugins[i], 0,
-				     "this rtframe was built without plugin support");
-			rc = rtf_cli_bad_input(&diag, RTF_E_PLUGIN);
-			goto out;
-		}
 		int prc = rtf_cli_plugin(plugins[i], &diag);
 		if (prc < 0) {
 			rc = rtf_cli_bad_input(&diag, prc);

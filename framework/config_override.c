@@ -85,8 +85,12 @@ static int make_value(struct cfg_doc *d, const cyaml_schema_value_t *s,
 		      const struct rtf_override *ov, const char *leaf, struct rtf_diag *diag)
 {
 	const char *v = ov->value;
-	if (is_scalar_type(s->type))
-		return add_scalar(d, v, strlen(v));
+	if (is_scalar_type(s->type)) {
+		int id = add_scalar(d, v, strlen(v));
+		if (!id) /* libyaml refuses text that is not UTF-8 */
+			return bad(diag, ov->key, "value is not valid UTF-8 text"), 0;
+		return id;
+	}
 	bool list = s->type == CYAML_FLAGS ||
 		    ((s->type == CYAML_SEQUENCE || s->type == CYAML_SEQUENCE_FIXED) &&
 		     is_scalar_type(s->sequence.entry->type));
@@ -117,7 +121,9 @@ static int make_value(struct cfg_doc *d, const cyaml_schema_value_t *s,
 		if (item == iend)
 			return bad(diag, ov->key, "empty entry in list value '%s'", v), 0;
 		int id = add_scalar(d, item, (size_t)(iend - item));
-		if (!id || !yaml_document_append_sequence_item(&d->doc, seq, id))
+		if (!id)
+			return bad(diag, ov->key, "value is not valid UTF-8 text"), 0;
+		if (!yaml_document_append_sequence_item(&d->doc, seq, id))
 			return bad(diag, ov->key, "out of memory"), 0;
 		if (!comma)
 			break;

@@ -9,11 +9,13 @@
  * Every error class of the loader has a case that checks the code, the file, the
  * line and the key named in the one-line message. Fixtures: tests/data/config/.
  */
+#include <dirent.h>
 #include <errno.h>
 #include <stdbool.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "json_mini.h"
 #include "rtf_config.h"
 #include "rtf_sched.h"
 #include "rtf_task.h"
@@ -735,6 +737,10 @@ RTF_TEST(override_bad_paths)
 	expect_bad_path(f, &o, 1, "--set tasks.plant.probe.steps.5.at: no such key '5'");
 	o = (struct rtf_override){ "cpus", "0,,1" };
 	expect_bad_path(f, &o, 1, "--set cpus: empty entry in list value '0,,1'");
+	o = (struct rtf_override){ "name", "a\x8f\xd1" };
+	expect_bad_path(f, &o, 1, "--set name: value is not valid UTF-8 text");
+	o = (struct rtf_override){ "cpus", "0,\xff" };
+	expect_bad_path(f, &o, 1, "--set cpus: value is not valid UTF-8 text");
 }
 
 RTF_TEST(override_bad_values_name_the_override)
@@ -907,6 +913,162 @@ RTF_TEST(free_null_is_safe)
 {
 	rtf_taskset_free(NULL);
 	RTF_EQ_INT(rtf_config_line(NULL, "name"), 0);
+}
+
+/* ---- the command line: rtframe check (real kinds and schedulers: load, rm) ---- */
+
+static int check_cli(const char *args, char *out, size_t cap)
+{
+	char cmd[8192];
+	snprintf(cmd, sizeof(cmd), "cd '%s/tests/data/config' && '%s' check %s", rtf_test_srcdir(),
+		 rtf_test_rtframe(), args);
+	return rtf_test_run(cmd, out, cap);
+}
+
+/* exit status 2 and exactly one line "rtframe: <want>..." */
+static void cli_bad(const char *args, const char *want)
+{
+	char out[8192];
+	int rc = check_cli(args, out, sizeof(out));
+	if (rc != 2)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe check %s: exit %d, expected 2; output: %s",
+			      args, rc, out);
+	char full[1024];
+	snprintf(full, sizeof(full), "rtframe: %s", want);
+	if (strncmp(out, full, strlen(full)) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe check %s said\n  %s\nexpected it to start with\n  %s",
+			      args, out, full);
+	char *nl = strchr(out, '\n');
+	RTF_ASSERT(nl != NULL && nl[1] == '\0'); /* one line */
+}
+
+RTF_TEST(cli_good_file)
+{
+	char out[8192];
+	RTF_EQ_INT(check_cli("cli-good.yaml", out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "task set 'cli' (cli-good.yaml)");
+	RTF_HAS_STR(out, "scheduler rm");
+	RTF_HAS_STR(out, "burn             load        3ms       10ms      10ms");
+	RTF_HAS_STR(out, "bg               load        4ms       40ms      30ms");
+	RTF_HAS_STR(out, "total utilization 0.4000 over 2 tasks");
+}
+
+RTF_TEST(cli_bad_files_exit_2_one_line)
+{
+	cli_bad("cli-bad-unknown-key.yaml",
+		"cli-bad-unknown-key.yaml:9: tasks.burn.perod: unknown key (did you mean 'period'?)");
+	cli_bad("cli-bad-duration.yaml", "cli-bad-duration.yaml:8: tasks.burn.period: '10' has no unit");
+	cli_bad("cli-bad-wcet.yaml",
+		"cli-bad-wcet.yaml:9: tasks.burn.wcet: wcet 12ms exceeds the deadline 10ms");
+	cli_bad("cli-bad-kind.yaml", "cli-bad-kind.yaml:7: tasks.burn.kind: unknown kind 'lod'");
+	cli_bad("cli-bad-scheduler.yaml",
+		"cli-bad-scheduler.yaml:4: scheduler: unknown scheduler 'rn' (known: rm");
+	cli_bad("cli-bad-block.yaml",
+		"cli-bad-block.yaml:9: tasks.burn.quadrotor: block 'quadrotor' does not match kind 'load'");
+	cli_bad("cli-bad-priority.yaml",
+		"cli-bad-priority.yaml:9: tasks.burn.priority: '5x' is not an integer");
+	cli_bad("bad-empty.yaml", "bad-empty.yaml:1: empty file");
+	cli_bad("no-such-file.yaml", "no-such-file.yaml: cannot read task set");
+}
+
+RTF_TEST(cli_overrides)
+{
+	char out[8192];
+	RTF_EQ_INT(check_cli("cli-good.yaml --set tasks.burn.wcet=1ms --set=duration=3s --scheduler edf",
+			     out, sizeof(out)),
+		   0);
+	RTF_HAS_STR(out, "scheduler edf");
+	RTF_HAS_STR(out, "duration 3s");
+	RTF_HAS_STR(out, "burn             load        1ms");
+	/* --scheduler wins over --set scheduler= whatever the order */
+	RTF_EQ_INT(check_cli("cli-good.yaml --scheduler edf --set scheduler=rm", out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "scheduler edf");
+	cli_bad("cli-good.yaml --set tasks.burn.load.exex=1ms",
+		"--set tasks.burn.load.exex: no such key 'exex' (known: exec");
+	cli_bad("cli-good.yaml --set tasks.nope.period=1ms", "--set tasks.nope.period: no such key 'nope'");
+	cli_bad("cli-good.yaml --set duration", "--set duration: expected KEY=VALUE");
+	cli_bad("cli-good.yaml --scheduler nosuch", "--set scheduler: unknown scheduler 'nosuch'");
+	cli_bad("cli-good.yaml --set tasks.burn.deadline=20ms",
+		"--set tasks.burn.deadline: deadline 20ms is longer than period 10ms");
+}
+
+RTF_TEST(cli_json)
+{
+	char out[16384];
+	RTF_EQ_INT(check_cli("cli-good.yaml --json", out, sizeof(out)), 0);
+	struct jm root;
+	if (!jm_parse(out, &root))
+		rtf_test_fail(__FILE__, __LINE__, "not one JSON document: %s", out);
+	RTF_EQ_INT(jm_get(&root, "file_version")->num, 1);
+	RTF_EQ_STR(jm_get(&root, "name")->str, "cli");
+	RTF_EQ_STR(jm_get(&root, "scheduler")->str, "rm");
+	RTF_NEAR(jm_get(&root, "utilization")->num, 0.4, 1e-12);
+	struct jm *tasks = jm_get(&root, "tasks");
+	RTF_ASSERT(tasks && tasks->t == JM_ARR);
+	RTF_EQ_INT(tasks->n, 2);
+	struct jm *bg = &tasks->items[1];
+	RTF_EQ_STR(jm_get(bg, "task")->str, "bg");
+	RTF_EQ_STR(jm_get(bg, "kind")->str, "load");
+	RTF_ASSERT(jm_get(bg, "wcet_ns")->is_int);
+	RTF_EQ_INT(jm_get(bg, "wcet_ns")->num, 4000000);
+	RTF_EQ_INT(jm_get(bg, "period_ns")->num, 40000000);
+	RTF_EQ_INT(jm_get(bg, "deadline_ns")->num, 30000000);
+	RTF_NEAR(jm_get(bg, "utilization")->num, 0.1, 1e-15);
+}
+
+RTF_TEST(cli_usage_and_help)
+{
+	char out[16384];
+	RTF_EQ_INT(check_cli("--help", out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "SYNOPSIS");
+	RTF_HAS_STR(out, "EXIT STATUS");
+	RTF_HAS_STR(out, "EXAMPLES");
+	RTF_EQ_INT(check_cli("", out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "missing CONFIG");
+	RTF_EQ_INT(check_cli("cli-good.yaml --frobnicate", out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "unknown option '--frobnicate'");
+	RTF_EQ_INT(check_cli("cli-good.yaml cli-good.yaml", out, sizeof(out)), 2);
+	RTF_EQ_INT(check_cli("cli-good.yaml --set", out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "option --set needs a value");
+	RTF_EQ_INT(check_cli("cli-good.yaml --plugin ./no-such-plugin.so", out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "no-such-plugin.so");
+}
+
+RTF_TEST(cli_shipped_configs_are_valid)
+{
+	char dir[4096];
+	snprintf(dir, sizeof(dir), "%s/configs", rtf_test_srcdir());
+	DIR *d = opendir(dir);
+	RTF_ASSERT(d != NULL);
+	int n = 0;
+	struct dirent *e;
+	while ((e = readdir(d)) != NULL) {
+		size_t len = strlen(e->d_name);
+		if (len < 6 || strcmp(e->d_name + len - 5, ".yaml") != 0)
+			continue;
+		char cmd[8192], out[8192];
+		snprintf(cmd, sizeof(cmd), "'%s' check '%s/%s'", rtf_test_rtframe(), dir, e->d_name);
+		int rc = rtf_test_run(cmd, out, sizeof(out));
+		if (rc != 0)
+			rtf_test_fail(__FILE__, __LINE__, "configs/%s: exit %d: %s", e->d_name, rc, out);
+		/* and the saved form of each shipped config loads back equal */
+		struct rtf_taskset *a = NULL, *b = NULL;
+		struct rtf_diag diag = { .msg = "" };
+		char path[8192], saved[8192];
+		snprintf(path, sizeof(path), "%s/%s", dir, e->d_name);
+		snprintf(saved, sizeof(saved), "%s/shipped-%s", rtf_test_tmpdir(), e->d_name);
+		RTF_EQ_INT(rtf_config_load(path, NULL, 0, &a, &diag), 0);
+		RTF_EQ_INT(rtf_config_save(a, saved, &diag), 0);
+		if (rtf_config_load(saved, NULL, 0, &b, &diag) != 0)
+			rtf_test_fail(__FILE__, __LINE__, "saved configs/%s does not load: %s", e->d_name,
+				      diag.msg);
+		expect_equal_sets(a, b);
+		rtf_taskset_free(a);
+		rtf_taskset_free(b);
+		n++;
+	}
+	closedir(d);
+	RTF_CMP_INT(n, >=, 1);
 }
 
 int main(int argc, char **argv)

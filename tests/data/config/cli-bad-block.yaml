@@ -1,0 +1,10 @@
+# CLI test fixture: real kinds (load) and schedulers (rm), checked with rtframe check
+name: cli
+duration: 1s
+scheduler: rm
+tasks:
+  - name: burn
+    kind: load
+    period: 10ms
+    quadrotor:
+      mass: 1.4
