@@ -730,6 +730,67 @@ RTF_TEST(apply_nice_and_best_effort)
 	RTF_ASSERT(CPU_ISSET(0, &k.cpus));
 }
 
+RTF_TEST(apply_without_privilege_names_it)
+{
+	if (!privileged())
+		return; /* the unprivileged paths are what the other apply cases check then */
+	struct rtf_taskset *fp = mkset(1), *dl = mkset(1), *ni = mkset(1);
+	struct rtf_diag d;
+	RTF_EQ_INT(assign("rm", fp, NULL, &d), 0);
+	tdef(dl, 0, 100, 100, 1);
+	RTF_EQ_INT(assign("edf", dl, NULL, &d), 0);
+	ni->tasks[0].priority = -5;
+	ni->tasks[0].has_priority = true;
+	RTF_EQ_INT(assign("nice", ni, NULL, &d), 0);
+	/* this case runs in its own process: become nobody (drops every capability) */
+	RTF_EQ_INT(setgid(65534), 0);
+	RTF_EQ_INT(setuid(65534), 0);
+	struct rlimit rl = { 0, 0 };
+	setrlimit(RLIMIT_RTPRIO, &rl);
+	setrlimit(RLIMIT_NICE, &rl);
+	struct apply_job j = { .ops = sched("rm"), .task = &fp->tasks[0] };
+	apply_on_thread(&j);
+	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
+	RTF_HAS_STR(j.d.msg, "task t0: no privilege to set SCHED_FIFO priority 89");
+	RTF_HAS_STR(j.d.msg, "CAP_SYS_NICE, or an RLIMIT_RTPRIO of at least the priority");
+	RTF_HAS_STR(j.d.msg, "--best-effort");
+	j = (struct apply_job){ .ops = sched("edf"), .task = &dl->tasks[0] };
+	apply_on_thread(&j);
+	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
+	RTF_HAS_STR(j.d.msg, "RLIMIT_RTPRIO does not grant SCHED_DEADLINE");
+	j = (struct apply_job){ .ops = sched("nice"), .task = &ni->tasks[0] };
+	apply_on_thread(&j);
+	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
+	RTF_HAS_STR(j.d.msg, "SCHED_OTHER nice -5");
+	RTF_HAS_STR(j.d.msg, "RLIMIT_NICE");
+}
+
+static void *pinned_edf_main(void *arg)
+{
+	struct apply_job *j = arg;
+	cpu_set_t one;
+	CPU_ZERO(&one);
+	CPU_SET(0, &one);
+	pthread_setaffinity_np(pthread_self(), sizeof(one), &one);
+	return apply_main(j);
+}
+
+RTF_TEST(apply_edf_explains_the_root_domain_rule)
+{
+	if (!privileged() || sysconf(_SC_NPROCESSORS_ONLN) < 2)
+		return;
+	struct rtf_taskset *s = mkset(1);
+	tdef(s, 0, 100, 100, 1);
+	struct rtf_diag d;
+	RTF_EQ_INT(assign("edf", s, NULL, &d), 0);
+	struct apply_job j = { .ops = sched("edf"), .task = &s->tasks[0] };
+	pthread_t th;
+	RTF_EQ_INT(pthread_create(&th, NULL, pinned_edf_main, &j), 0);
+	pthread_join(th, NULL);
+	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
+	RTF_HAS_STR(j.d.msg, "must be allowed on every CPU of its root domain");
+}
+
 /* ------------------------------------------------------------ plugins */
 
 /* Install this build into TMP/dest (devel_only: only the headers and rtframe.pc,
