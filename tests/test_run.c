@@ -174,6 +174,7 @@ static struct outcome run_yaml(const char *name, const char *text, bool best_eff
 	struct rtf_run_opts opts = { .out_dir = o.dir, .no_trace = true, .quiet = true,
 				     .best_effort = best_effort, .seed = 1 };
 	o.rc = rtf_run_execute(set, &opts, &o.res, &o.diag);
+	rtf_taskset_free(set);
 	return o;
 }
 
@@ -420,6 +421,7 @@ RTF_TEST(prio_range_is_passed_to_the_plugin)
 	struct rtf_diag d = { "" };
 	if (rtf_run_execute(set, &opts, &res, &d) < 0)
 		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", d.msg);
+	rtf_taskset_free(set);
 	struct jm *sum = read_summary(dir);
 	RTF_EQ_INT(num(jm_get(task_json(sum, "fast"), "kernel"), "priority"), 41);
 	RTF_EQ_INT(num(jm_get(task_json(sum, "slow"), "kernel"), "priority"), 40);
@@ -568,14 +570,17 @@ RTF_TEST(no_privilege_at_all_best_effort_still_runs)
 	struct outcome o = run_yaml("nocap", nopriv_yaml, false);
 	RTF_ASSERT(o.rc < 0);
 	RTF_ASSERT(o.res.failed);
-	RTF_HAS_STR(o.diag.msg, "CAP_IPC_LOCK");
 	RTF_HAS_STR(o.diag.msg, "--best-effort");
+	/* AddressSanitizer replaces mlockall with a no-op; then the policy fails first */
+	bool mlock_failed = strstr(o.diag.msg, "mlockall") != NULL;
+	RTF_HAS_STR(o.diag.msg, mlock_failed ? "CAP_IPC_LOCK" : "CAP_SYS_NICE");
 	o = run_yaml("nocap-be", nopriv_yaml, true);
 	if (o.rc < 0)
 		rtf_test_fail(__FILE__, __LINE__, "best-effort run failed: %s", o.diag.msg);
 	struct jm *sum = read_summary(o.dir);
 	RTF_EQ_INT(boolean(sum, "real_time"), 0);
-	RTF_HAS_STR(str(sum, "warning"), "memory not locked");
+	if (mlock_failed)
+		RTF_HAS_STR(str(sum, "warning"), "memory not locked");
 	RTF_EQ_STR(str(jm_get(task_json(sum, "p"), "kernel"), "policy"), "SCHED_OTHER");
 }
 
@@ -742,6 +747,7 @@ RTF_TEST(simulation_only_and_unknown_schedulers_are_bad_input)
 	struct rtf_run_result res;
 	struct rtf_diag d = { "" };
 	RTF_ASSERT(rtf_run_execute(set, &opts, &res, &d) < 0);
+	rtf_taskset_free(set);
 	RTF_ASSERT(!res.failed); /* bad input: exit 2 */
 	RTF_HAS_STR(d.msg, "no-such-policy");
 	struct stat st;
