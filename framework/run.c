@@ -440,7 +440,8 @@ int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 	}
 	struct statvfs vfs;
 	if (fstatvfs(rd.fd, &vfs) == 0) {
-		uint64_t need = (uint64_t)total_cap * 96u + (1u << 20);
+		/* ~60 bytes per CSV row (96 allowed), the summary ~4 KiB per task */
+		uint64_t need = (uint64_t)total_cap * 96u + (uint64_t)r->n * 4096u + 65536u;
 		uint64_t have = (uint64_t)vfs.f_bavail * vfs.f_frsize;
 		if (have < need) {
 			rc = rtf_diag_set(diag, -ENOSPC, NULL, 0,
