@@ -429,6 +429,9 @@ int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 				break;
 			}
 		}
+		if (rc == RTF_E_EXISTS)
+			rtf_diag_set(diag, rc, NULL, 0, "%s and 98 variants of it exist; use --out",
+				     base);
 	}
 	if (rc < 0)
 		goto out_bad;
