@@ -537,6 +537,7 @@ int rtf_config_write(const struct rtf_taskset *set, FILE *out, struct rtf_diag *
 	struct cfg_task_raw *tasks = calloc(set->n_tasks ? set->n_tasks : 1, sizeof(*tasks));
 	struct save_task_text *txt = calloc(set->n_tasks ? set->n_tasks : 1, sizeof(*txt));
 	uint32_t *cpus = calloc(set->n_cpus ? set->n_cpus : 1, sizeof(*cpus));
+	struct cfg_arena *arena = NULL;
 	int rc = 0;
 	if (!s || !tasks || !txt || !cpus) {
 		rc = rtf_diag_set(diag, -ENOMEM, file, 0, "out of memory");
@@ -608,19 +609,28 @@ int rtf_config_write(const struct rtf_taskset *set, FILE *out, struct rtf_diag *
 	}
 	char *yaml = NULL;
 	size_t len = 0;
-	cyaml_err_t err = cyaml_save_data(&yaml, &len, cfg_cyaml_config(), &s->set_value, &raw, 0);
+	cyaml_schema_value_t save_schema;
+	int crc = cfg_schema_save_copy(&s->set_value, &save_schema, &arena);
+	if (crc < 0) {
+		rc = rtf_diag_set(diag, crc, file, 0, "cannot write task set: %s", rtf_strerror(crc));
+		goto out;
+	}
+	cyaml_err_t err = cyaml_save_data(&yaml, &len, cfg_cyaml_config(), &save_schema, &raw, 0);
 	if (err != CYAML_OK) {
 		rc = rtf_diag_set(diag, RTF_E_CONFIG, file, 0, "cannot write task set: %s",
 				  cyaml_strerror(err));
 		goto out;
 	}
-	fprintf(out, "# rtframe task set '%s', resolved from %s: every default made explicit,\n"
-		     "# durations exact. `rtframe check` on this file gives the same set.\n",
-		set->name, file);
+	fprintf(out, "# rtframe task set '%s', resolved from ", set->name);
+	for (const char *p = file; *p; p++) /* a comment stays one line */
+		fputc((unsigned char)*p < 0x20 ? '?' : *p, out);
+	fprintf(out, ": every default made explicit,\n"
+		     "# durations exact. `rtframe check` on this file gives the same set.\n");
 	if (fwrite(yaml, 1, len, out) != len)
 		rc = rtf_diag_set(diag, -EIO, file, 0, "write error");
 	cyaml_mem(NULL, yaml, 0);
 out:
+	cfg_arena_free(arena);
 	free(s);
 	free(tasks);
 	free(txt);

@@ -112,6 +112,12 @@ const cyaml_schema_field_t *cfg_schema_field(const cyaml_schema_field_t *fields,
  * key that owns it (0: node's own line). */
 int cfg_validate(struct cfg_doc *d, const cyaml_schema_value_t *s, int node, int keyline,
 		 struct cfg_path *path, struct rtf_diag *diag);
+/* A copy of schema v for cyaml_save_data that writes lists of scalars in flow style
+ * ("[1, 2, 3]"); free the copy's memory with cfg_arena_free (also on error). */
+struct cfg_arena;
+int cfg_schema_save_copy(const cyaml_schema_value_t *v, cyaml_schema_value_t *dst,
+			 struct cfg_arena **arena);
+void cfg_arena_free(struct cfg_arena *a);
 /* Load text with libcyaml; on failure turns libcyaml's log into one diag line. */
 int cfg_cyaml_load(struct cfg_doc *d, const struct cfg_schema *s, const char *text,
 		   size_t len, struct cfg_set_raw **raw, struct rtf_diag *diag);

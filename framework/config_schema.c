@@ -530,6 +530,94 @@ int cfg_validate(struct cfg_doc *d, const cyaml_schema_value_t *s, int node, int
 	return validate(d, s, node, keyline, path, 0, diag);
 }
 
+/* ---- a copy of a schema for saving: lists of scalars in flow style ---- */
+
+struct cfg_arena {
+	void **ptrs;
+	size_t n, cap;
+};
+
+static void *arena_alloc(struct cfg_arena *a, size_t size)
+{
+	if (a->n == a->cap) {
+		size_t cap = a->cap ? a->cap * 2 : 64;
+		void **p = realloc(a->ptrs, cap * sizeof(*p));
+		if (!p)
+			return NULL;
+		a->ptrs = p;
+		a->cap = cap;
+	}
+	void *m = calloc(1, size);
+	if (m)
+		a->ptrs[a->n++] = m;
+	return m;
+}
+
+static bool scalar_schema(const cyaml_schema_value_t *v)
+{
+	return v->type != CYAML_MAPPING && v->type != CYAML_SEQUENCE &&
+	       v->type != CYAML_SEQUENCE_FIXED && v->type != CYAML_BITFIELD &&
+	       v->type != CYAML_FLAGS;
+}
+
+/* Copy v into dst, recursively; 0 or -ENOMEM/-ELOOP. */
+static int flow_copy(struct cfg_arena *a, const cyaml_schema_value_t *v, cyaml_schema_value_t *dst,
+		     int depth)
+{
+	if (depth > 32)
+		return -ELOOP;
+	*dst = *v;
+	if ((v->type == CYAML_SEQUENCE || v->type == CYAML_SEQUENCE_FIXED) &&
+	    scalar_schema(v->sequence.entry))
+		dst->flags = (enum cyaml_flag)((dst->flags | CYAML_FLAG_FLOW) & ~CYAML_FLAG_BLOCK);
+	if (v->type == CYAML_FLAGS)
+		dst->flags = (enum cyaml_flag)((dst->flags | CYAML_FLAG_FLOW) & ~CYAML_FLAG_BLOCK);
+	if (v->type == CYAML_SEQUENCE || v->type == CYAML_SEQUENCE_FIXED) {
+		cyaml_schema_value_t *e = arena_alloc(a, sizeof(*e));
+		if (!e)
+			return -ENOMEM;
+		int rc = flow_copy(a, v->sequence.entry, e, depth + 1);
+		if (rc < 0)
+			return rc;
+		dst->sequence.entry = e;
+	} else if (v->type == CYAML_MAPPING) {
+		size_t n = 0;
+		while (v->mapping.fields[n].key)
+			n++;
+		cyaml_schema_field_t *f = arena_alloc(a, (n + 1) * sizeof(*f));
+		if (!f)
+			return -ENOMEM;
+		for (size_t i = 0; i < n; i++) {
+			f[i] = v->mapping.fields[i];
+			int rc = flow_copy(a, &v->mapping.fields[i].value, &f[i].value, depth + 1);
+			if (rc < 0)
+				return rc;
+		}
+		dst->mapping.fields = f; /* f[n] is the zeroed CYAML_FIELD_END */
+	}
+	return 0;
+}
+
+int cfg_schema_save_copy(const cyaml_schema_value_t *v, cyaml_schema_value_t *dst,
+			 struct cfg_arena **arena)
+{
+	struct cfg_arena *a = calloc(1, sizeof(*a));
+	*arena = a;
+	if (!a)
+		return -ENOMEM;
+	return flow_copy(a, v, dst, 0);
+}
+
+void cfg_arena_free(struct cfg_arena *a)
+{
+	if (!a)
+		return;
+	for (size_t i = 0; i < a->n; i++)
+		free(a->ptrs[i]);
+	free(a->ptrs);
+	free(a);
+}
+
 /* ---- libcyaml ---- */
 
 struct cy_log {

@@ -782,6 +782,22 @@ RTF_TEST(override_keeps_lines_of_file_errors)
 	rtf_taskset_free(s);
 }
 
+RTF_TEST(override_adds_missing_top_level_keys)
+{
+	struct rtf_override o[] = { { "cpus", "[0]" }, { "partition", "first-fit" } };
+	struct rtf_taskset *s = load_ok_ov(fixture("good-minimal.yaml"), o, 2);
+	RTF_ASSERT(s->cpus_given);
+	RTF_EQ_INT(s->n_cpus, 1);
+	RTF_EQ_INT(s->cpus[0], 0);
+	RTF_EQ_STR(s->partition, "first-fit");
+	rtf_taskset_free(s);
+	/* and a missing required key can be supplied: the file lacks duration */
+	struct rtf_override d = { "duration", "3s" };
+	s = load_ok_ov(fixture("bad-missing-top-key.yaml"), &d, 1);
+	RTF_EQ_INT(s->duration_ns, 3 * RTF_NS_PER_S);
+	rtf_taskset_free(s);
+}
+
 RTF_TEST(override_later_wins)
 {
 	struct rtf_override o[] = { { "duration", "3s" }, { "duration", "4s" } };
@@ -853,6 +869,8 @@ RTF_TEST(save_round_trip)
 	RTF_EQ_STR(strchr(strchr(t1, '\n') + 1, '\n'), strchr(strchr(t2, '\n') + 1, '\n'));
 	/* durations are exact strings, defaults explicit */
 	RTF_HAS_STR(t1, "bcet: 1500us");
+	RTF_HAS_STR(t1, "cpus: [0, 1]"); /* lists of scalars in flow style */
+	RTF_HAS_STR(t1, "list: [4, 16, -7]");
 	RTF_HAS_STR(t1, "duration: 1500ms");
 	RTF_ASSERT(strstr(t1, "deadline: 10ms") != NULL); /* ctl_2's default D, written */
 	free(t1);
