@@ -16,8 +16,11 @@ static int n_tests;
 
 void rtf_test_register(const char *name, rtf_test_fn fn)
 {
-	if (n_tests < MAX_TESTS)
-		tests[n_tests++] = (typeof(tests[0])){ name, fn };
+	if (n_tests < MAX_TESTS) {
+		tests[n_tests].name = name;
+		tests[n_tests].fn = fn;
+		n_tests++;
+	}
 }
 
 void rtf_test_fail(const char *file, int line, const char *fmt, ...)
