@@ -1,1 +1,8 @@
 # bench/: benchmark programs (never run by `meson test`); bench/run.sh drives them.
+
+# --- simulator and analysis throughput (area: sim); bench/run.sh runs them.
+bench_sim_deps = [sched_dep, core_dep, tcc_dep, m_dep, thread_dep, openmp_dep]
+bench_sim_exe = executable('bench_sim', 'bench_sim.c',
+  include_directories : [inc, config_inc], dependencies : bench_sim_deps)
+bench_analysis_exe = executable('bench_analysis', 'bench_analysis.c',
+  include_directories : [inc, config_inc], dependencies : bench_sim_deps)

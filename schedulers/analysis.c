@@ -225,6 +225,33 @@ int rtf_qpa(unsigned n, const int64_t *C, const int64_t *T, const int64_t *D, in
 		if (la > (long double)(INT64_C(1) << 62))
 			la = -1;
 	}
+	/* Near U = 1 the interval is long, finding L_b slow and QPA's steps short
+	 * (h(t) ~ U t). A violation, if any, is then usually near the start: scan the
+	 * first deadlines in increasing order before that. A violation anywhere proves
+	 * the set unschedulable, so the answer is the same; only a set that fails is
+	 * found faster. */
+	if (la < 0 || la / 64 > (long double)dmax) {
+		int64_t t = 0;
+		for (unsigned step = 0; step < 4096; step++) {
+			int64_t next = INT64_MAX; /* the smallest deadline > t */
+			for (unsigned i = 0; i < n; i++) {
+				int64_t d = D[i] > t ? D[i] : D[i] + ((t - D[i]) / T[i] + 1) * T[i];
+				if (d < next)
+					next = d;
+			}
+			if (la >= 0 && (long double)next > la)
+				break;
+			t = next;
+			int64_t h = rtf_edf_demand(n, C, T, D, t);
+			if (h != INT64_MAX && __builtin_add_overflow(h, B, &h))
+				h = INT64_MAX;
+			if (h > t) {
+				*L_ns = la >= 0 ? (int64_t)ceill(la) : 0;
+				*witness_ns = t;
+				return 0;
+			}
+		}
+	}
 	/* L_b, the synchronous busy period; stop early once it passes L_a. */
 	int64_t L = la >= 0 ? (int64_t)ceill(la) : -1;
 	{

@@ -88,7 +88,8 @@ int64_t rtf_edf_demand(unsigned n, const int64_t *C, const int64_t *T, const int
  * schedulable, 0 not (U > 1 or a deadline with h(t) + B > t; *witness_ns, if not
  * NULL, gets that t, or 0 for U > 1), -1 inconclusive (the busy period does not fit
  * the iteration limit, which can only happen for U = 1). *L_ns (may be NULL) gets
- * the interval checked. */
+ * the interval checked (0 when U >= 1 and a violation turned up before L was
+ * known: near U = 1 the first deadlines are scanned first, see analysis.c). */
 int rtf_qpa(unsigned n, const int64_t *C, const int64_t *T, const int64_t *D, int64_t B,
 	    int64_t *L_ns, int64_t *witness_ns);
 

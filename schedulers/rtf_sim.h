@@ -13,11 +13,14 @@
  * one when idle, to avoid migrations) or displaces the worst running job it beats.
  * Equal keys never preempt.
  *
- * Jobs follow the runtime's semantics (one thread per task): job k arrives at
- * offset + k T, a task's jobs run in order (a late job delays the next; with
- * on_overrun: skip, releases that passed while a job ran are dropped and counted as
- * skipped). Releases stop at the duration; released jobs then run to completion
- * (unless a horizon or a stop condition ends the simulation first).
+ * Jobs follow the runtime's semantics (framework/run_thread.c; one thread per task):
+ * job k arrives at offset + k T and only arrivals before the duration belong to the
+ * run; a task's jobs run in order (a late job delays the next). When a job ends,
+ * the next pending one is dropped instead of started if, with on_overrun: skip, its
+ * whole period has elapsed (l + T <= now), or if releases have ended and its
+ * deadline has passed (l + D <= now) - counted as skipped (and the latter as
+ * dropped); others run, however late. So an overloaded simulation, like a run, ends
+ * within about a period of its duration.
  *
  * Dynamic keys (RTF_SCHED_KEY_DYNAMIC, e.g. llf's laxity d - now - remaining): keys
  * are re-evaluated at every event, and the engine adds an event where a waiting
@@ -72,14 +75,15 @@ struct rtf_sim_opts {
 struct rtf_sim_task_stats {
 	uint64_t jobs;          /* completed */
 	uint64_t misses;        /* completed late, or unfinished past the deadline at a stop */
-	uint64_t skipped;       /* releases dropped (on_overrun: skip) */
+	uint64_t skipped;       /* releases that never ran (on_overrun: skip, or dropped) */
+	uint64_t dropped;       /* of those, dropped after the end (deadline passed) */
 	uint64_t preemptions;   /* a running job taken off its CPU before completion */
 	uint64_t migrations;    /* a job resumed on another CPU than it last ran on */
 	int64_t max_response_ns; /* worst f - l of completed jobs; -1 when none */
 };
 
 struct rtf_sim_result {
-	uint64_t jobs, misses, skipped, preemptions, migrations;
+	uint64_t jobs, misses, skipped, dropped, preemptions, migrations;
 	uint64_t events;        /* event instants processed */
 	int64_t end_ns;         /* simulated time when it ended */
 	bool truncated;         /* the horizon stopped it with work left */

@@ -48,8 +48,15 @@ struct stask {
 	struct rtf_sim_job job; /* the active job, as plugins see it */
 };
 
+/* Heap entries carry their keys, so comparisons never touch the task array. */
+struct hent {
+	int64_t key, sec;       /* rel heap: key = arrival, sec = 0 */
+	uint32_t idx;           /* task index */
+	uint32_t pad;
+};
+
 struct heap {
-	uint32_t *a;
+	struct hent *a;
 	unsigned n;
 };
 
@@ -67,7 +74,7 @@ struct rtf_sim {
 	unsigned cap_tasks;
 	struct slot *sl;
 	unsigned cap_slots;
-	uint32_t *heap_mem;     /* (cap_slots + 2) * cap_tasks */
+	struct hent *heap_mem;  /* (cap_slots + 2) * cap_tasks */
 	size_t cap_heap;
 	int64_t **samples;      /* per task, trace model */
 	size_t *n_samples;
@@ -81,10 +88,71 @@ struct rtf_sim {
 	enum rtf_etm_kind etm;
 	struct rtf_recset *rs;
 	struct rtf_sim_result *res;
+	int64_t dur;            /* releases happen before this time */
 };
 
 /* ---- heaps ------------------------------------------------------------------ */
 
+static inline int hent_less(const struct hent *x, const struct hent *y)
+{
+	if (x->key != y->key)
+		return x->key < y->key;
+	if (x->sec != y->sec)
+		return x->sec < y->sec;
+	return x->idx < y->idx;
+}
+
+static void heap_up(struct heap *h, unsigned i)
+{
+	struct hent v = h->a[i];
+	while (i) {
+		unsigned p = (i - 1) / 2;
+		if (!hent_less(&v, &h->a[p]))
+			break;
+		h->a[i] = h->a[p];
+		i = p;
+	}
+	h->a[i] = v;
+}
+
+static void heap_down(struct heap *h, unsigned i)
+{
+	struct hent v = h->a[i];
+	for (;;) {
+		unsigned c = 2 * i + 1;
+		if (c >= h->n)
+			break;
+		if (c + 1 < h->n && hent_less(&h->a[c + 1], &h->a[c]))
+			c++;
+		if (!hent_less(&h->a[c], &v))
+			break;
+		h->a[i] = h->a[c];
+		i = c;
+	}
+	h->a[i] = v;
+}
+
+static inline void heap_push(struct heap *h, int64_t key, int64_t sec, uint32_t idx)
+{
+	h->a[h->n] = (struct hent){ .key = key, .sec = sec, .idx = idx };
+	heap_up(h, h->n++);
+}
+
+static inline void heap_pop(struct heap *h)
+{
+	if (--h->n) {
+		h->a[0] = h->a[h->n];
+		heap_down(h, 0);
+	}
+}
+
+static void heap_heapify(struct heap *h)
+{
+	for (unsigned i = h->n / 2; i-- > 0;)
+		heap_down(h, i);
+}
+
+/* Total order of jobs: (key, sec, index), as in the heaps. */
 static inline int job_less(const struct stask *tk, uint32_t x, uint32_t y)
 {
 	const struct stask *a = &tk[x], *b = &tk[y];
@@ -93,66 +161,6 @@ static inline int job_less(const struct stask *tk, uint32_t x, uint32_t y)
 	if (a->sec != b->sec)
 		return a->sec < b->sec;
 	return x < y;
-}
-
-static inline int rel_less(const struct stask *tk, uint32_t x, uint32_t y)
-{
-	if (tk[x].next_arr != tk[y].next_arr)
-		return tk[x].next_arr < tk[y].next_arr;
-	return x < y;
-}
-
-#define HEAP_OPS(NAME, LESS)                                                          \
-	static void NAME##_up(const struct stask *tk, struct heap *h, unsigned i)     \
-	{                                                                             \
-		uint32_t v = h->a[i];                                                 \
-		while (i) {                                                           \
-			unsigned p = (i - 1) / 2;                                     \
-			if (!LESS(tk, v, h->a[p]))                                    \
-				break;                                                \
-			h->a[i] = h->a[p];                                            \
-			i = p;                                                        \
-		}                                                                     \
-		h->a[i] = v;                                                          \
-	}                                                                             \
-	static void NAME##_down(const struct stask *tk, struct heap *h, unsigned i)   \
-	{                                                                             \
-		uint32_t v = h->a[i];                                                 \
-		for (;;) {                                                            \
-			unsigned c = 2 * i + 1;                                       \
-			if (c >= h->n)                                                \
-				break;                                                \
-			if (c + 1 < h->n && LESS(tk, h->a[c + 1], h->a[c]))           \
-				c++;                                                  \
-			if (!LESS(tk, h->a[c], v))                                    \
-				break;                                                \
-			h->a[i] = h->a[c];                                            \
-			i = c;                                                        \
-		}                                                                     \
-		h->a[i] = v;                                                          \
-	}                                                                             \
-	static inline void NAME##_push(const struct stask *tk, struct heap *h, uint32_t v) \
-	{                                                                             \
-		h->a[h->n] = v;                                                       \
-		NAME##_up(tk, h, h->n++);                                             \
-	}                                                                             \
-	static inline uint32_t NAME##_pop(const struct stask *tk, struct heap *h)    \
-	{                                                                             \
-		uint32_t top = h->a[0];                                               \
-		if (--h->n) {                                                         \
-			h->a[0] = h->a[h->n];                                         \
-			NAME##_down(tk, h, 0);                                        \
-		}                                                                     \
-		return top;                                                           \
-	}
-
-HEAP_OPS(jh, job_less)
-HEAP_OPS(rh, rel_less)
-
-static void jh_heapify(const struct stask *tk, struct heap *h)
-{
-	for (unsigned i = h->n / 2; i-- > 0;)
-		jh_down(tk, h, i);
 }
 
 /* ---- setup ------------------------------------------------------------------ */
@@ -328,7 +336,7 @@ static void activate(struct rtf_sim *s, uint32_t i, int64_t k, int64_t now)
 	t->key = s->ops->sim_key(&t->job, now);
 	t->sec = s->dynamic ? t->job.deadline_ns : arr;
 	t->state = ST_READY;
-	jh_push(s->tk, heap_of(s, t), i);
+	heap_push(heap_of(s, t), t->key, t->sec, i);
 }
 
 static void complete(struct rtf_sim *s, unsigned c, int64_t now)
@@ -367,16 +375,25 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 	}
 	if (s->ops->on_complete)
 		s->ops->on_complete(&t->job, now);
-	if (t->pending > 0) {
-		int64_t k = t->job.k + 1;
-		if (t->skip) { /* releases that passed while this job ran are dropped */
-			st->skipped += (uint64_t)t->pending;
-			s->res->skipped += (uint64_t)t->pending;
-			t->pending = 0;
-		} else {
-			t->pending--;
-			activate(s, i, k, now);
+	/* The next pending job, as the runtime's release loop decides (run_thread.c):
+	 * with on_overrun: skip a job whose whole period has elapsed is dropped; after
+	 * the end of releases, a job whose deadline has passed is dropped; both count as
+	 * skipped (the second also as dropped). */
+	for (int64_t k = t->job.k + 1; t->pending > 0; k++) {
+		int64_t arr = t->off + k * t->T;
+		int after_end = now >= s->dur;
+		t->pending--;
+		if ((t->skip && arr + t->T <= now) || (after_end && arr + t->D <= now)) {
+			st->skipped++;
+			s->res->skipped++;
+			if (after_end) {
+				st->dropped++;
+				s->res->dropped++;
+			}
+			continue;
 		}
+		activate(s, i, k, now);
+		break;
 	}
 }
 
@@ -419,7 +436,7 @@ static inline void take_off(struct rtf_sim *s, unsigned c, int64_t now)
 	t->job.remaining_ns -= now - t->disp_ns;
 	t->state = ST_READY;
 	sl->run = -1;
-	jh_push(s->tk, heap_of(s, t), i);
+	heap_push(heap_of(s, t), t->key, t->sec, i);
 }
 
 /* Does waiting job x beat running job y? Equal keys never preempt; dynamic keys
@@ -443,18 +460,18 @@ static void decide(struct rtf_sim *s, int64_t now)
 			struct slot *sl = &s->sl[c];
 			if (!sl->local.n)
 				continue;
-			uint32_t top = sl->local.a[0];
+			uint32_t top = sl->local.a[0].idx;
 			if (sl->run >= 0 && !beats(s, top, (uint32_t)sl->run))
 				continue;
 			if (sl->run >= 0)
 				take_off(s, c, now);
-			jh_pop(s->tk, &sl->local);
+			heap_pop(&sl->local);
 			run_on(s, c, top, now);
 			changed = 1;
 		}
 		if (!s->glob.n)
 			continue;
-		uint32_t g = s->glob.a[0];
+		uint32_t g = s->glob.a[0].idx;
 		int best = -1, last = s->tk[g].slot;
 		if (last >= 0 && s->sl[last].global_ok && s->sl[last].run < 0)
 			best = last;
@@ -473,7 +490,7 @@ static void decide(struct rtf_sim *s, int64_t now)
 				continue;
 			take_off(s, (unsigned)best, now);
 		}
-		jh_pop(s->tk, &s->glob);
+		heap_pop(&s->glob);
 		run_on(s, (unsigned)best, g, now);
 		changed = 1;
 	}
@@ -500,9 +517,12 @@ static void refresh_keys(struct rtf_sim *s, int64_t now)
 	for (unsigned i = 0; i < s->n; i++)
 		if (s->tk[i].state != ST_IDLE)
 			s->tk[i].key = s->ops->sim_key(&s->tk[i].job, now);
-	for (unsigned c = 0; c < s->m; c++)
-		jh_heapify(s->tk, &s->sl[c].local);
-	jh_heapify(s->tk, &s->glob);
+	for (unsigned c = 0; c <= s->m; c++) {
+		struct heap *h = c < s->m ? &s->sl[c].local : &s->glob;
+		for (unsigned k = 0; k < h->n; k++)
+			h->a[k].key = s->tk[h->a[k].idx].key;
+		heap_heapify(h);
+	}
 }
 
 /* Earliest time a waiting job's key (falling 1/ns) reaches a running job's key
@@ -520,7 +540,7 @@ static int64_t next_crossing(const struct rtf_sim *s, int64_t now)
 			if (h && !sl->global_ok)
 				continue;
 			for (unsigned k = 0; k < hp->n; k++) {
-				const struct stask *w = &s->tk[hp->a[k]];
+				const struct stask *w = &s->tk[hp->a[k].idx];
 				if (w->sec < r->sec && w->key > r->key && now + (w->key - r->key) < best)
 					best = now + (w->key - r->key);
 			}
@@ -564,7 +584,7 @@ static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct 
 			s->sl[s->m++] = (struct slot){ .cpu = set->tasks[i].as.cpu, .global_ok = 0 };
 	unsigned n_global_ok = 0;
 	int only_global = -1;
-	uint32_t *mem = s->heap_mem;
+	struct hent *mem = s->heap_mem;
 	for (unsigned c = 0; c < s->m; c++) {
 		s->sl[c].run = -1;
 		s->sl[c].prev = -1;
@@ -620,7 +640,7 @@ static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct 
 		t->job.cpu = -1;
 		t->next_arr = t->off < dur ? t->off : INF;
 		if (t->next_arr != INF)
-			rh_push(s->tk, &s->rel, i);
+			heap_push(&s->rel, t->next_arr, 0, i);
 		s->st[i] = (struct rtf_sim_task_stats){ .max_response_ns = -1 };
 	}
 	return 0;
@@ -660,6 +680,7 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 		return rc;
 	s->rs = rs;
 	s->res = res;
+	s->dur = dur;
 	if (rs && (rc = reserve_records(s, set, dur)) < 0)
 		return rc;
 	res->n_tasks = set->n_tasks;
@@ -670,7 +691,7 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	int busy = 0;
 	for (;;) {
 		/* the next event instant */
-		int64_t t = s->rel.n ? s->tk[s->rel.a[0]].next_arr : INF;
+		int64_t t = s->rel.n ? s->rel.a[0].key : INF;
 		for (unsigned c = 0; c < s->m; c++)
 			if (s->sl[c].run >= 0 && s->sl[c].finish < t)
 				t = s->sl[c].finish;
@@ -695,13 +716,15 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 		for (unsigned c = 0; c < s->m; c++)
 			if (s->sl[c].run >= 0 && s->sl[c].finish == now)
 				complete(s, c, now);
-		while (s->rel.n && s->tk[s->rel.a[0]].next_arr == now) {
-			uint32_t i = s->rel.a[0];
+		while (s->rel.n && s->rel.a[0].key == now) {
+			uint32_t i = s->rel.a[0].idx;
 			release(s, i, now, dur);
-			if (s->tk[i].next_arr == INF)
-				rh_pop(s->tk, &s->rel);
-			else
-				rh_down(s->tk, &s->rel, 0);
+			if (s->tk[i].next_arr == INF) {
+				heap_pop(&s->rel);
+			} else {
+				s->rel.a[0].key = s->tk[i].next_arr;
+				heap_down(&s->rel, 0);
+			}
 		}
 		if (o->stop_at_first_miss) {
 			if (res->misses)

@@ -58,11 +58,6 @@ test_rundir_exe = executable('test_rundir', 'test_rundir.c', '../framework/rundi
   dependencies : [core_dep, test_dep])
 test('rundir', test_rundir_exe, env : test_env, timeout : 30, suite : 'run')
 
-# --- schedulability analysis, simulator, taskgen, experiments (area: sim)
-sim_test_deps = [sched_dep, core_dep, tcc_dep, m_dep, thread_dep, openmp_dep, test_dep]
-test_analysis_exe = executable('test_analysis', 'test_analysis.c',
-  include_directories : [inc, config_inc], dependencies : sim_test_deps)
-test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
 test_run_exe = executable('test_run', 'test_run.c',
   include_directories : [inc, config_inc],
   dependencies : [runtime_dep, test_dep])
@@ -92,23 +87,15 @@ test_sched_exe = executable('test_sched', 'test_sched.c', '../framework/plugin.c
   export_dynamic : true)
 test('sched', test_sched_exe, env : test_env, timeout : 120, suite : 'sched',
   is_parallel : false, depends : [rtframe_exe])
+
+# --- schedulability analysis, simulator, taskgen, experiments (area: sim)
+sim_test_deps = [sched_dep, core_dep, tcc_dep, m_dep, thread_dep, openmp_dep, test_dep]
+test_analysis_exe = executable('test_analysis', 'test_analysis.c',
+  include_directories : [inc, config_inc], dependencies : sim_test_deps)
+test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
 test_sim_exe = executable('test_sim', 'test_sim.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
 test('sim', test_sim_exe, env : test_env, timeout : 60, suite : 'sim')
-
-# --- runtime (area: run): the run-directory writer (compiled in, no runtime needed)
-# and `rtframe run` itself (in-process runs with test-only kinds, and the CLI). Runs
-# real SCHED_FIFO / SCHED_DEADLINE threads as root, so not in parallel with others.
-test_rundir_exe = executable('test_rundir', 'test_rundir.c', '../framework/rundir.c',
-  include_directories : [inc, config_inc],
-  dependencies : [core_dep, test_dep])
-test('rundir', test_rundir_exe, env : test_env, timeout : 30, suite : 'run')
-
-test_run_exe = executable('test_run', 'test_run.c',
-  include_directories : [inc, config_inc],
-  dependencies : [runtime_dep, test_dep])
-test('run', test_run_exe, env : test_env, timeout : 180, suite : 'run',
-  is_parallel : false, depends : rtframe_exe)
 # `rtframe compare` and `rtframe sweep` on short real runs (area: tcc); not in parallel
 # with other suites, so the sweep's timing is not disturbed by them.
 test_compare_exe = executable('test_compare', 'test_compare.c',

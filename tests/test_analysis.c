@@ -211,17 +211,19 @@ RTF_TEST(qpa_rejects_late_deadline)
 {
 	int64_t C[] = { 2, 3 }, T[] = { 4, 6 }, D[] = { 3, 5 }, L = 0, w = 0;
 	RTF_EQ_INT(rtf_qpa(2, C, T, D, 0, &L, &w), 0);
-	RTF_EQ_INT(L, 12);
 	RTF_EQ_INT(w, 11);
+	RTF_EQ_INT(rtf_busy_period(2, C, T, 100), 12);
 	/* with D = T it is the U = 1 implicit set: schedulable */
 	RTF_EQ_INT(rtf_qpa(2, C, T, T, 0, &L, &w), 1);
 	/* U > 1 */
 	int64_t C2[] = { 3, 3 };
 	RTF_EQ_INT(rtf_qpa(2, C2, T, T, 0, &L, &w), 0);
-	/* blocking 1 makes h(5) + B = 6 > 5 for the first set with D = (3, 6)... */
+	/* D = (3, 6): h(3) = 2, h(6) = 5, h(7) = 7, h(11) = 9, h(12) = 12: schedulable;
+	 * blocking B = 1 makes h(7) + B = 8 > 7 */
 	int64_t D3[] = { 3, 6 };
 	RTF_EQ_INT(rtf_qpa(2, C, T, D3, 0, NULL, NULL), 1);
 	RTF_EQ_INT(rtf_qpa(2, C, T, D3, 1, NULL, &w), 0);
+	RTF_EQ_INT(w, 7);
 }
 
 /* GFB: u = 0.4 x 3 on m = 2: U = 1.2 <= 2 - 0.4 = 1.6 passes; u = 0.9 x 2: 1.8 > 1.1. */

@@ -288,10 +288,16 @@ RTF_TEST(llf_no_thrashing)
 	rtf_sim_destroy(sim);
 }
 
-/* on_overrun: skip. RM, A C=3 T=4, B C=3 T=6 (skip), 12 ms:
+/* Overruns, with the runtime's rules. RM, A C=3 T=4, B C=3 T=6, duration 12:
  *   0-3 A#0 | 3-4 B#0 | 4-7 A#1 | B#1 arrives 6 while B#0 runs: pending | 7-8 B#0 |
- *   8-11 A#2 | 11-12 B#0 ends at 12 (miss); B#1's release has passed: skipped.
- * With continue, B#1 runs 12-15 instead. */
+ *   8-11 A#2 | 11-12 B#0 ends at 12 (late). Then B#1 (arr 6, d 12) is pending:
+ *   skip: its period has elapsed (6 + 6 <= 12), dropped; releases have also ended
+ *   (12 >= 12), so it counts as dropped too. continue: dropped anyway after the end,
+ *   its deadline has passed.
+ * Duration 13 (A#3 and B#2 arrive at 12, before the end):
+ *   skip: B#1 skipped (not dropped: the run has not ended); A#3 12-15, B#2 15-18.
+ *   continue: B#1 runs, after A#3: 15-18 (late); at 18 B#2 (d 18) is pending after
+ *   the end with its deadline passed: dropped. */
 RTF_TEST(overrun_skip_and_continue)
 {
 	struct fx f;
@@ -306,13 +312,35 @@ RTF_TEST(overrun_skip_and_continue)
 	JOB(&rs, 1, 0, 0, 3, 12, 0);
 	RTF_EQ_INT(rs.n, 4);
 	RTF_EQ_INT(res.task[1].skipped, 1);
+	RTF_EQ_INT(res.task[1].dropped, 1); /* 12 >= the end: also "dropped" */
 	RTF_EQ_INT(res.skipped, 1);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
+
+	fx_make(&f, 2, C, T, NULL, 1, 13);
+	f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	RTF_EQ_INT(res.task[1].skipped, 1);
+	RTF_EQ_INT(res.task[1].dropped, 0);
+	JOB(&rs, 0, 3, 12, 12, 15, 0);
+	JOB(&rs, 1, 2, 12, 15, 18, 0);
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+
 	fx_make(&f, 2, C, T, NULL, 1, 12);
 	simulate(&f, "rm", &o, &rs, &res, &sim);
-	JOB(&rs, 1, 1, 6, 12, 15, 0);
-	RTF_EQ_INT(res.skipped, 0);
+	RTF_EQ_INT(rs.n, 4);
+	RTF_EQ_INT(res.task[1].skipped, 1);
+	RTF_EQ_INT(res.task[1].dropped, 1);
+	RTF_EQ_INT(res.task[1].misses, 1); /* B#0 late; the dropped one is counted in skipped */
+	rtf_recset_free(&rs);
+	rtf_sim_destroy(sim);
+
+	fx_make(&f, 2, C, T, NULL, 1, 13);
+	simulate(&f, "rm", &o, &rs, &res, &sim);
+	JOB(&rs, 1, 1, 6, 15, 18, 0);
+	RTF_EQ_INT(res.task[1].skipped, 1);
+	RTF_EQ_INT(res.task[1].dropped, 1);
 	RTF_EQ_INT(res.task[1].misses, 2);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
