@@ -96,6 +96,10 @@ test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
 test_sim_exe = executable('test_sim', 'test_sim.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
 test('sim', test_sim_exe, env : test_env, timeout : 60, suite : 'sim')
+test_taskgen_exe = executable('test_taskgen', 'test_taskgen.c',
+  include_directories : [inc, config_inc], dependencies : sim_test_deps)
+test('taskgen', test_taskgen_exe, env : test_env, timeout : 60, suite : 'sim',
+  depends : [rtframe_exe])
 # `rtframe compare` and `rtframe sweep` on short real runs (area: tcc); not in parallel
 # with other suites, so the sweep's timing is not disturbed by them.
 test_compare_exe = executable('test_compare', 'test_compare.c',

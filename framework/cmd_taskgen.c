@@ -1,0 +1,376 @@
+/* cmd_taskgen.c - `rtframe taskgen`: write a random periodic task set as YAML.
+ *
+ * The set is drawn by schedulers/taskgen.c (UUniFast-discard or RandFixedSum, periods
+ * log-uniform or uniform, rounding as documented there) from the generator stream
+ * (seed, index), the same stream `rtframe experiment` uses for set j of utilization
+ * step k, so any set of an experiment can be written out and run or simulated on
+ * its own. The file uses only what the loader accepts: `load` tasks whose job
+ * consumes exactly wcet of CPU time (`load: {exec: <wcet>}`), so `rtframe run`,
+ * `simulate` and `check` all take it. Output goes to NAME.tmp and is renamed when
+ * complete; an existing file is kept unless --force.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "rtf_cmd.h"
+#include "rtf_sched.h"
+#include "rtf_taskgen.h"
+#include "rtf_time.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Woverlength-strings"
+static const char help[] =
+	"NAME\n"
+	"    rtframe taskgen - write a random periodic task set (YAML)\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe taskgen --tasks N --util U [--periods DIST:MIN-MAX]\n"
+	"                    [--method uunifast-discard|randfixedsum] [--seed S]\n"
+	"                    [--index K,J] [--cpus M] [--granularity G]\n"
+	"                    [--deadlines implicit|constrained] [--bcet-ratio R]\n"
+	"                    [--scheduler NAME] [--partition first-fit|worst-fit]\n"
+	"                    [--duration D] [--name NAME] [--output FILE] [--force]\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Draws N task utilizations u_i with sum U and N periods, and writes a task\n"
+	"    set that rtframe run, simulate and check accept: every task is a `load`\n"
+	"    task whose job consumes exactly its wcet of CPU time (load: {exec: C}),\n"
+	"    with wcet C, period T and deadline D written out.\n"
+	"\n"
+	"    Utilizations (--method):\n"
+	"      uunifast-discard  UUniFast (Bini & Buttazzo 2005), redrawn while some\n"
+	"                        u_i > 1 (Davis & Burns 2009); the classic choice for\n"
+	"                        one processor (U <= 1). Default.\n"
+	"      randfixedsum      Stafford's RandFixedSum (Emberson, Stafford & Davis\n"
+	"                        2010): uniform over {0 <= u_i <= 1, sum u_i = U}\n"
+	"                        without discards; use it for U > 1 (multiprocessors).\n"
+	"    Periods (--periods): loguniform:MIN-MAX (uniform in log T, default\n"
+	"    loguniform:10ms-1s) or uniform:MIN-MAX, rounded to the granularity.\n"
+	"\n"
+	"    Rounding and the realized utilization. Periods are rounded to multiples of\n"
+	"    G (--granularity, default 1us) within [MIN, MAX]; then C = round(u_i T) to\n"
+	"    the nanosecond (at least 1 ns), from the rounded period, so period rounding\n"
+	"    does not change u_i and wcet rounding changes it by at most 1 ns / T_i.\n"
+	"    The drawn u_i sum to U up to floating point (1e-12); the realized\n"
+	"    utilization sum C_i/T_i is within N x 1 ns / T_min of U (10 tasks, periods\n"
+	"    >= 10 ms: 1e-6). Both numbers are printed on stderr and in the file's\n"
+	"    header comment.\n"
+	"\n"
+	"    Reproducibility: the set depends only on the options and the stream\n"
+	"    (--seed, --index). `rtframe experiment --seed S` draws its set J of\n"
+	"    utilization step K (0-based) from stream (S, K, J) with the same\n"
+	"    generator, so `rtframe taskgen --seed S --index K,J --util U_K` (with the\n"
+	"    experiment's --tasks, --periods, --method, --granularity, --deadlines)\n"
+	"    writes exactly that set.\n"
+	"\n"
+	"OPTIONS\n"
+	"    --tasks N            number of tasks (1..1024), required\n"
+	"    --util U             total utilization, 0 < U <= N and U <= M, required\n"
+	"    --periods SPEC       loguniform:MIN-MAX or uniform:MIN-MAX (default\n"
+	"                         loguniform:10ms-1s)\n"
+	"    --method M           uunifast-discard (default) or randfixedsum\n"
+	"    --seed S             generator seed (default 1)\n"
+	"    --index K,J          generator stream within the seed (default 0,0)\n"
+	"    --cpus M             write cpus: [0, ..., M-1] (default 1: cpus: [0], one\n"
+	"                         processor, whatever the machine has)\n"
+	"    --granularity G      period granularity (default 1us)\n"
+	"    --deadlines MODE     implicit (D = T, default) or constrained (D uniform in\n"
+	"                         [C, T], rounded to G)\n"
+	"    --bcet-ratio R       also write bcet = round(R C), 0 < R <= 1 (for\n"
+	"                         rtframe simulate --etm uniform)\n"
+	"    --scheduler NAME     the set's scheduler (default rm)\n"
+	"    --partition P        write partition: first-fit or worst-fit\n"
+	"    --duration D         the set's duration (default twice the longest period)\n"
+	"    --name NAME          the set's name (default taskgen-n<N>-u<U>-s<S>)\n"
+	"    --output FILE        write to FILE instead of standard output\n"
+	"    --force              replace an existing FILE\n"
+	"    -h, --help           show this text\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  written\n"
+	"    1  the file could not be written\n"
+	"    2  bad input or usage (including U that no vector can reach, or\n"
+	"       uunifast-discard giving up after 100000 draws: use randfixedsum)\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe taskgen --tasks 10 --util 0.7 --seed 1 --output set.yaml\n"
+	"    rtframe check set.yaml\n"
+	"    rtframe simulate set.yaml --scheduler edf --out runs/sim1\n"
+	"    rtframe taskgen --tasks 16 --util 3.2 --cpus 4 --method randfixedsum \\\n"
+	"        --scheduler edf --periods loguniform:1ms-100ms --output mp.yaml\n";
+#pragma GCC diagnostic pop
+
+static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*bad = 1;
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+static int parse_uint(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
+{
+	if (!s || !*s || *s == '-' || *s == '+')
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	unsigned long long v = strtoull(s, &end, 10);
+	if (errno || *end || v < lo || v > hi)
+		return -EINVAL;
+	*out = (unsigned long)v;
+	return 0;
+}
+
+static int parse_double(const char *s, double *out)
+{
+	if (!s || !*s)
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	double v = strtod(s, &end);
+	if (errno || *end || !isfinite(v))
+		return -EINVAL;
+	*out = v;
+	return 0;
+}
+
+static void put_dur(FILE *f, const char *key, int64_t ns)
+{
+	char b[48];
+	rtf_duration_format(ns, b, sizeof(b));
+	fprintf(f, "%s: %s", key, b);
+}
+
+static int taskgen_main(int argc, char **argv)
+{
+	struct rtf_taskgen_opts o = { .method = RTF_UTIL_UUNIFAST_DISCARD,
+				      .granularity_ns = RTF_NS_PER_US };
+	struct rtf_diag diag = { "" };
+	unsigned long n = 0, cpus = 1, seed = 1, k_idx = 0, j_idx = 0;
+	double util = -1, bcet_ratio = 0;
+	int64_t duration = 0;
+	const char *periods = "loguniform:10ms-1s", *sched = "rm", *partition = NULL;
+	const char *name = NULL, *output = NULL;
+	int force = 0, bad = 0;
+	for (int i = 1; i < argc; i++) {
+		const char *v;
+		if (!strcmp(argv[i], "--force")) {
+			force = 1;
+		} else if ((v = opt_value(argc, argv, &i, "--tasks", &bad))) {
+			if (parse_uint(v, 1, RTF_TASKGEN_MAX_TASKS, &n) < 0)
+				return rtf_cli_usage("taskgen", "--tasks '%s': expected 1..%d", v,
+						     RTF_TASKGEN_MAX_TASKS);
+		} else if ((v = opt_value(argc, argv, &i, "--util", &bad))) {
+			if (parse_double(v, &util) < 0 || !(util > 0))
+				return rtf_cli_usage("taskgen", "--util '%s': expected a number > 0", v);
+		} else if ((v = opt_value(argc, argv, &i, "--periods", &bad))) {
+			periods = v;
+		} else if ((v = opt_value(argc, argv, &i, "--method", &bad))) {
+			if (rtf_util_method_parse(v, &o.method, &diag) < 0)
+				return rtf_cli_usage("taskgen", "%s", diag.msg);
+		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad))) {
+			if (parse_uint(v, 0, ~0ul, &seed) < 0)
+				return rtf_cli_usage("taskgen", "--seed '%s': expected an integer >= 0", v);
+		} else if ((v = opt_value(argc, argv, &i, "--index", &bad))) {
+			const char *comma = strchr(v, ',');
+			char a[32];
+			if (!comma || (size_t)(comma - v) >= sizeof(a))
+				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
+			memcpy(a, v, (size_t)(comma - v));
+			a[comma - v] = 0;
+			if (parse_uint(a, 0, ~0ul, &k_idx) < 0 || parse_uint(comma + 1, 0, ~0ul, &j_idx) < 0)
+				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
+		} else if ((v = opt_value(argc, argv, &i, "--cpus", &bad))) {
+			if (parse_uint(v, 1, 4096, &cpus) < 0)
+				return rtf_cli_usage("taskgen", "--cpus '%s': expected 1..4096", v);
+		} else if ((v = opt_value(argc, argv, &i, "--granularity", &bad))) {
+			if (rtf_duration_parse(v, &o.granularity_ns) < 0 || o.granularity_ns <= 0)
+				return rtf_cli_usage("taskgen",
+						     "--granularity '%s': expected a duration > 0 "
+						     "with a unit (1us)",
+						     v);
+		} else if ((v = opt_value(argc, argv, &i, "--deadlines", &bad))) {
+			if (!strcmp(v, "implicit"))
+				o.constrained = false;
+			else if (!strcmp(v, "constrained"))
+				o.constrained = true;
+			else
+				return rtf_cli_usage("taskgen",
+						     "--deadlines '%s': implicit or constrained", v);
+		} else if ((v = opt_value(argc, argv, &i, "--bcet-ratio", &bad))) {
+			if (parse_double(v, &bcet_ratio) < 0 || !(bcet_ratio > 0 && bcet_ratio <= 1))
+				return rtf_cli_usage("taskgen", "--bcet-ratio '%s': expected 0 < R <= 1",
+						     v);
+		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad))) {
+			sched = v;
+		} else if ((v = opt_value(argc, argv, &i, "--partition", &bad))) {
+			if (strcmp(v, "first-fit") && strcmp(v, "worst-fit"))
+				return rtf_cli_usage("taskgen",
+						     "--partition '%s': first-fit or worst-fit", v);
+			partition = v;
+		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad))) {
+			if (rtf_duration_parse(v, &duration) < 0 || duration <= 0)
+				return rtf_cli_usage("taskgen",
+						     "--duration '%s': expected a duration > 0 with "
+						     "a unit (10s)",
+						     v);
+		} else if ((v = opt_value(argc, argv, &i, "--name", &bad))) {
+			name = v;
+		} else if ((v = opt_value(argc, argv, &i, "--output", &bad))) {
+			output = v;
+		} else if (bad) {
+			return rtf_cli_usage("taskgen", "option %s needs a value", argv[i]);
+		} else {
+			return rtf_cli_usage("taskgen", "unknown argument '%s'", argv[i]);
+		}
+	}
+	if (!n)
+		return rtf_cli_usage("taskgen", "missing --tasks N");
+	if (util < 0)
+		return rtf_cli_usage("taskgen", "missing --util U");
+	if (util > (double)n)
+		return rtf_cli_usage("taskgen", "--util %g: more than one per task (%lu tasks)",
+				     util, n);
+	if (util > (double)cpus)
+		return rtf_cli_usage("taskgen", "--util %g exceeds --cpus %lu", util, cpus);
+	if (rtf_periods_parse(periods, &o, &diag) < 0)
+		return rtf_cli_usage("taskgen", "%s", diag.msg);
+	const struct rtf_sched_ops *ops = rtf_sched_resolve(sched, NULL, &diag);
+	if (!ops)
+		return rtf_cli_usage("taskgen", "--scheduler: %s", diag.msg);
+	if (o.period_max_ns / o.granularity_ns * o.granularity_ns < o.period_min_ns)
+		return rtf_cli_usage("taskgen",
+				     "--granularity is coarser than the period range %s", periods);
+	o.n = (unsigned)n;
+	o.util = util;
+
+	struct rtf_gen_task *g = calloc(n, sizeof(*g));
+	if (!g)
+		return rtf_cli_bad_input(NULL, -ENOMEM);
+	uint64_t rng = rtf_seed_mix(seed, k_idx, j_idx);
+	int rc = rtf_taskgen(&o, &rng, g);
+	if (rc == -EAGAIN) {
+		free(g);
+		return rtf_cli_usage("taskgen",
+				     "uunifast-discard found no vector with every u_i <= 1 in "
+				     "100000 draws for U = %g, N = %lu; use --method randfixedsum",
+				     util, n);
+	}
+	if (rc < 0) {
+		free(g);
+		return rtf_cli_usage("taskgen", "cannot generate: %s", rtf_strerror(rc));
+	}
+	double drawn = 0, tmin = INFINITY;
+	int64_t tmax = 0;
+	for (unsigned long i = 0; i < n; i++) {
+		drawn += g[i].u;
+		tmin = fmin(tmin, (double)g[i].T);
+		if (g[i].T > tmax)
+			tmax = g[i].T;
+	}
+	double realized = rtf_gen_util(g, (unsigned)n);
+	double tol = (double)n * 1.0 / tmin;
+	if (!duration)
+		duration = 2 * tmax;
+
+	char tmp[4096];
+	FILE *f = stdout;
+	if (output) {
+		if (!force && access(output, F_OK) == 0) {
+			free(g);
+			rtf_diag_set(&diag, RTF_E_EXISTS, output, 0,
+				     "exists; use --force to replace it");
+			return rtf_cli_bad_input(&diag, RTF_E_EXISTS);
+		}
+		snprintf(tmp, sizeof(tmp), "%s.tmp", output);
+		f = fopen(tmp, "w");
+		if (!f) {
+			fprintf(stderr, "rtframe: %s: cannot write: %s\n", tmp, strerror(errno));
+			free(g);
+			return RTF_EXIT_FAIL;
+		}
+	}
+	char defname[96];
+	if (!name) {
+		snprintf(defname, sizeof(defname), "taskgen-n%lu-u%g-s%lu", n, util, seed);
+		name = defname;
+	}
+	fputs("# generated by: rtframe", f);
+	for (int i = 0; i < argc; i++)
+		fprintf(f, " %s", argv[i]);
+	fprintf(f,
+		"\n# utilization: target %.10g, drawn %.15g (sum of u_i), realized %.15g\n"
+		"# (sum wcet/period: periods rounded to %lld ns, wcet to 1 ns; |realized -\n"
+		"# target| <= tasks x 1 ns / shortest period = %.3g)\n",
+		util, drawn, realized, (long long)o.granularity_ns, tol);
+	fprintf(f, "# generator: %s, %s, stream (seed %lu, index %lu,%lu)\n",
+		o.method == RTF_UTIL_RANDFIXEDSUM ? "randfixedsum" : "uunifast-discard", periods,
+		seed, k_idx, j_idx);
+	fprintf(f, "name: %s\n", name);
+	put_dur(f, "duration", duration);
+	fprintf(f, "\nscheduler: %s\n", sched);
+	{
+		fputs("cpus: [", f);
+		for (unsigned long c = 0; c < cpus; c++)
+			fprintf(f, "%s%lu", c ? ", " : "", c);
+		fputs("]\n", f);
+	}
+	if (partition)
+		fprintf(f, "partition: %s\n", partition);
+	fputs("tasks:\n", f);
+	int width = n >= 1000 ? 4 : n >= 100 ? 3 : n >= 10 ? 2 : 1;
+	for (unsigned long i = 0; i < n; i++) {
+		fprintf(f, "  - name: t%0*lu\n    kind: load\n    ", width, i + 1);
+		put_dur(f, "period", g[i].T);
+		fputs("\n    ", f);
+		put_dur(f, "deadline", g[i].D);
+		fputs("\n    ", f);
+		put_dur(f, "wcet", g[i].C);
+		if (bcet_ratio > 0) {
+			int64_t b = llround(bcet_ratio * (double)g[i].C);
+			fputs("\n    ", f);
+			put_dur(f, "bcet", b < 1 ? 1 : b);
+		}
+		char c[48];
+		rtf_duration_format(g[i].C, c, sizeof(c));
+		fprintf(f, "\n    load: {exec: %s}   # u = %.6f\n", c,
+			(double)g[i].C / (double)g[i].T);
+	}
+	free(g);
+	if (output) {
+		int werr = fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0;
+		werr |= fclose(f) != 0;
+		if (werr || rename(tmp, output) != 0) {
+			fprintf(stderr, "rtframe: %s: cannot write: %s\n", output, strerror(errno));
+			unlink(tmp);
+			return RTF_EXIT_FAIL;
+		}
+	} else if (fflush(stdout) != 0) {
+		return RTF_EXIT_FAIL;
+	}
+	fprintf(stderr,
+		"rtframe taskgen: %lu tasks, utilization target %.6g, realized %.9f (|diff| %.2g "
+		"<= %.2g)%s%s\n",
+		n, util, realized, fabs(realized - util), tol, output ? ", written to " : "",
+		output ? output : "");
+	return RTF_EXIT_OK;
+}
+
+const struct rtf_cmd rtf_cmd_taskgen = {
+	.name = "taskgen",
+	.summary = "write a random periodic task set (UUniFast-discard, RandFixedSum)",
+	.help = help,
+	.main = taskgen_main,
+};
