@@ -26,7 +26,7 @@ endif
 runtime_sources = config_sources + run_sources + trace_sources
 
 # the rtframe executable: main.c dispatches to one cmd_*.c per subcommand
-cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c', 'cmd_run.c',
+cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c', 'cmd_export.c', 'cmd_run.c',
   'cmd_compare.c', 'cmd_sweep.c')
 # simulator, taskgen, experiments (area: sim)
 cli_sources += files('cmd_taskgen.c')

@@ -25,6 +25,10 @@ struct rtf_trace_opts {
 	bool external;           /* session controlled by the user: only emit events */
 	double events_per_sec;   /* expected event rate, to size the channel */
 	int64_t duration_ns;
+	/* Optional, NULL by default: extra LTTng contexts, comma-separated ("pthread_id",
+	 * "perf:thread:cpu-cycles", ...). The channel is verified to record with them;
+	 * one that makes it record nothing fails rtf_trace_begin. */
+	const char *extra_contexts;
 };
 
 struct rtf_trace_stats {
@@ -41,7 +45,9 @@ bool rtf_trace_available(void);
 int rtf_trace_begin(const struct rtf_taskset *set, const char *dir,
 		    const struct rtf_trace_opts *opts, struct rtf_trace_session **sess,
 		    struct rtf_diag *diag);
-/* Stop, count what was lost, destroy. Safe with sess == NULL. */
+/* Stop, count what was lost, destroy. Safe with sess == NULL. Returns 0: every
+ * problem (daemon gone, events discarded, trace not readable back) is reported in
+ * stats as complete = false plus a one-line warning, since the run itself is valid. */
 int rtf_trace_end(struct rtf_trace_session *sess, struct rtf_trace_stats *stats);
 
 /* Events. Times are CLOCK_MONOTONIC ns relative to the run's t0, as in instances.csv. */

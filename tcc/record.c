@@ -11,6 +11,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "rtf_build.h"
+#if RTF_HAVE_BABELTRACE2
+#include "rtf_trace_read.h"
+#endif
+
 void rtf_recset_init(struct rtf_recset *rs)
 {
 	memset(rs, 0, sizeof(*rs));
@@ -277,10 +282,6 @@ static int is_file(const char *p)
 	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* Trace directories are read by trace_reader.c when babeltrace2 is available. */
-int rtf_trace_read(const char *dir, struct rtf_recset *rs, struct rtf_diag *diag)
-	__attribute__((weak));
-
 int rtf_recset_load(const char *path, struct rtf_recset *rs, struct rtf_diag *diag)
 {
 	if (!is_dir(path)) {
@@ -293,11 +294,14 @@ int rtf_recset_load(const char *path, struct rtf_recset *rs, struct rtf_diag *di
 	snprintf(p, sizeof(p), "%s/instances.csv", path);
 	if (is_file(p))
 		return rtf_recset_read_csv(p, rs, diag);
-	if (rtf_trace_read)
-		return rtf_trace_read(path, rs, diag);
+#if RTF_HAVE_BABELTRACE2
+	/* a trace directory (or a run directory holding only trace/): trace_reader.c */
+	return rtf_trace_read(path, rs, diag);
+#else
 	return rtf_diag_set(diag, RTF_E_TRACE, path, 0,
 			    "directory has no instances.csv, and this rtframe was built without "
 			    "the babeltrace2 trace reader");
+#endif
 }
 
 static int cmp_i64(const void *a, const void *b)

@@ -1,0 +1,216 @@
+/* cmd_export.c - `rtframe export`: instance records out of an LTTng trace, as CSV.
+ *
+ * Reads a trace directory (or a run directory's trace/, deliberately not its
+ * instances.csv, so the two can be compared) with the babeltrace2 reader
+ * (tcc/rtf_trace_read.h), sorts the records by task name then job, and writes the
+ * instance CSV of DESIGN.md. The output is written to a temporary file next to it
+ * and renamed into place only when complete: on any error no file (and no partial
+ * file) is left under the output name. Bad or unreadable input: one line, exit 2.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "rtf_build.h"
+#include "rtf_cmd.h"
+#include "rtf_record.h"
+#if RTF_HAVE_BABELTRACE2
+#include "rtf_trace_read.h"
+#endif
+
+static const char export_help[] =
+	"NAME\n"
+	"    rtframe export - write the instance records of an LTTng trace as CSV\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe export INPUT --csv FILE\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    Reads the rtframe:* events of the LTTng (CTF) trace in INPUT with\n"
+	"    libbabeltrace2 and writes one CSV row per job, with the header\n"
+	"      task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu\n"
+	"    sorted by task name, then job. Times are ns since the run's start, exactly\n"
+	"    as the runtime measured them, so for one run the export equals the run's\n"
+	"    instances.csv byte for byte once that is sorted the same way.\n"
+	"\n"
+	"    INPUT is one of:\n"
+	"      a run directory   (rtframe run --out DIR): its trace/ is read, never its\n"
+	"                        instances.csv, so the two can be compared;\n"
+	"      a trace directory anything lttng wrote: per-uid or per-pid buffers,\n"
+	"                        nested folders; every folder holding a CTF 'metadata'\n"
+	"                        file below INPUT is read;\n"
+	"      an instance CSV   re-written sorted (after the strict CSV checks).\n"
+	"    Task names come from the rtframe:task events. A trace holding the jobs of\n"
+	"    more than one run (several rtframe processes, or one process run twice\n"
+	"    under a user's own session) is refused, since its records would mix; point\n"
+	"    INPUT at one run's trace instead. Events LTTng reported as discarded are\n"
+	"    counted and printed as a warning: the CSV then lacks those jobs.\n"
+	"\n"
+	"    The CSV is written to a temporary file in FILE's directory and renamed to\n"
+	"    FILE when complete, so FILE is either the whole export or untouched.\n"
+	"\n"
+	"OPTIONS\n"
+	"    --csv FILE    output file (required); '-' writes to standard output\n"
+	"    -h, --help    this text\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  the CSV was written (a warning is printed if the trace lost events)\n"
+	"    1  the output could not be written (permissions, full disk)\n"
+	"    2  bad usage, or INPUT is not a readable trace of one run: missing,\n"
+	"       truncated or corrupted (the message names the directory and the cause)\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe run configs/paper.yaml --duration 2s --out runs/p\n"
+	"    rtframe export runs/p --csv p-trace.csv\n"
+	"    (head -1 runs/p/instances.csv; tail -n +2 runs/p/instances.csv |\n"
+	"        LC_ALL=C sort -t, -k1,1 -k2,2n) | cmp - p-trace.csv\n"
+	"    lttng create s --output=/tmp/s && lttng enable-event -u 'rtframe:*' && lttng start\n"
+	"    rtframe run configs/paper.yaml --trace-external --out runs/q; lttng destroy s\n"
+	"    rtframe export /tmp/s --csv q.csv\n";
+
+static bool is_dir(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static bool is_file(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+/* Write rs to path atomically (tmp in the same directory, then rename). */
+static int write_atomic(const struct rtf_recset *rs, const char *path)
+{
+	if (strcmp(path, "-") == 0) {
+		int rc = rtf_recset_write_csv(rs, stdout);
+		if (rc < 0)
+			fprintf(stderr, "rtframe export: writing standard output: %s\n", strerror(-rc));
+		return rc;
+	}
+	char tmp[PATH_MAX];
+	if (snprintf(tmp, sizeof(tmp), "%s.tmp.XXXXXX", path) >= (int)sizeof(tmp)) {
+		fprintf(stderr, "rtframe export: %s: name too long\n", path);
+		return -ENAMETOOLONG;
+	}
+	int fd = mkstemp(tmp);
+	if (fd < 0) {
+		int e = errno;
+		fprintf(stderr, "rtframe export: cannot create a file next to %s: %s\n", path,
+			strerror(e));
+		return -e;
+	}
+	fchmod(fd, 0644);
+	FILE *f = fdopen(fd, "w");
+	if (!f) {
+		int e = errno;
+		close(fd);
+		unlink(tmp);
+		fprintf(stderr, "rtframe export: %s: %s\n", path, strerror(e));
+		return -e;
+	}
+	int rc = rtf_recset_write_csv(rs, f);
+	if (rc == 0 && fsync(fileno(f)) < 0)
+		rc = -errno;
+	if (fclose(f) != 0 && rc == 0)
+		rc = -(errno ? errno : EIO);
+	if (rc == 0 && rename(tmp, path) < 0)
+		rc = -errno;
+	if (rc < 0) {
+		unlink(tmp);
+		fprintf(stderr, "rtframe export: cannot write %s: %s\n", path, strerror(-rc));
+	}
+	return rc;
+}
+
+static int export_main(int argc, char **argv)
+{
+	const char *input = NULL, *out = NULL;
+	for (int i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "--csv") == 0) {
+			if (i + 1 >= argc)
+				return rtf_cli_usage("export", "--csv needs a FILE");
+			out = argv[++i];
+		} else if (strncmp(argv[i], "--csv=", 6) == 0) {
+			out = argv[i] + 6;
+		} else if (strcmp(argv[i], "--") == 0 && i + 1 < argc && !input) {
+			input = argv[++i];
+		} else if (argv[i][0] == '-' && argv[i][1]) {
+			return rtf_cli_usage("export", "unknown option '%s'", argv[i]);
+		} else if (!input) {
+			input = argv[i];
+		} else {
+			return rtf_cli_usage("export", "unexpected argument '%s'", argv[i]);
+		}
+	}
+	if (!input)
+		return rtf_cli_usage("export", "missing INPUT (a run directory, a trace directory "
+				     "or an instance CSV)");
+	if (!out || !*out)
+		return rtf_cli_usage("export", "missing --csv FILE");
+
+	struct rtf_recset rs;
+	struct rtf_diag diag = { "" };
+	rtf_recset_init(&rs);
+	int rc;
+	const char *what = input;
+	char sub[PATH_MAX];
+	if (!is_dir(input)) {
+		if (!is_file(input)) {
+			rtf_diag_set(&diag, -ENOENT, input, 0, "no such file or directory");
+			return rtf_cli_bad_input(&diag, -ENOENT);
+		}
+		rc = rtf_recset_read_csv(input, &rs, &diag);
+	} else {
+		snprintf(sub, sizeof(sub), "%s/trace", input);
+		if (is_dir(sub)) {
+			what = sub;
+		} else {
+			char csv[PATH_MAX];
+			snprintf(csv, sizeof(csv), "%s/instances.csv", input);
+			if (is_file(csv)) {
+				rtf_diag_set(&diag, RTF_E_TRACE, input, 0,
+					     "run directory without a trace/ (run with --no-trace, or "
+					     "by an rtframe without LTTng); its records are in %s", csv);
+				return rtf_cli_bad_input(&diag, RTF_E_TRACE);
+			}
+		}
+#if RTF_HAVE_BABELTRACE2
+		struct rtf_trace_info info;
+		rc = rtf_trace_read_ex(what, &rs, &info, &diag);
+		if (rc == 0 && (info.discarded_events || info.discarded_packets))
+			fprintf(stderr, "rtframe export: warning: %s: LTTng discarded %" PRIu64
+				" events and %" PRIu64 " packets; the CSV lacks those jobs\n",
+				what, info.discarded_events, info.discarded_packets);
+#else
+		rc = rtf_diag_set(&diag, RTF_E_TRACE, what, 0,
+				  "this rtframe was built without the babeltrace2 trace reader");
+#endif
+	}
+	if (rc < 0) {
+		rtf_recset_free(&rs);
+		return rtf_cli_bad_input(&diag, rc);
+	}
+	rtf_recset_sort(&rs);
+	rc = write_atomic(&rs, out);
+	if (rc == 0 && strcmp(out, "-") != 0)
+		fprintf(stderr, "rtframe export: %zu jobs of %u tasks from %s -> %s\n", rs.n,
+			rs.n_tasks, what, out);
+	rtf_recset_free(&rs);
+	return rc < 0 ? RTF_EXIT_FAIL : RTF_EXIT_OK;
+}
+
+const struct rtf_cmd rtf_cmd_export = {
+	.name = "export",
+	.summary = "write the instance records of an LTTng trace (or run) as CSV",
+	.help = export_help,
+	.main = export_main,
+};

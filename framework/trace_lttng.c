@@ -1,0 +1,887 @@
+/* trace_lttng.c - the tracing API (rtf_trace.h) with LTTng-UST and liblttng-ctl.
+ *
+ * Events: each rtf_trace_*() event call is one LTTng-UST tracepoint of the provider
+ * `rtframe` (rtf_tp.h, instantiated in trace_tp.c). A tracepoint never blocks,
+ * allocates, locks or prints: the channel is in discard mode (overwrite = 0) with a
+ * zero blocking timeout, so a full buffer drops the event and LTTng counts it;
+ * nothing can stall a real-time thread. rtf_trace_job() also bumps a per-task
+ * counter (one writer per slot, preallocated) so the end of the run can prove that
+ * every job event reached the trace.
+ *
+ * Session control (main thread only, before the first release / after the last
+ * join), rtf_trace_begin():
+ *   1. starts `lttng-sessiond --daemonize` (from PATH, without a shell) when no
+ *      session daemon is alive, and remembers its pid to stop exactly that one;
+ *   2. creates session "rtframe-PID-N" writing to DIR, tracking only this process
+ *      (vpid tracker), so concurrent rtframe runs never record each other;
+ *   3. one UST channel "rtframe", per-uid buffers, discard mode, 16 sub-buffers
+ *      sized from the event rate (see size_channel()), contexts vpid, vtid and
+ *      procname, events rtframe:*;
+ *   4. starts it, then waits (bounded) until this process has registered with the
+ *      daemon and its rtframe tracepoints are enabled (LTTng-UST's listener thread
+ *      registers asynchronously), so the first job events are not lost;
+ *   5. proves the channel records: emits rtframe:session_check, stops (stopping
+ *      waits for the data to be flushed), reads the trace back with the
+ *      babeltrace2 reader and requires the event there, then starts again. A
+ *      channel that silently records nothing (seen with hardware perf-counter
+ *      contexts in VMs) is an error, not an empty trace.
+ * rtf_trace_end(): stops (flushes), reads the channel's discarded-event and
+ * lost-packet counts, checks that the trace holds as many rtframe:job events as
+ * were emitted, destroys the session, makes the trace files 0644 / folders 0755,
+ * and stops the daemon it started (left running, and said so, when another
+ * session appeared on it meanwhile). Every failure or loss is reported: begin
+ * fails with a diag; end marks stats->complete = false with a one-line warning.
+ *
+ * External mode (--trace-external): only events; the user's own session records.
+ */
+#include "rtf_trace.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <lttng/lttng.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rtf_build.h"
+#include "rtf_task.h"
+#include "rtf_time.h"
+#include "rtf_tp.h"
+#if RTF_HAVE_BABELTRACE2
+#include "rtf_trace_read.h"
+#endif
+
+extern char **environ;
+
+#define CHANNEL "rtframe"
+#define EV_BYTES 128            /* upper bound of one job event: header, contexts, payload */
+#define REGISTER_TIMEOUT_NS (10 * RTF_NS_PER_S)
+#define SESSIOND_TIMEOUT_NS (10 * RTF_NS_PER_S)
+#define ENABLE_TIMEOUT_NS (1 * RTF_NS_PER_S)
+#define STOP_TIMEOUT_NS (30 * RTF_NS_PER_S)
+
+struct job_count {
+	uint64_t n;
+	char pad[56];           /* one cache line per task: each has its own writer */
+};
+
+struct rtf_trace_session {
+	char name[64];
+	char dir[PATH_MAX];
+	struct lttng_domain dom;
+	struct lttng_handle *handle;
+	pid_t sessiond_pid;     /* > 0: the daemon we started */
+	bool created, started;
+	uint64_t subbuf_size, num_subbuf;
+};
+
+/* Read by the event calls of every thread; written only by begin/end, which run
+ * while no real-time thread exists. */
+static struct job_count *g_counts;
+static uint32_t g_n_counts;
+static uint64_t g_other_count;  /* ids beyond the set (atomic) */
+static uint32_t g_n_tasks;
+static bool g_external;
+static unsigned g_seq;
+
+bool rtf_trace_available(void)
+{
+	return true;
+}
+
+/* ---- small helpers ------------------------------------------------------------ */
+
+static void sleep_ms(int ms)
+{
+	struct timespec ts = { .tv_sec = ms / 1000, .tv_nsec = (long)(ms % 1000) * 1000000L };
+	while (nanosleep(&ts, &ts) < 0 && errno == EINTR)
+		;
+}
+
+static int mkdir_p(const char *path)
+{
+	char tmp[PATH_MAX];
+	if (snprintf(tmp, sizeof(tmp), "%s", path) >= (int)sizeof(tmp))
+		return -ENAMETOOLONG;
+	for (char *p = tmp + 1; *p; p++) {
+		if (*p != '/')
+			continue;
+		*p = '\0';
+		if (mkdir(tmp, 0755) < 0 && errno != EEXIST)
+			return -errno;
+		*p = '/';
+	}
+	if (mkdir(tmp, 0755) < 0 && errno != EEXIST)
+		return -errno;
+	struct stat st;
+	if (lstat(tmp, &st) < 0)
+		return -errno;
+	return S_ISDIR(st.st_mode) ? 0 : -ENOTDIR;
+}
+
+static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+	return remove(p) < 0 ? -1 : 0;
+}
+
+static int chmod_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+	if (flag == FTW_D || flag == FTW_DP)
+		chmod(p, 0755);
+	else if (flag == FTW_F)
+		chmod(p, 0644);
+	return 0; /* symlinks (FTW_SL) are left alone: FTW_PHYS never follows them */
+}
+
+/* /proc/PID/comm == name, and the process is not a zombie. */
+static bool proc_is(pid_t pid, const char *name)
+{
+	char p[64], buf[256];
+	snprintf(p, sizeof(p), "/proc/%d/stat", (int)pid);
+	FILE *f = fopen(p, "r");
+	if (!f)
+		return false;
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	fclose(f);
+	buf[n] = '\0';
+	char *open = strchr(buf, '('), *close = strrchr(buf, ')');
+	if (!open || !close || close < open || close[1] != ' ')
+		return false;
+	*close = '\0';
+	return strncmp(open + 1, name, 15) == 0 && close[2] != 'Z';
+}
+
+/* lttng_stop_tracing() polls for pending data every 200 ms; this polls every 5 ms
+ * (bounded), which matters twice per run (the check in begin, and end). */
+static int session_stop(const char *name)
+{
+	int ret = lttng_stop_tracing_no_wait(name);
+	if (ret < 0)
+		return ret;
+	int64_t deadline = rtf_now_ns() + STOP_TIMEOUT_NS;
+	for (;;) {
+		ret = lttng_data_pending(name);
+		if (ret <= 0)
+			return ret;
+		if (rtf_now_ns() > deadline)
+			return -ETIMEDOUT;
+		sleep_ms(5);
+	}
+}
+
+/* Destroy and wait for completion (lttng_destroy_session() sleeps in steps). */
+static int session_destroy(const char *name)
+{
+	struct lttng_destruction_handle *h = NULL;
+	enum lttng_error_code ec = lttng_destroy_session_ext(name, &h);
+	if (ec != LTTNG_OK)
+		return -(int)ec;
+	enum lttng_error_code result = LTTNG_OK;
+	int rc = 0;
+	if (lttng_destruction_handle_wait_for_completion(h, (int)(STOP_TIMEOUT_NS / RTF_NS_PER_MS)) !=
+	    LTTNG_DESTRUCTION_HANDLE_STATUS_COMPLETED)
+		rc = -ETIMEDOUT;
+	else if (lttng_destruction_handle_get_result(h, &result) ==
+			 LTTNG_DESTRUCTION_HANDLE_STATUS_OK &&
+		 result != LTTNG_OK)
+		rc = -(int)result;
+	lttng_destruction_handle_destroy(h);
+	return rc;
+}
+
+/* lttng_strerror() for LTTng codes, strerror() for our own -ETIMEDOUT */
+static const char *lttng_err(int ret)
+{
+	return ret == -ETIMEDOUT ? "timed out" : lttng_strerror(ret);
+}
+
+/* ---- the session daemon we may start ----------------------------------------- */
+
+static int spawn_sessiond(struct rtf_trace_session *s, struct rtf_diag *diag)
+{
+	char pidfile[PATH_MAX + 32], pidarg[PATH_MAX + 48];
+	snprintf(pidfile, sizeof(pidfile), "%s/.lttng-sessiond.pid", s->dir);
+	snprintf(pidarg, sizeof(pidarg), "--pidfile=%s", pidfile);
+	unlink(pidfile);
+	char *argv[] = { "lttng-sessiond", "--daemonize", "--no-kernel", pidarg, NULL };
+
+	int errpipe[2];
+	if (pipe2(errpipe, O_CLOEXEC) < 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot start lttng-sessiond: "
+				    "pipe: %s", strerror(errno));
+	posix_spawn_file_actions_t fa;
+	posix_spawnattr_t at;
+	posix_spawn_file_actions_init(&fa);
+	posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+	posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+	posix_spawn_file_actions_adddup2(&fa, errpipe[1], 2);
+	posix_spawnattr_init(&at);
+	/* The runtime may block or catch signals; the daemon must start with defaults
+	 * (SIGTERM is how we stop it), in its own process group (not hit by ^C). */
+	sigset_t none, dflt;
+	sigemptyset(&none);
+	sigemptyset(&dflt);
+	int sigs[] = { SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGCHLD, SIGUSR1, SIGUSR2, SIGALRM };
+	for (size_t i = 0; i < sizeof(sigs) / sizeof(sigs[0]); i++)
+		sigaddset(&dflt, sigs[i]);
+	posix_spawnattr_setsigmask(&at, &none);
+	posix_spawnattr_setsigdefault(&at, &dflt);
+	posix_spawnattr_setpgroup(&at, 0);
+	posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF |
+					      POSIX_SPAWN_SETPGROUP);
+	pid_t pid;
+	int e = posix_spawnp(&pid, "lttng-sessiond", &fa, &at, argv, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	posix_spawnattr_destroy(&at);
+	close(errpipe[1]);
+	if (e != 0) {
+		close(errpipe[0]);
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "no LTTng session daemon is running and 'lttng-sessiond' could "
+				    "not be started: %s (install lttng-tools, or use --no-trace)",
+				    strerror(e));
+	}
+	/* --daemonize: the launcher exits once the daemon is ready */
+	int st = 0;
+	bool exited = false;
+	int64_t deadline = rtf_now_ns() + SESSIOND_TIMEOUT_NS;
+	while (rtf_now_ns() < deadline) {
+		pid_t w = waitpid(pid, &st, WNOHANG);
+		if (w == pid || (w < 0 && errno == ECHILD)) {
+			exited = true;
+			if (w < 0)
+				st = 0; /* SIGCHLD ignored by the caller: status unknown */
+			break;
+		}
+		sleep_ms(10);
+	}
+	char err[512] = "";
+	struct pollfd pfd = { .fd = errpipe[0], .events = POLLIN };
+	size_t used = 0;
+	while (used < sizeof(err) - 1 && poll(&pfd, 1, 100) > 0) {
+		ssize_t n = read(errpipe[0], err + used, sizeof(err) - 1 - used);
+		if (n <= 0)
+			break;
+		used += (size_t)n;
+	}
+	err[used] = '\0';
+	close(errpipe[0]);
+	for (char *p = err; *p; p++)
+		if (*p == '\n' || *p == '\r')
+			*p = used && p[1] ? ' ' : '\0';
+	if (!exited) {
+		kill(pid, SIGKILL);
+		waitpid(pid, NULL, 0);
+		unlink(pidfile);
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "lttng-sessiond --daemonize did not become ready within %d s%s%s",
+				    (int)(SESSIOND_TIMEOUT_NS / RTF_NS_PER_S), err[0] ? ": " : "", err);
+	}
+	if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+		unlink(pidfile);
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "lttng-sessiond failed to start (%s %d)%s%s",
+				    WIFEXITED(st) ? "exit status" : "signal",
+				    WIFEXITED(st) ? WEXITSTATUS(st) : WTERMSIG(st), err[0] ? ": " : "",
+				    err);
+	}
+	FILE *f = fopen(pidfile, "r");
+	int dpid = 0;
+	if (f) {
+		if (fscanf(f, "%d", &dpid) != 1)
+			dpid = 0;
+		fclose(f);
+	}
+	unlink(pidfile);
+	if (dpid <= 0 || !proc_is(dpid, "lttng-sessiond"))
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "lttng-sessiond started but its pid file %s was not usable",
+				    pidfile);
+	s->sessiond_pid = dpid;
+	while (lttng_session_daemon_alive() != 1) {
+		if (rtf_now_ns() > deadline)
+			return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+					    "lttng-sessiond (pid %d) started but does not answer", dpid);
+		sleep_ms(10);
+	}
+	return 0;
+}
+
+/* Stop the daemon we started (only that one, by pid). Returns a note or NULL. */
+static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t len)
+{
+	pid_t pid = s->sessiond_pid;
+	if (pid <= 0)
+		return NULL;
+	s->sessiond_pid = 0;
+	if (!proc_is(pid, "lttng-sessiond"))
+		return NULL; /* already gone (killed during the run: reported elsewhere) */
+	/* another program's session on it (a second rtframe run, a user's session):
+	 * give it a moment to end, else leave the daemon to it */
+	int n = 0;
+	for (int i = 0; i < 300; i++) {
+		struct lttng_session *list = NULL;
+		n = lttng_list_sessions(&list);
+		free(list);
+		if (n <= 0)
+			break;
+		sleep_ms(10);
+	}
+	if (n > 0) {
+		snprintf(note, len, "left the lttng-sessiond it started (pid %d) running: %d other "
+			 "session(s) use it", (int)pid, n);
+		return note;
+	}
+	kill(pid, SIGTERM);
+	int64_t deadline = rtf_now_ns() + SESSIOND_TIMEOUT_NS;
+	while (proc_is(pid, "lttng-sessiond") && rtf_now_ns() < deadline)
+		sleep_ms(10);
+	if (proc_is(pid, "lttng-sessiond")) {
+		kill(pid, SIGKILL);
+		snprintf(note, len, "lttng-sessiond (pid %d) ignored SIGTERM and was killed", (int)pid);
+		return note;
+	}
+	return NULL;
+}
+
+/* ---- channel sizing ----------------------------------------------------------- */
+
+static uint64_t pow2_at_least(double x)
+{
+	uint64_t p = 1;
+	while ((double)p < x && p < (UINT64_C(1) << 40))
+		p <<= 1;
+	return p;
+}
+
+/* Per-CPU buffer = 16 sub-buffers. It must absorb what one CPU can produce while
+ * the consumer daemon lags, with a factor 2 of margin: one second of the whole
+ * set's events (all tasks may share one CPU), or the whole run when that is less.
+ * Floors: 64 KiB sub-buffers, and 1 MiB above 1000 events/s (measured on this
+ * machine: 512 KiB x 4 lost events at high rates, 1 MiB x 16 lost none).
+ * Ceiling: 16 MiB sub-buffers. */
+static void size_channel(double rate, int64_t duration_ns, uint64_t *subbuf, uint64_t *num)
+{
+	double dur_s = duration_ns > 0 ? (double)duration_ns / 1e9 : 60.0;
+	double window = rate * EV_BYTES * 1.0, whole = rate * EV_BYTES * (dur_s + 1.0);
+	double need = 2.0 * (window < whole ? window : whole);
+	uint64_t sb = pow2_at_least(need / 16.0);
+	uint64_t floor = rate > 1000.0 ? UINT64_C(1) << 20 : UINT64_C(64) << 10;
+	if (sb < floor)
+		sb = floor;
+	if (sb > UINT64_C(16) << 20)
+		sb = UINT64_C(16) << 20;
+	*subbuf = sb;
+	*num = 16;
+}
+
+static double set_event_rate(const struct rtf_taskset *set)
+{
+	double r = 0;
+	for (unsigned i = 0; set && i < set->n_tasks; i++)
+		if (set->tasks[i].period_ns > 0)
+			r += 1e9 / (double)set->tasks[i].period_ns;
+	return r;
+}
+
+/* ---- contexts ----------------------------------------------------------------- */
+
+static int context_parse(const char *name, struct lttng_event_context *ctx)
+{
+	memset(ctx, 0, sizeof(*ctx));
+	static const struct {
+		const char *name;
+		enum lttng_event_context_type type;
+		uint32_t perf_type;
+		uint64_t perf_config;
+	} tab[] = {
+		{ "vpid", LTTNG_EVENT_CONTEXT_VPID, 0, 0 },
+		{ "vtid", LTTNG_EVENT_CONTEXT_VTID, 0, 0 },
+		{ "procname", LTTNG_EVENT_CONTEXT_PROCNAME, 0, 0 },
+		{ "pthread_id", LTTNG_EVENT_CONTEXT_PTHREAD_ID, 0, 0 },
+		{ "ip", LTTNG_EVENT_CONTEXT_IP, 0, 0 },
+		/* perf_event_attr type 0 = PERF_TYPE_HARDWARE, 1 = PERF_TYPE_SOFTWARE */
+		{ "perf:thread:cpu-cycles", LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER, 0, 0 },
+		{ "perf:thread:instructions", LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER, 0, 1 },
+		{ "perf:thread:cache-misses", LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER, 0, 3 },
+		{ "perf:thread:page-fault", LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER, 1, 2 },
+	};
+	for (size_t i = 0; i < sizeof(tab) / sizeof(tab[0]); i++) {
+		if (strcmp(tab[i].name, name) != 0)
+			continue;
+		ctx->ctx = tab[i].type;
+		if (tab[i].type == LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER) {
+			ctx->u.perf_counter.type = tab[i].perf_type;
+			ctx->u.perf_counter.config = tab[i].perf_config;
+			snprintf(ctx->u.perf_counter.name, sizeof(ctx->u.perf_counter.name), "%s",
+				 name + strlen("perf:"));
+			for (char *p = ctx->u.perf_counter.name; *p; p++)
+				if (*p == ':' || *p == '-')
+					*p = '_';
+		}
+		return 0;
+	}
+	return -EINVAL;
+}
+
+static int add_context(struct rtf_trace_session *s, const char *name, struct rtf_diag *diag)
+{
+	struct lttng_event_context ctx;
+	if (context_parse(name, &ctx) < 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "unknown LTTng context '%s' (known: vpid, vtid, procname, "
+				    "pthread_id, ip, perf:thread:cpu-cycles, perf:thread:instructions, "
+				    "perf:thread:cache-misses, perf:thread:page-fault)", name);
+	int ret = lttng_add_context(s->handle, &ctx, NULL, CHANNEL);
+	if (ret < 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "LTTng refused context '%s' on "
+				    "channel %s: %s", name, CHANNEL, lttng_strerror(ret));
+	return 0;
+}
+
+/* ---- begin -------------------------------------------------------------------- */
+
+/* Wait until this process is registered with the session daemon and its rtframe
+ * tracepoints are enabled by the session. Registration may take a while (the
+ * listener thread retries); once registered, enabling follows within milliseconds
+ * unless the session's channel could not be set up in this process. */
+static int wait_registered(struct rtf_trace_session *s, struct rtf_diag *diag)
+{
+	pid_t me = getpid();
+	int64_t registered_at = 0, now;
+	int64_t deadline = rtf_now_ns() + REGISTER_TIMEOUT_NS;
+	for (;;) {
+		if (!registered_at) {
+			struct lttng_event *ev = NULL;
+			int n = lttng_list_tracepoints(s->handle, &ev);
+			for (int i = 0; i < n; i++)
+				if (ev[i].pid == me && strncmp(ev[i].name, "rtframe:", 8) == 0)
+					registered_at = rtf_now_ns();
+			free(ev);
+		}
+		if (registered_at && lttng_ust_tracepoint_enabled(rtframe, session_check) &&
+		    lttng_ust_tracepoint_enabled(rtframe, job))
+			return 0;
+		now = rtf_now_ns();
+		if (now > deadline || (registered_at && now - registered_at > ENABLE_TIMEOUT_NS))
+			break;
+		sleep_ms(5);
+	}
+	if (registered_at)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "LTTng channel %s records nothing: this process registered with "
+				    "lttng-sessiond but the session's channel could not be set up in "
+				    "it, so its rtframe tracepoints stayed disabled (a context this "
+				    "machine cannot provide, such as a hardware perf counter in a VM, "
+				    "does this)", CHANNEL);
+	return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+			    "this process (pid %d) did not register with lttng-sessiond within "
+			    "%d s, so its events would be lost (a session daemon of another user, "
+			    "or a different LTTNG_HOME?)", (int)me,
+			    (int)(REGISTER_TIMEOUT_NS / RTF_NS_PER_S));
+}
+
+/* Prove the channel records: emit, stop (flushes), read back, start again. */
+static int check_records(struct rtf_trace_session *s, struct rtf_diag *diag)
+{
+#if RTF_HAVE_BABELTRACE2
+	uint64_t emitted = 0;
+	struct rtf_trace_info info = { 0 };
+	struct rtf_diag rd = { "" };
+	for (int attempt = 0; attempt < 4; attempt++) {
+		if (attempt > 0) {
+			int ret = lttng_start_tracing(s->name);
+			if (ret < 0)
+				return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+						    "cannot restart LTTng session %s: %s", s->name,
+						    lttng_strerror(ret));
+			sleep_ms(20 * attempt);
+		}
+		for (int i = 0; i < 4; i++, emitted++)
+			lttng_ust_tracepoint(rtframe, session_check, emitted);
+		int ret = session_stop(s->name);
+		if (ret < 0)
+			return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+					    "cannot stop LTTng session %s: %s", s->name,
+					    lttng_err(ret));
+		rd.msg[0] = '\0';
+		if (rtf_trace_count(s->dir, "rtframe:session_check", &info, &rd) == 0 &&
+		    info.counted > 0)
+			break;
+	}
+	if (info.counted == 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0,
+				    "LTTng channel %s records nothing: %" PRIu64 " rtframe:session_check "
+				    "events emitted, none in %s%s%s (a context this machine cannot "
+				    "provide, such as a hardware perf counter in a VM, does this)",
+				    CHANNEL, emitted, s->dir, rd.msg[0] ? ": " : "", rd.msg);
+	int ret = lttng_start_tracing(s->name);
+	if (ret < 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot restart LTTng session %s: %s",
+				    s->name, lttng_strerror(ret));
+#else
+	(void)s;
+	(void)diag;
+#endif
+	return 0;
+}
+
+static void session_free(struct rtf_trace_session *s)
+{
+	if (!s)
+		return;
+	if (s->created)
+		session_destroy(s->name);
+	if (s->handle)
+		lttng_destroy_handle(s->handle);
+	char note[256];
+	stop_sessiond(s, note, sizeof(note));
+	free(s);
+}
+
+static int clear_old_trace(const char *dir, struct rtf_diag *diag)
+{
+	/* a previous trace in this directory (rtframe run --force) would be read as a
+	 * second run: remove what lttng wrote there (ust/ and kernel/), nothing else */
+	static const char *const subs[] = { "ust", "kernel" };
+	for (size_t i = 0; i < 2; i++) {
+		char p[PATH_MAX + 16];
+		struct stat st;
+		snprintf(p, sizeof(p), "%s/%s", dir, subs[i]);
+		if (lstat(p, &st) != 0)
+			continue;
+		if (nftw(p, rm_entry, 16, FTW_DEPTH | FTW_PHYS) != 0)
+			return rtf_diag_set(diag, RTF_E_TRACING, p, 0,
+					    "cannot remove the previous trace: %s", strerror(errno));
+	}
+	return 0;
+}
+
+int rtf_trace_begin(const struct rtf_taskset *set, const char *dir,
+		    const struct rtf_trace_opts *opts, struct rtf_trace_session **sess,
+		    struct rtf_diag *diag)
+{
+	*sess = NULL;
+	g_n_tasks = set ? set->n_tasks : 0;
+	g_external = opts && opts->external;
+	if (g_external)
+		return 0;
+	if (!dir || !*dir)
+		return rtf_diag_set(diag, -EINVAL, NULL, 0, "no trace directory given");
+
+	struct rtf_trace_session *s = calloc(1, sizeof(*s));
+	struct job_count *counts = calloc(g_n_tasks ? g_n_tasks : 1, sizeof(*counts));
+	if (!s || !counts) {
+		free(s);
+		free(counts);
+		return rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+	}
+	int rc = mkdir_p(dir);
+	if (rc < 0) {
+		free(s);
+		free(counts);
+		return rtf_diag_set(diag, RTF_E_TRACING, dir, 0, "cannot create the trace "
+				    "directory: %s", strerror(-rc));
+	}
+	if (!realpath(dir, s->dir)) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, dir, 0, "%s", strerror(errno));
+		goto fail;
+	}
+	if ((rc = clear_old_trace(s->dir, diag)) < 0)
+		goto fail;
+	snprintf(s->name, sizeof(s->name), "rtframe-%d-%u", (int)getpid(), g_seq++);
+
+	int alive = lttng_session_daemon_alive();
+	if (alive < 0) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot ask whether an LTTng "
+				  "session daemon runs: %s", lttng_strerror(alive));
+		goto fail;
+	}
+	if (alive == 0 && (rc = spawn_sessiond(s, diag)) < 0)
+		goto fail;
+
+	struct lttng_session_descriptor *desc = lttng_session_descriptor_local_create(s->name, s->dir);
+	if (!desc) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto fail;
+	}
+	enum lttng_error_code ec = lttng_create_session_ext(desc);
+	lttng_session_descriptor_destroy(desc);
+	if (ec != LTTNG_OK) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot create LTTng session %s "
+				  "writing to %s: %s", s->name, s->dir, lttng_strerror(-(int)ec));
+		goto fail;
+	}
+	s->created = true;
+	s->dom.type = LTTNG_DOMAIN_UST;
+	s->dom.buf_type = LTTNG_BUFFER_PER_UID;
+	if (!(s->handle = lttng_create_handle(s->name, &s->dom))) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto fail;
+	}
+
+	/* record this process only */
+	struct lttng_process_attr_tracker_handle *th = NULL;
+	ec = lttng_session_get_tracker_handle(s->name, LTTNG_DOMAIN_UST,
+					      LTTNG_PROCESS_ATTR_VIRTUAL_PROCESS_ID, &th);
+	if (ec != LTTNG_OK ||
+	    lttng_process_attr_tracker_handle_set_tracking_policy(th, LTTNG_TRACKING_POLICY_INCLUDE_SET) !=
+		    LTTNG_PROCESS_ATTR_TRACKER_HANDLE_STATUS_OK ||
+	    lttng_process_attr_virtual_process_id_tracker_handle_add_pid(th, getpid()) !=
+		    LTTNG_PROCESS_ATTR_TRACKER_HANDLE_STATUS_OK) {
+		lttng_process_attr_tracker_handle_destroy(th);
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot restrict LTTng session %s "
+				  "to this process (vpid tracker)", s->name);
+		goto fail;
+	}
+	lttng_process_attr_tracker_handle_destroy(th);
+
+	double rate = opts ? opts->events_per_sec : 0;
+	double own = set_event_rate(set);
+	if (own > rate)
+		rate = own;
+	size_channel(rate, opts && opts->duration_ns > 0 ? opts->duration_ns
+							 : set ? set->duration_ns : 0,
+		     &s->subbuf_size, &s->num_subbuf);
+	struct lttng_channel *ch = lttng_channel_create(&s->dom);
+	if (!ch) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto fail;
+	}
+	snprintf(ch->name, sizeof(ch->name), "%s", CHANNEL);
+	ch->attr.overwrite = 0; /* discard mode: a full buffer drops (and counts) events */
+	ch->attr.subbuf_size = s->subbuf_size;
+	ch->attr.num_subbuf = s->num_subbuf;
+	ch->attr.output = LTTNG_EVENT_MMAP;
+	int ret = lttng_channel_set_blocking_timeout(ch, 0); /* never block a writer */
+	if (ret == 0)
+		ret = lttng_enable_channel(s->handle, ch);
+	lttng_channel_destroy(ch);
+	if (ret < 0) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot create LTTng channel %s "
+				  "(%" PRIu64 " x %" PRIu64 " KiB per CPU): %s", CHANNEL,
+				  s->num_subbuf, s->subbuf_size >> 10, lttng_strerror(ret));
+		goto fail;
+	}
+	struct lttng_event *ev = lttng_event_create();
+	if (!ev) {
+		rc = rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+		goto fail;
+	}
+	ev->type = LTTNG_EVENT_TRACEPOINT;
+	ev->loglevel_type = LTTNG_EVENT_LOGLEVEL_ALL;
+	snprintf(ev->name, sizeof(ev->name), "rtframe:*");
+	ret = lttng_enable_event_with_exclusions(s->handle, ev, CHANNEL, NULL, 0, NULL);
+	lttng_event_destroy(ev);
+	if (ret < 0) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot enable events rtframe:* "
+				  "in LTTng session %s: %s", s->name, lttng_strerror(ret));
+		goto fail;
+	}
+	static const char *const contexts[] = { "vpid", "vtid", "procname" };
+	for (size_t i = 0; i < sizeof(contexts) / sizeof(contexts[0]); i++)
+		if ((rc = add_context(s, contexts[i], diag)) < 0)
+			goto fail;
+	if (opts && opts->extra_contexts) {
+		char buf[512], *save = NULL;
+		snprintf(buf, sizeof(buf), "%s", opts->extra_contexts);
+		for (char *c = strtok_r(buf, ",", &save); c; c = strtok_r(NULL, ",", &save))
+			if ((rc = add_context(s, c, diag)) < 0)
+				goto fail;
+	}
+	if ((ret = lttng_start_tracing(s->name)) < 0) {
+		rc = rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot start LTTng session %s: %s",
+				  s->name, lttng_strerror(ret));
+		goto fail;
+	}
+	s->started = true;
+	if ((rc = wait_registered(s, diag)) < 0 || (rc = check_records(s, diag)) < 0)
+		goto fail;
+
+	__atomic_store_n(&g_other_count, 0, __ATOMIC_RELAXED);
+	g_n_counts = g_n_tasks;
+	__atomic_store_n(&g_counts, counts, __ATOMIC_RELEASE);
+	*sess = s;
+	return 0;
+fail:
+	free(counts);
+	session_free(s);
+	return rc < 0 ? rc : RTF_E_TRACING;
+}
+
+/* ---- end ---------------------------------------------------------------------- */
+
+static void add_warning(struct rtf_trace_stats *st, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+
+static void add_warning(struct rtf_trace_stats *st, const char *fmt, ...)
+{
+	size_t used = strlen(st->warning);
+	if (used + 3 >= sizeof(st->warning))
+		return;
+	if (used)
+		used += (size_t)snprintf(st->warning + used, sizeof(st->warning) - used, "; ");
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(st->warning + used, sizeof(st->warning) - used, fmt, ap);
+	va_end(ap);
+}
+
+int rtf_trace_end(struct rtf_trace_session *s, struct rtf_trace_stats *stats)
+{
+	struct rtf_trace_stats local;
+	struct rtf_trace_stats *st = stats ? stats : &local;
+	memset(st, 0, sizeof(*st));
+	struct job_count *counts = __atomic_exchange_n(&g_counts, NULL, __ATOMIC_ACQ_REL);
+	uint64_t emitted = __atomic_load_n(&g_other_count, __ATOMIC_RELAXED);
+	for (uint32_t i = 0; counts && i < g_n_counts; i++)
+		emitted += counts[i].n;
+	free(counts);
+	if (!s) {
+		if (g_external) {
+			st->complete = lttng_ust_tracepoint_enabled(rtframe, job);
+			if (!st->complete)
+				add_warning(st, "--trace-external: no LTTng session had rtframe:job "
+					    "enabled at the end of the run; events may not have been "
+					    "recorded");
+		}
+		g_external = false;
+		return 0;
+	}
+	st->complete = true;
+	bool alive = lttng_session_daemon_alive() == 1;
+	if (!alive) {
+		st->complete = false;
+		add_warning(st, "the LTTng session daemon vanished during the run: the trace in %s "
+			    "is incomplete (instances.csv is not affected)", s->dir);
+	} else {
+		int ret = session_stop(s->name); /* waits until the data is flushed */
+		if (ret < 0) {
+			st->complete = false;
+			add_warning(st, "cannot stop LTTng session %s: %s; trace incomplete",
+				    s->name, lttng_err(ret));
+		}
+		struct lttng_channel *ch = NULL;
+		int n = lttng_list_channels(s->handle, &ch);
+		bool found = false;
+		for (int i = 0; i < n; i++) {
+			if (strcmp(ch[i].name, CHANNEL) != 0)
+				continue;
+			found = true;
+			if (lttng_channel_get_discarded_event_count(&ch[i], &st->discarded) < 0 ||
+			    lttng_channel_get_lost_packet_count(&ch[i], &st->lost_packets) < 0) {
+				st->complete = false;
+				add_warning(st, "LTTng did not report the discarded-event count");
+			}
+		}
+		free(ch);
+		if (!found) {
+			st->complete = false;
+			add_warning(st, "LTTng session %s lost its channel %s: %s", s->name, CHANNEL,
+				    n < 0 ? lttng_strerror(n) : "not listed");
+		}
+		if (st->discarded || st->lost_packets) {
+			st->complete = false;
+			add_warning(st, "LTTng discarded %" PRIu64 " events and lost %" PRIu64
+				    " packets (%" PRIu64 " x %" PRIu64 " KiB per CPU): trace incomplete",
+				    st->discarded, st->lost_packets, s->num_subbuf,
+				    s->subbuf_size >> 10);
+		}
+	}
+#if RTF_HAVE_BABELTRACE2
+	/* end to end: every job event emitted must be in the trace */
+	if (st->complete) {
+		struct rtf_trace_info info;
+		struct rtf_diag rd = { "" };
+		if (rtf_trace_count(s->dir, "rtframe:job", &info, &rd) < 0) {
+			st->complete = false;
+			add_warning(st, "the trace cannot be read back: %s", rd.msg);
+		} else if (info.counted != emitted) {
+			st->complete = false;
+			add_warning(st, "the trace holds %" PRIu64 " of %" PRIu64 " job events",
+				    info.counted, emitted);
+		} else if (info.discarded_events || info.discarded_packets) {
+			st->complete = false;
+			add_warning(st, "the trace reports %" PRIu64 " discarded events",
+				    info.discarded_events + info.discarded_packets);
+		}
+	}
+#endif
+	if (alive) {
+		int ret = session_destroy(s->name);
+		if (ret < 0)
+			add_warning(st, "cannot destroy LTTng session %s: %s", s->name,
+				    lttng_err(ret));
+	}
+	s->created = false;
+	nftw(s->dir, chmod_entry, 16, FTW_PHYS);
+	char note[256];
+	const char *msg = stop_sessiond(s, note, sizeof(note));
+	if (msg)
+		add_warning(st, "%s", msg);
+	session_free(s);
+	return 0;
+}
+
+/* ---- events (any thread; real-time safe) -------------------------------------- */
+
+void rtf_trace_run_begin(const char *set_name, const char *scheduler, int64_t duration_ns)
+{
+	lttng_ust_tracepoint(rtframe, run_begin, set_name ? set_name : "",
+			     scheduler ? scheduler : "", duration_ns, g_n_tasks);
+}
+
+void rtf_trace_run_end(const char *set_name, uint64_t jobs, uint64_t misses, int interrupted)
+{
+	lttng_ust_tracepoint(rtframe, run_end, set_name ? set_name : "", jobs, misses,
+			     (int32_t)interrupted);
+}
+
+void rtf_trace_task(uint32_t task_id, const struct rtf_task *t)
+{
+	struct rtf_tp_task_attr a = {
+		.period_ns = t->period_ns,
+		.deadline_ns = t->deadline_ns,
+		.wcet_ns = t->wcet_ns,
+		.offset_ns = t->offset_ns,
+		.policy = t->as.policy,
+		.priority = t->as.priority,
+		.nice = t->as.nice,
+		.cpu = t->as.cpu,
+	};
+	lttng_ust_tracepoint(rtframe, task, task_id, t->name ? t->name : "",
+			     t->kind && t->kind->name ? t->kind->name : "", &a);
+}
+
+void rtf_trace_job(uint32_t task_id, int64_t job, int64_t l, int64_t s, int64_t f, int64_t c,
+		   int64_t d, int32_t cpu)
+{
+	lttng_ust_tracepoint(rtframe, job, task_id, job, l, s, f, c, d, cpu);
+	struct job_count *counts = __atomic_load_n(&g_counts, __ATOMIC_ACQUIRE);
+	if (!counts)
+		return;
+	if (task_id < g_n_counts) /* one thread per task: a single writer per slot */
+		__atomic_store_n(&counts[task_id].n, counts[task_id].n + 1, __ATOMIC_RELAXED);
+	else
+		__atomic_fetch_add(&g_other_count, 1, __ATOMIC_RELAXED);
+}
+
+void rtf_trace_overrun(uint32_t task_id, int64_t job, int64_t lateness_ns)
+{
+	lttng_ust_tracepoint(rtframe, overrun, task_id, job, lateness_ns);
+}
+
+void rtf_trace_skip(uint32_t task_id, int64_t job, int64_t skipped)
+{
+	lttng_ust_tracepoint(rtframe, skip, task_id, job, skipped);
+}

@@ -1,0 +1,51 @@
+/* rtf_trace_read.h - reading LTTng (CTF) traces of rtframe runs back (libbabeltrace2).
+ *
+ * rtf_trace_read() turns any trace directory lttng produces (per-uid or per-pid
+ * buffers, nested folders, several processes) into instance records: it finds every
+ * CTF trace below dir (a directory holding a `metadata` file), decodes them with
+ * libbabeltrace2 (src.ctf.fs -> flt.utils.muxer -> a sink of ours), names tasks from
+ * the rtframe:task events and builds one record per rtframe:job event.
+ *
+ * Guarantees: either a complete record set of exactly one run is returned, or an
+ * error with a one-line diag naming dir (RTF_E_TRACE for an unreadable, truncated or
+ * corrupted trace, or one holding several runs); never partial data as success.
+ * Discarded-events messages met in the trace are counted in rs->discarded (the
+ * records are then incomplete, and callers must say so). Records come out sorted by
+ * task id (the task set's order), then job; rs->tasks[i] is the task with id i.
+ * Built without babeltrace2, these functions do not exist (RTF_HAVE_BABELTRACE2).
+ */
+#ifndef RTF_TRACE_READ_H
+#define RTF_TRACE_READ_H
+
+#include <stdint.h>
+
+#include "rtf_error.h"
+#include "rtf_record.h"
+
+struct rtf_trace_info {
+	unsigned n_traces;          /* CTF traces found below dir */
+	unsigned n_runs;            /* runs seen (rtframe:run_begin, or jobs without one) */
+	uint64_t events;            /* event messages decoded */
+	uint64_t job_events;        /* rtframe:job events of the run returned */
+	uint64_t discarded_events;  /* from discarded-events messages (1 when the count is unknown) */
+	uint64_t discarded_packets; /* from discarded-packets messages */
+	uint64_t counted;           /* events named count_event (rtf_trace_count) */
+	int64_t duration_ns;        /* run_begin's duration, -1 when no run_begin */
+	char set_name[128];         /* run_begin's task set name, "" when none */
+	char scheduler[64];
+};
+
+/* Records of the one run in dir (see above). */
+int rtf_trace_read(const char *dir, struct rtf_recset *rs, struct rtf_diag *diag);
+
+/* Same, also filling info (may be NULL). */
+int rtf_trace_read_ex(const char *dir, struct rtf_recset *rs, struct rtf_trace_info *info,
+		      struct rtf_diag *diag);
+
+/* Decode every trace below dir and count the events named event_name (e.g.
+ * "rtframe:job"), whatever run or process they belong to; info as above (records
+ * are not built, so several runs are not an error here). */
+int rtf_trace_count(const char *dir, const char *event_name, struct rtf_trace_info *info,
+		    struct rtf_diag *diag);
+
+#endif

@@ -1,0 +1,1090 @@
+/* trace_reader.c - LTTng (CTF) traces of rtframe runs -> instance records, with
+ * libbabeltrace2's C API (see rtf_trace_read.h for what it guarantees).
+ *
+ * The graph is the one `babeltrace2 DIR` builds: one src.ctf.fs component fed
+ * with every CTF trace directory found below DIR (a directory holding a regular
+ * `metadata` file; symlinks are not followed), its stream ports into one
+ * flt.utils.muxer (time order across streams, CPUs and processes), and a simple
+ * sink of ours (bt_graph_add_simple_sink_component) that decodes the rtframe:*
+ * events. Components log nothing; errors are taken from libbabeltrace2's error
+ * causes and turned into one line naming DIR.
+ *
+ * Runs: events are attributed to a process by their vpid context (or the trace's
+ * `vpid` environment entry for per-pid buffers); each rtframe:run_begin starts a
+ * new run in its process, and task ids and job events belong to the current run
+ * of their process. A directory holding more than one run with jobs is refused
+ * (the records would be ambiguous); export each run's trace separately.
+ *
+ * Speed: per event one class lookup (cached by pointer) and direct member access
+ * by precomputed index, so the decoder in src.ctf.fs is the limit.
+ */
+#include "rtf_trace_read.h"
+
+#include <babeltrace2/babeltrace.h>
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <signal.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#define MAX_DEPTH 16    /* nesting below DIR searched for traces */
+#define MAX_TRACES 4096
+
+enum ev_type { EV_OTHER, EV_RUN_BEGIN, EV_TASK, EV_JOB };
+
+/* Members of the payloads we read, by event type. */
+enum { F_TASK_ID, F_JOB, F_L, F_S, F_F, F_C, F_D, F_CPU, F_N_JOB };
+static const char *const job_fields[F_N_JOB] = { "task_id",  "job",    "arrival_ns",
+						"start_ns", "end_ns", "exec_ns",
+						"deadline_ns", "cpu" };
+enum { F_TK_ID, F_TK_NAME, F_N_TASK };
+static const char *const task_fields[F_N_TASK] = { "task_id", "name" };
+enum { F_RB_SET, F_RB_SCHED, F_RB_DUR, F_N_RB };
+static const char *const rb_fields[F_N_RB] = { "set_name", "scheduler", "duration_ns" };
+
+struct ev_cls {
+	const bt_event_class *cls;
+	enum ev_type type;
+	bool counted;
+	uint64_t idx[F_N_JOB];
+	bool is_signed[F_N_JOB];
+};
+
+struct stream_cls {
+	const bt_stream_class *cls;
+	bool has_vpid;
+	uint64_t vpid_idx;
+};
+
+struct run {
+	int64_t vpid;
+	bool has_begin;
+	char set_name[128], scheduler[64];
+	int64_t duration_ns;
+	char **names;           /* by task id */
+	uint32_t n_names;
+	struct rtf_record *rec; /* .task holds the task id until the end */
+	size_t n, cap;
+};
+
+struct proc {
+	int64_t vpid;
+	int cur;                /* index of its current run, -1 none */
+};
+
+struct reader {
+	const char *dir;
+	const char *count_event;
+	bool build;
+	struct ev_cls *cls;
+	unsigned n_cls, cap_cls;
+	struct ev_cls *last_cls;
+	struct stream_cls *scls;
+	unsigned n_scls, cap_scls;
+	const bt_stream *last_stream;
+	struct stream_cls *last_scls;
+	int64_t last_stream_env_vpid;
+	struct run *runs;
+	unsigned n_runs, cap_runs;
+	struct proc *procs;
+	unsigned n_procs, cap_procs;
+	struct proc *last_proc;
+	struct rtf_trace_info info;
+	int err;
+	struct rtf_diag *diag;
+};
+
+static int grow(void **p, unsigned *cap, unsigned need, size_t elem)
+{
+	if (need <= *cap)
+		return 0;
+	unsigned c = *cap ? *cap * 2 : 8;
+	while (c < need)
+		c *= 2;
+	void *q = realloc(*p, (size_t)c * elem);
+	if (!q)
+		return -ENOMEM;
+	memset((char *)q + (size_t)*cap * elem, 0, (size_t)(c - *cap) * elem);
+	*p = q;
+	*cap = c;
+	return 0;
+}
+
+static int fail(struct reader *r, int code, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+
+static int fail(struct reader *r, int code, const char *fmt, ...)
+{
+	if (r->err)
+		return r->err;
+	va_list ap;
+	va_start(ap, fmt);
+	char msg[900];
+	vsnprintf(msg, sizeof(msg), fmt, ap);
+	va_end(ap);
+	rtf_diag_set(r->diag, code, r->dir, 0, "%s", msg);
+	r->err = code;
+	return code;
+}
+
+/* ---- finding the CTF traces below dir ---------------------------------------- */
+
+struct pathlist {
+	char **p;
+	unsigned n, cap;
+};
+
+static int cmp_str(const void *a, const void *b)
+{
+	return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+static int find_traces(struct reader *r, const char *path, int depth, struct pathlist *pl)
+{
+	char mp[PATH_MAX];
+	struct stat st;
+	if (snprintf(mp, sizeof(mp), "%s/metadata", path) >= (int)sizeof(mp))
+		return fail(r, RTF_E_TRACE, "path too long below it: %.200s", path);
+	if (lstat(mp, &st) == 0 && S_ISREG(st.st_mode)) {
+		if (pl->n >= MAX_TRACES)
+			return fail(r, RTF_E_TRACE, "more than %d CTF traces below it", MAX_TRACES);
+		if (grow((void **)&pl->p, &pl->cap, pl->n + 1, sizeof(char *)) < 0 ||
+		    !(pl->p[pl->n] = strdup(path)))
+			return fail(r, -ENOMEM, "out of memory");
+		pl->n++;
+		return 0;
+	}
+	if (depth >= MAX_DEPTH)
+		return 0;
+	DIR *d = opendir(path);
+	if (!d)
+		return fail(r, errno == ENOENT ? -ENOENT : RTF_E_TRACE, "cannot open %s: %s", path,
+			    strerror(errno));
+	struct dirent *e;
+	int rc = 0;
+	while (rc == 0 && (e = readdir(d))) {
+		if (e->d_name[0] == '.' && (!e->d_name[1] || (e->d_name[1] == '.' && !e->d_name[2])))
+			continue;
+		char sub[PATH_MAX];
+		if (snprintf(sub, sizeof(sub), "%s/%s", path, e->d_name) >= (int)sizeof(sub))
+			continue;
+		if (lstat(sub, &st) == 0 && S_ISDIR(st.st_mode)) /* symlinks: not followed */
+			rc = find_traces(r, sub, depth + 1, pl);
+	}
+	closedir(d);
+	return rc;
+}
+
+/* ---- metadata sanity (before libbabeltrace2 sees it) ---------------------------- */
+
+/* libbabeltrace2 2.0's packetized-metadata decoder loops forever on a metadata file
+ * cut in the middle of a packet, so the packet framing is checked here first:
+ * each packet header (CTF 1.8 "metadata packet": magic 0x75D11D57, uuid[16],
+ * checksum, content_size and packet_size in bits, 5 one-byte fields) must fit,
+ * and so must the packet it announces. Plain-text metadata is left to the parser. */
+#define MD_MAGIC 0x75D11D57u
+#define MD_HEADER 37
+
+static uint32_t rd32(const unsigned char *p, bool swap)
+{
+	uint32_t v = (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 |
+		     (uint32_t)p[3] << 24;
+	return swap ? __builtin_bswap32(v) : v;
+}
+
+static int check_metadata(struct reader *r, const char *trace)
+{
+	char path[PATH_MAX];
+	snprintf(path, sizeof(path), "%s/metadata", trace);
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return fail(r, RTF_E_TRACE, "cannot open %s: %s", path, strerror(errno));
+	struct stat st;
+	if (fstat(fileno(f), &st) != 0 || st.st_size == 0) {
+		fclose(f);
+		return fail(r, RTF_E_TRACE, "invalid trace: %s is empty", path);
+	}
+	unsigned char h[MD_HEADER];
+	long long off = 0, size = (long long)st.st_size;
+	int rc = 0;
+	if (fread(h, 1, 4, f) != 4 || (rd32(h, false) != MD_MAGIC && rd32(h, true) != MD_MAGIC)) {
+		fclose(f); /* text metadata (or garbage): the TSDL parser reports it */
+		return 0;
+	}
+	bool swap = rd32(h, false) != MD_MAGIC;
+	while (off < size) {
+		if (fseeko(f, off, SEEK_SET) != 0 || size - off < MD_HEADER ||
+		    fread(h, 1, MD_HEADER, f) != MD_HEADER) {
+			rc = fail(r, RTF_E_TRACE, "truncated trace: %s ends inside the header of the "
+				  "metadata packet at byte %lld", path, off);
+			break;
+		}
+		uint32_t content = rd32(h + 24, swap), packet = rd32(h + 28, swap);
+		if (rd32(h, swap) != MD_MAGIC || packet % 8 || packet / 8 < MD_HEADER ||
+		    content > packet || content / 8 < MD_HEADER) {
+			rc = fail(r, RTF_E_TRACE, "corrupted trace: bad metadata packet header at "
+				  "byte %lld of %s", off, path);
+			break;
+		}
+		if (off + packet / 8 > size) {
+			rc = fail(r, RTF_E_TRACE, "truncated trace: the metadata packet at byte %lld "
+				  "of %s needs %u bytes, the file has %lld", off, path, packet / 8,
+				  size - off);
+			break;
+		}
+		off += packet / 8;
+	}
+	fclose(f);
+	return rc;
+}
+
+/* ---- errors from libbabeltrace2 ---------------------------------------------- */
+
+/* The root cause of the current thread's error, as one line. */
+static void take_bt_error(char *buf, size_t len)
+{
+	const bt_error *e = bt_current_thread_take_error();
+	if (!e) {
+		snprintf(buf, len, "libbabeltrace2 reported an error without a cause");
+		return;
+	}
+	uint64_t n = bt_error_get_cause_count(e);
+	buf[0] = '\0';
+	/* cause 0 is the innermost (where it went wrong); add the next one for context,
+	 * skipping the library's generic ones full of object addresses */
+	for (uint64_t i = 0, shown = 0; i < n && shown < 2; i++) {
+		const bt_error_cause *c = bt_error_borrow_cause_by_index(e, i);
+		const char *m = bt_error_cause_get_message(c);
+		if (!m || (shown > 0 && strstr(m, "addr=")))
+			continue;
+		size_t used = strlen(buf);
+		if (used + 4 >= len)
+			break;
+		snprintf(buf + used, len - used, "%s%s", shown ? " <- " : "", m);
+		shown++;
+	}
+	if (!buf[0])
+		snprintf(buf, len, "libbabeltrace2 gave no cause");
+	bt_error_release(e);
+	for (char *p = buf; *p; p++)
+		if (*p == '\n' || *p == '\r' || *p == '\t')
+			*p = ' ';
+}
+
+/* ---- the sink ---------------------------------------------------------------- */
+
+static int64_t field_int(const bt_field *f, bool is_signed)
+{
+	return is_signed ? bt_field_integer_signed_get_value(f)
+			 : (int64_t)bt_field_integer_unsigned_get_value(f);
+}
+
+static int member_index(const bt_field_class *st, const char *name, uint64_t *idx,
+			bool *is_signed, bool want_string)
+{
+	if (!st || bt_field_class_get_type(st) != BT_FIELD_CLASS_TYPE_STRUCTURE)
+		return -1;
+	uint64_t n = bt_field_class_structure_get_member_count(st);
+	for (uint64_t i = 0; i < n; i++) {
+		const bt_field_class_structure_member *m =
+			bt_field_class_structure_borrow_member_by_index_const(st, i);
+		if (strcmp(bt_field_class_structure_member_get_name(m), name) != 0)
+			continue;
+		bt_field_class_type t = bt_field_class_get_type(
+			bt_field_class_structure_member_borrow_field_class_const(m));
+		if (want_string) {
+			if (t != BT_FIELD_CLASS_TYPE_STRING)
+				return -1;
+		} else if (!bt_field_class_type_is(t, BT_FIELD_CLASS_TYPE_INTEGER)) {
+			return -1;
+		}
+		*idx = i;
+		if (is_signed)
+			*is_signed = bt_field_class_type_is(t, BT_FIELD_CLASS_TYPE_SIGNED_INTEGER);
+		return 0;
+	}
+	return -1;
+}
+
+static struct ev_cls *classify(struct reader *r, const bt_event_class *ec)
+{
+	if (r->last_cls && r->last_cls->cls == ec)
+		return r->last_cls;
+	for (unsigned i = 0; i < r->n_cls; i++)
+		if (r->cls[i].cls == ec)
+			return r->last_cls = &r->cls[i];
+	if (grow((void **)&r->cls, &r->cap_cls, r->n_cls + 1, sizeof(*r->cls)) < 0) {
+		fail(r, -ENOMEM, "out of memory");
+		return NULL;
+	}
+	r->last_cls = NULL; /* the array may have moved */
+	struct ev_cls *c = &r->cls[r->n_cls++];
+	memset(c, 0, sizeof(*c));
+	c->cls = ec;
+	const char *name = bt_event_class_get_name(ec);
+	name = name ? name : "";
+	c->counted = r->count_event && strcmp(name, r->count_event) == 0;
+	const bt_field_class *pl = bt_event_class_borrow_payload_field_class_const(ec);
+	const char *const *fields = NULL;
+	unsigned nf = 0, n_str = 0;
+	if (strcmp(name, "rtframe:job") == 0) {
+		c->type = EV_JOB, fields = job_fields, nf = F_N_JOB;
+	} else if (strcmp(name, "rtframe:task") == 0) {
+		c->type = EV_TASK, fields = task_fields, nf = F_N_TASK;
+		n_str = 1; /* the last nf - n_str fields are strings */
+	} else if (strcmp(name, "rtframe:run_begin") == 0) {
+		c->type = EV_RUN_BEGIN, fields = rb_fields, nf = F_N_RB;
+	}
+	for (unsigned i = 0; i < nf; i++) {
+		bool want_string = c->type == EV_TASK ? i >= nf - n_str
+				   : c->type == EV_RUN_BEGIN ? i < 2
+							     : false;
+		if (member_index(pl, fields[i], &c->idx[i], &c->is_signed[i], want_string) < 0) {
+			fail(r, RTF_E_TRACE,
+			     "event %s has no %s field '%s' (not a trace of this rtframe version?)",
+			     name, want_string ? "string" : "integer", fields[i]);
+			return NULL;
+		}
+	}
+	return r->last_cls = c;
+}
+
+/* vpid of an event: its vpid context, else its trace's vpid (per-pid buffers),
+ * else 0 (one unknown process). */
+static int64_t event_vpid(struct reader *r, const bt_event *ev)
+{
+	const bt_stream *s = bt_event_borrow_stream_const(ev);
+	if (s != r->last_stream) {
+		const bt_stream_class *sc = bt_stream_borrow_class_const(s);
+		struct stream_cls *found = NULL;
+		for (unsigned i = 0; i < r->n_scls; i++)
+			if (r->scls[i].cls == sc)
+				found = &r->scls[i];
+		if (!found) {
+			if (grow((void **)&r->scls, &r->cap_scls, r->n_scls + 1, sizeof(*r->scls)) < 0) {
+				fail(r, -ENOMEM, "out of memory");
+				return 0;
+			}
+			found = &r->scls[r->n_scls++];
+			found->cls = sc;
+			found->has_vpid =
+				member_index(bt_stream_class_borrow_event_common_context_field_class_const(sc),
+					     "vpid", &found->vpid_idx, NULL, false) == 0;
+		}
+		r->last_scls = found;
+		r->last_stream = s;
+		r->last_stream_env_vpid = 0;
+		const bt_value *v = bt_trace_borrow_environment_entry_value_by_name_const(
+			bt_stream_borrow_trace_const(s), "vpid");
+		if (v && bt_value_get_type(v) == BT_VALUE_TYPE_SIGNED_INTEGER)
+			r->last_stream_env_vpid = bt_value_integer_signed_get(v);
+		else if (v && bt_value_get_type(v) == BT_VALUE_TYPE_UNSIGNED_INTEGER)
+			r->last_stream_env_vpid = (int64_t)bt_value_integer_unsigned_get(v);
+	}
+	if (r->last_scls->has_vpid) {
+		const bt_field *cc = bt_event_borrow_common_context_field_const(ev);
+		const bt_field *f = bt_field_structure_borrow_member_field_by_index_const(
+			cc, r->last_scls->vpid_idx);
+		bt_field_class_type t = bt_field_get_class_type(f);
+		return field_int(f, bt_field_class_type_is(t, BT_FIELD_CLASS_TYPE_SIGNED_INTEGER));
+	}
+	return r->last_stream_env_vpid;
+}
+
+static struct run *new_run(struct reader *r, struct proc *p)
+{
+	if (grow((void **)&r->runs, &r->cap_runs, r->n_runs + 1, sizeof(*r->runs)) < 0) {
+		fail(r, -ENOMEM, "out of memory");
+		return NULL;
+	}
+	struct run *run = &r->runs[r->n_runs];
+	memset(run, 0, sizeof(*run));
+	run->vpid = p->vpid;
+	run->duration_ns = -1;
+	p->cur = (int)r->n_runs++;
+	return run;
+}
+
+static struct proc *get_proc(struct reader *r, int64_t vpid)
+{
+	if (r->last_proc && r->last_proc->vpid == vpid)
+		return r->last_proc;
+	for (unsigned i = 0; i < r->n_procs; i++)
+		if (r->procs[i].vpid == vpid)
+			return r->last_proc = &r->procs[i];
+	if (grow((void **)&r->procs, &r->cap_procs, r->n_procs + 1, sizeof(*r->procs)) < 0) {
+		fail(r, -ENOMEM, "out of memory");
+		return NULL;
+	}
+	struct proc *p = &r->procs[r->n_procs++];
+	p->vpid = vpid;
+	p->cur = -1;
+	return r->last_proc = p;
+}
+
+static struct run *cur_run(struct reader *r, int64_t vpid)
+{
+	struct proc *p = get_proc(r, vpid);
+	if (!p)
+		return NULL;
+	if (p->cur >= 0)
+		return &r->runs[p->cur];
+	return new_run(r, p); /* jobs without a run_begin (e.g. a session started late) */
+}
+
+static const bt_field *member(const bt_field *pl, const struct ev_cls *c, int i)
+{
+	return bt_field_structure_borrow_member_field_by_index_const(pl, c->idx[i]);
+}
+
+static void on_event(struct reader *r, const bt_event *ev)
+{
+	struct ev_cls *c = classify(r, bt_event_borrow_class_const(ev));
+	if (!c)
+		return;
+	r->info.events++;
+	if (c->counted)
+		r->info.counted++;
+	if (!r->build || c->type == EV_OTHER)
+		return;
+	int64_t vpid = event_vpid(r, ev);
+	if (r->err)
+		return;
+	const bt_field *pl = bt_event_borrow_payload_field_const(ev);
+	if (c->type == EV_JOB) {
+		struct run *run = cur_run(r, vpid);
+		if (!run)
+			return;
+		if (run->n == run->cap) {
+			size_t cap = run->cap ? run->cap * 2 : 4096;
+			struct rtf_record *n = realloc(run->rec, cap * sizeof(*n));
+			if (!n) {
+				fail(r, -ENOMEM, "out of memory");
+				return;
+			}
+			run->rec = n;
+			run->cap = cap;
+		}
+		struct rtf_record *rec = &run->rec[run->n++];
+		int64_t tid = field_int(member(pl, c, F_TASK_ID), c->is_signed[F_TASK_ID]);
+		int64_t cpu = field_int(member(pl, c, F_CPU), c->is_signed[F_CPU]);
+		if (tid < 0 || tid > UINT32_MAX - 1 || cpu < INT32_MIN || cpu > INT32_MAX) {
+			fail(r, RTF_E_TRACE, "rtframe:job event with task_id %" PRId64 ", cpu %" PRId64
+			     " out of range", tid, cpu);
+			return;
+		}
+		rec->task = (uint32_t)tid;
+		rec->cpu = (int32_t)cpu;
+		rec->job = field_int(member(pl, c, F_JOB), c->is_signed[F_JOB]);
+		rec->arrival_ns = field_int(member(pl, c, F_L), c->is_signed[F_L]);
+		rec->start_ns = field_int(member(pl, c, F_S), c->is_signed[F_S]);
+		rec->end_ns = field_int(member(pl, c, F_F), c->is_signed[F_F]);
+		rec->exec_ns = field_int(member(pl, c, F_C), c->is_signed[F_C]);
+		rec->deadline_ns = field_int(member(pl, c, F_D), c->is_signed[F_D]);
+	} else if (c->type == EV_TASK) {
+		struct run *run = cur_run(r, vpid);
+		if (!run)
+			return;
+		int64_t tid = field_int(member(pl, c, F_TK_ID), c->is_signed[F_TK_ID]);
+		const char *name = bt_field_string_get_value(member(pl, c, F_TK_NAME));
+		if (tid < 0 || tid >= 1 << 20 || !name || !*name) {
+			fail(r, RTF_E_TRACE, "rtframe:task event with task_id %" PRId64
+			     " or an empty name", tid);
+			return;
+		}
+		if ((uint32_t)tid >= run->n_names) {
+			uint32_t n = (uint32_t)tid + 1;
+			char **names = realloc(run->names, n * sizeof(*names));
+			if (!names) {
+				fail(r, -ENOMEM, "out of memory");
+				return;
+			}
+			memset(names + run->n_names, 0, (n - run->n_names) * sizeof(*names));
+			run->names = names;
+			run->n_names = n;
+		}
+		if (run->names[tid]) {
+			if (strcmp(run->names[tid], name) != 0)
+				fail(r, RTF_E_TRACE, "task id %" PRId64 " is named both '%s' and '%s' in "
+				     "one run of pid %" PRId64, tid, run->names[tid], name, vpid);
+			return;
+		}
+		if (!(run->names[tid] = strdup(name)))
+			fail(r, -ENOMEM, "out of memory");
+	} else if (c->type == EV_RUN_BEGIN) {
+		struct proc *p = get_proc(r, vpid);
+		struct run *run = p ? new_run(r, p) : NULL;
+		if (!run)
+			return;
+		run->has_begin = true;
+		snprintf(run->set_name, sizeof(run->set_name), "%s",
+			 bt_field_string_get_value(member(pl, c, F_RB_SET)));
+		snprintf(run->scheduler, sizeof(run->scheduler), "%s",
+			 bt_field_string_get_value(member(pl, c, F_RB_SCHED)));
+		run->duration_ns = field_int(member(pl, c, F_RB_DUR), c->is_signed[F_RB_DUR]);
+	}
+}
+
+static bt_graph_simple_sink_component_consume_func_status consume(bt_message_iterator *it,
+								  void *data)
+{
+	struct reader *r = data;
+	bt_message_array_const msgs;
+	uint64_t n = 0;
+	switch (bt_message_iterator_next(it, &msgs, &n)) {
+	case BT_MESSAGE_ITERATOR_NEXT_STATUS_OK:
+		break;
+	case BT_MESSAGE_ITERATOR_NEXT_STATUS_END:
+		return BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_END;
+	case BT_MESSAGE_ITERATOR_NEXT_STATUS_AGAIN:
+		return BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_AGAIN;
+	case BT_MESSAGE_ITERATOR_NEXT_STATUS_MEMORY_ERROR:
+		return BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_MEMORY_ERROR;
+	default:
+		return BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_ERROR;
+	}
+	for (uint64_t i = 0; i < n; i++) {
+		const bt_message *m = msgs[i];
+		if (!r->err) {
+			uint64_t cnt = 0;
+			switch (bt_message_get_type(m)) {
+			case BT_MESSAGE_TYPE_EVENT:
+				on_event(r, bt_message_event_borrow_event_const(m));
+				break;
+			case BT_MESSAGE_TYPE_DISCARDED_EVENTS:
+				if (bt_message_discarded_events_get_count(m, &cnt) !=
+					    BT_PROPERTY_AVAILABILITY_AVAILABLE ||
+				    cnt == 0)
+					cnt = 1;
+				r->info.discarded_events += cnt;
+				break;
+			case BT_MESSAGE_TYPE_DISCARDED_PACKETS:
+				if (bt_message_discarded_packets_get_count(m, &cnt) !=
+					    BT_PROPERTY_AVAILABILITY_AVAILABLE ||
+				    cnt == 0)
+					cnt = 1;
+				r->info.discarded_packets += cnt;
+				break;
+			default:
+				break;
+			}
+		}
+		bt_message_put_ref(m);
+	}
+	return r->err ? BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_ERROR
+		      : BT_GRAPH_SIMPLE_SINK_COMPONENT_CONSUME_FUNC_STATUS_OK;
+}
+
+/* ---- the graph --------------------------------------------------------------- */
+
+static int run_graph(struct reader *r, const struct pathlist *pl)
+{
+	char why[700];
+	int rc = 0;
+	const bt_plugin *ctf = NULL, *utils = NULL;
+	bt_graph *g = NULL;
+	bt_value *params = NULL;
+	if (bt_plugin_find("ctf", BT_TRUE, BT_TRUE, BT_TRUE, BT_TRUE, BT_FALSE, &ctf) !=
+		    BT_PLUGIN_FIND_STATUS_OK ||
+	    bt_plugin_find("utils", BT_TRUE, BT_TRUE, BT_TRUE, BT_TRUE, BT_FALSE, &utils) !=
+		    BT_PLUGIN_FIND_STATUS_OK) {
+		bt_current_thread_clear_error();
+		rc = fail(r, RTF_E_TRACE, "libbabeltrace2's ctf or utils plugin is not installed");
+		goto out;
+	}
+	const bt_component_class_source *fs =
+		bt_plugin_borrow_source_component_class_by_name_const(ctf, "fs");
+	const bt_component_class_filter *mux =
+		bt_plugin_borrow_filter_component_class_by_name_const(utils, "muxer");
+	if (!fs || !mux) {
+		rc = fail(r, RTF_E_TRACE, "libbabeltrace2 lacks src.ctf.fs or flt.utils.muxer");
+		goto out;
+	}
+	g = bt_graph_create(0);
+	const bt_component_filter *muxer = NULL;
+	const bt_component_sink *sink = NULL;
+	if (!g) {
+		rc = fail(r, -ENOMEM, "out of memory");
+		goto out;
+	}
+	if (bt_graph_add_filter_component(g, mux, "muxer", NULL, BT_LOGGING_LEVEL_NONE, &muxer) !=
+		    BT_GRAPH_ADD_COMPONENT_STATUS_OK ||
+	    bt_graph_add_simple_sink_component(g, "rtf-sink", NULL, consume, NULL, r, &sink) !=
+		    BT_GRAPH_ADD_COMPONENT_STATUS_OK) {
+		take_bt_error(why, sizeof(why));
+		rc = fail(r, RTF_E_TRACE, "cannot build the babeltrace2 graph: %s", why);
+		goto out;
+	}
+	/* one src.ctf.fs per trace: given several inputs, src.ctf.fs takes them for
+	 * pieces of one trace and refuses traces with different UUIDs */
+	uint64_t n_streams = 0;
+	for (unsigned t = 0; t < pl->n; t++) {
+		bt_value *inputs = NULL;
+		params = bt_value_map_create();
+		if (!params ||
+		    bt_value_map_insert_empty_array_entry(params, "inputs", &inputs) !=
+			    BT_VALUE_MAP_INSERT_ENTRY_STATUS_OK ||
+		    bt_value_array_append_string_element(inputs, pl->p[t]) !=
+			    BT_VALUE_ARRAY_APPEND_ELEMENT_STATUS_OK) {
+			rc = fail(r, -ENOMEM, "out of memory");
+			goto out;
+		}
+		char name[32];
+		snprintf(name, sizeof(name), "src%u", t);
+		const bt_component_source *src = NULL;
+		if (bt_graph_add_source_component(g, fs, name, params, BT_LOGGING_LEVEL_NONE, &src) !=
+		    BT_GRAPH_ADD_COMPONENT_STATUS_OK) {
+			take_bt_error(why, sizeof(why));
+			rc = fail(r, RTF_E_TRACE, "invalid or unreadable trace in %s: %s", pl->p[t], why);
+			goto out;
+		}
+		bt_value_put_ref(params);
+		params = NULL;
+		uint64_t n_out = bt_component_source_get_output_port_count(src);
+		for (uint64_t i = 0; i < n_out; i++, n_streams++) {
+			const bt_port_output *op =
+				bt_component_source_borrow_output_port_by_index_const(src, i);
+			uint64_t n_in = bt_component_filter_get_input_port_count(muxer);
+			const bt_port_input *ip =
+				bt_component_filter_borrow_input_port_by_index_const(muxer, n_in - 1);
+			if (bt_graph_connect_ports(g, op, ip, NULL) != BT_GRAPH_CONNECT_PORTS_STATUS_OK) {
+				take_bt_error(why, sizeof(why));
+				rc = fail(r, RTF_E_TRACE, "cannot connect the babeltrace2 graph: %s", why);
+				goto out;
+			}
+		}
+	}
+	if (n_streams == 0) {
+		rc = fail(r, RTF_E_TRACE, "invalid trace: no data streams in %u CTF trace(s)", pl->n);
+		goto out;
+	}
+	if (bt_graph_connect_ports(g, bt_component_filter_borrow_output_port_by_name_const(muxer, "out"),
+				   bt_component_sink_borrow_input_port_by_name_const(sink, "in"),
+				   NULL) != BT_GRAPH_CONNECT_PORTS_STATUS_OK) {
+		take_bt_error(why, sizeof(why));
+		rc = fail(r, RTF_E_TRACE, "cannot connect the babeltrace2 graph: %s", why);
+		goto out;
+	}
+	for (;;) {
+		bt_graph_run_status st = bt_graph_run(g);
+		if (st == BT_GRAPH_RUN_STATUS_OK)
+			break;
+		if (st == BT_GRAPH_RUN_STATUS_AGAIN) {
+			nanosleep(&(struct timespec){ .tv_nsec = 1000000 }, NULL);
+			continue;
+		}
+		if (r->err) { /* our sink stopped the graph; its message is the one to show */
+			bt_current_thread_clear_error();
+			rc = r->err;
+			goto out;
+		}
+		take_bt_error(why, sizeof(why));
+		rc = fail(r, st == BT_GRAPH_RUN_STATUS_MEMORY_ERROR ? -ENOMEM : RTF_E_TRACE,
+			  "invalid or truncated trace: %s", why);
+		goto out;
+	}
+	rc = r->err;
+out:
+	bt_value_put_ref(params);
+	bt_graph_put_ref(g);
+	bt_plugin_put_ref(ctf);
+	bt_plugin_put_ref(utils);
+	return rc;
+}
+
+/* ---- records ----------------------------------------------------------------- */
+
+static int cmp_task_job(const void *a, const void *b)
+{
+	const struct rtf_record *x = a, *y = b;
+	if (x->task != y->task)
+		return x->task < y->task ? -1 : 1;
+	return (x->job > y->job) - (x->job < y->job);
+}
+
+static int build_recset(struct reader *r, struct rtf_recset *rs)
+{
+	struct run *one = NULL;
+	unsigned with_jobs = 0;
+	char list[600] = "";
+	for (unsigned i = 0; i < r->n_runs; i++) {
+		struct run *run = &r->runs[i];
+		if (run->n == 0)
+			continue;
+		with_jobs++;
+		one = run;
+		size_t used = strlen(list);
+		if (used < sizeof(list) - 80)
+			snprintf(list + used, sizeof(list) - used, "%s pid %" PRId64 " '%s'",
+				 with_jobs > 1 ? "," : "", run->vpid,
+				 run->has_begin ? run->set_name : "(no run_begin)");
+	}
+	if (with_jobs == 0)
+		return fail(r, RTF_E_TRACE, "no rtframe:job events in %u CTF trace(s) (was the "
+			    "rtframe:* tracepoint enabled?)", r->info.n_traces);
+	if (with_jobs > 1)
+		return fail(r, RTF_E_TRACE, "trace holds %u runs with jobs (%s); records would be "
+			    "ambiguous: read each run's own trace directory", with_jobs, list);
+	/* task id -> index in the record set: ids in increasing order */
+	uint32_t max_id = 0;
+	for (size_t i = 0; i < one->n; i++)
+		if (one->rec[i].task > max_id)
+			max_id = one->rec[i].task;
+	if (one->n_names > max_id + 1)
+		max_id = one->n_names - 1;
+	int *map = calloc((size_t)max_id + 1, sizeof(*map));
+	if (!map)
+		return fail(r, -ENOMEM, "out of memory");
+	struct rtf_recset tmp;
+	rtf_recset_init(&tmp);
+	int rc = 0;
+	for (uint32_t id = 0; id <= max_id; id++) {
+		map[id] = -1;
+		if (id < one->n_names && one->names[id]) {
+			map[id] = rtf_recset_task(&tmp, one->names[id]);
+			if (map[id] < 0) {
+				rc = fail(r, -ENOMEM, "out of memory");
+				goto out;
+			}
+		}
+	}
+	qsort(one->rec, one->n, sizeof(*one->rec), cmp_task_job);
+	if ((rc = rtf_recset_reserve(&tmp, one->n)) < 0) {
+		fail(r, rc, "out of memory");
+		goto out;
+	}
+	for (size_t i = 0; i < one->n; i++) {
+		struct rtf_record rec = one->rec[i];
+		if (map[rec.task] < 0) {
+			rc = fail(r, RTF_E_TRACE, "rtframe:job events of task id %u but no rtframe:task "
+				  "event naming it (trace incomplete: its start is missing)", rec.task);
+			goto out;
+		}
+		if (i > 0 && one->rec[i - 1].task == rec.task && one->rec[i - 1].job == rec.job) {
+			rc = fail(r, RTF_E_TRACE, "job %" PRId64 " of task '%s' appears twice (the "
+				  "directory holds several traces of the same run?)", rec.job,
+				  one->names[rec.task]);
+			goto out;
+		}
+		rec.task = (uint32_t)map[rec.task];
+		tmp.rec[tmp.n++] = rec;
+	}
+	tmp.discarded = r->info.discarded_events + r->info.discarded_packets;
+	r->info.job_events = one->n;
+	r->info.duration_ns = one->duration_ns;
+	snprintf(r->info.set_name, sizeof(r->info.set_name), "%s", one->set_name);
+	snprintf(r->info.scheduler, sizeof(r->info.scheduler), "%s", one->scheduler);
+	rtf_recset_free(rs);
+	*rs = tmp;
+	rtf_recset_init(&tmp);
+out:
+	rtf_recset_free(&tmp);
+	free(map);
+	return rc;
+}
+
+/* Bytes of the stream files of the traces found (to bound the decoding time). */
+static unsigned long long trace_bytes(const struct pathlist *pl)
+{
+	unsigned long long total = 0;
+	for (unsigned i = 0; i < pl->n; i++) {
+		DIR *d = opendir(pl->p[i]);
+		struct dirent *e;
+		while (d && (e = readdir(d))) {
+			char f[PATH_MAX];
+			struct stat st;
+			if (snprintf(f, sizeof(f), "%s/%s", pl->p[i], e->d_name) < (int)sizeof(f) &&
+			    lstat(f, &st) == 0 && S_ISREG(st.st_mode))
+				total += (unsigned long long)st.st_size;
+		}
+		if (d)
+			closedir(d);
+	}
+	return total;
+}
+
+static int read_dir_local(const char *dir, const char *count_event, struct rtf_recset *rs,
+			  struct rtf_trace_info *info, struct rtf_diag *diag)
+{
+	struct reader r = { .dir = dir, .count_event = count_event, .build = rs != NULL,
+			    .diag = diag };
+	r.info.duration_ns = -1;
+	struct pathlist pl = { 0 };
+	struct stat st;
+	int rc;
+	if (stat(dir, &st) != 0) {
+		rc = fail(&r, -errno, "%s", strerror(errno));
+		goto out;
+	}
+	if (!S_ISDIR(st.st_mode)) {
+		rc = fail(&r, RTF_E_TRACE, "not a directory");
+		goto out;
+	}
+	if ((rc = find_traces(&r, dir, 0, &pl)) < 0)
+		goto out;
+	if (pl.n == 0) {
+		rc = fail(&r, RTF_E_TRACE, "no CTF trace below it (no 'metadata' file found)");
+		goto out;
+	}
+	qsort(pl.p, pl.n, sizeof(*pl.p), cmp_str);
+	r.info.n_traces = pl.n;
+	for (unsigned i = 0; i < pl.n; i++)
+		if ((rc = check_metadata(&r, pl.p[i])) < 0)
+			goto out;
+	if ((rc = run_graph(&r, &pl)) < 0)
+		goto out;
+	r.info.n_runs = r.n_runs;
+	if (rs)
+		rc = build_recset(&r, rs);
+out:
+	if (info)
+		*info = r.info;
+	for (unsigned i = 0; i < pl.n; i++)
+		free(pl.p[i]);
+	free(pl.p);
+	for (unsigned i = 0; i < r.n_runs; i++) {
+		for (uint32_t k = 0; k < r.runs[i].n_names; k++)
+			free(r.runs[i].names[k]);
+		free(r.runs[i].names);
+		free(r.runs[i].rec);
+	}
+	free(r.runs);
+	free(r.procs);
+	free(r.cls);
+	free(r.scls);
+	return rc;
+}
+
+/* ---- isolation: the decoding runs in a child process ------------------------------ */
+
+/* libbabeltrace2 2.0 aborts on some corrupted packet headers (assertions) and has
+ * hung on some truncated metadata: a corrupted trace must give an error, not kill
+ * or freeze rtframe. So the decoding runs in a forked child, bounded in time
+ * (30 s + 1 s per 5 MiB of trace), which sends the result back through a pipe;
+ * a child that dies or times out is reported as an unreadable trace. */
+#define WIRE_MAGIC 0x54465452u /* "RTFT" */
+
+static bool put(FILE *f, const void *p, size_t n)
+{
+	return fwrite(p, 1, n, f) == n;
+}
+
+static bool get(FILE *f, void *p, size_t n)
+{
+	return fread(p, 1, n, f) == n;
+}
+
+static void child_main(int fd, const char *dir, const char *count_event, bool build)
+{
+	FILE *f = fdopen(fd, "w");
+	if (!f)
+		_exit(3);
+	struct rtf_recset rs;
+	struct rtf_trace_info info;
+	struct rtf_diag diag = { "" };
+	rtf_recset_init(&rs);
+	int rc = read_dir_local(dir, count_event, build ? &rs : NULL, &info, &diag);
+	uint32_t magic = WIRE_MAGIC, n_tasks = rs.n_tasks;
+	int32_t rc32 = rc;
+	bool ok = put(f, &magic, sizeof(magic)) && put(f, &rc32, sizeof(rc32)) &&
+		  put(f, &diag, sizeof(diag)) && put(f, &info, sizeof(info));
+	if (ok && rc == 0 && build) {
+		uint64_t n = rs.n, disc = rs.discarded;
+		ok = put(f, &n_tasks, sizeof(n_tasks));
+		for (uint32_t i = 0; ok && i < n_tasks; i++) {
+			uint32_t len = (uint32_t)strlen(rs.tasks[i]);
+			ok = put(f, &len, sizeof(len)) && put(f, rs.tasks[i], len);
+		}
+		ok = ok && put(f, &n, sizeof(n)) && put(f, rs.rec, n * sizeof(*rs.rec)) &&
+		     put(f, &disc, sizeof(disc));
+	}
+	ok = ok && put(f, &magic, sizeof(magic));
+	ok = fclose(f) == 0 && ok;
+	_exit(ok ? 0 : 3);
+}
+
+/* The last line of fd mentioning an assertion or error (the cause of an abort). */
+static void last_error_line(int fd, char *buf, size_t len)
+{
+	char tmp[8192];
+	ssize_t n = pread(fd, tmp, sizeof(tmp) - 1, 0);
+	if (n <= 0)
+		return;
+	tmp[n] = '\0';
+	char *best = NULL, *save = NULL;
+	for (char *l = strtok_r(tmp, "\n", &save); l; l = strtok_r(NULL, "\n", &save))
+		if (strstr(l, "Assertion") || strstr(l, "rror"))
+			best = l;
+	if (!best)
+		return;
+	char *a = strstr(best, "Assertion");
+	snprintf(buf, len, "%s", a ? a : best);
+}
+
+static int read_dir(const char *dir, const char *count_event, struct rtf_recset *rs,
+		    struct rtf_trace_info *info, struct rtf_diag *diag)
+{
+	struct rtf_trace_info dummy;
+	if (!info)
+		info = &dummy;
+	memset(info, 0, sizeof(*info));
+	info->duration_ns = -1;
+	/* finding the traces and checking their metadata is safe here, and gives the
+	 * child its time limit */
+	unsigned limit = 0;
+	{
+		struct rtf_diag d0 = { "" };
+		struct reader r = { .dir = dir, .diag = &d0 };
+		struct pathlist pl = { 0 };
+		struct stat st;
+		int rc = 0;
+		if (stat(dir, &st) != 0)
+			rc = fail(&r, -errno, "%s", strerror(errno));
+		else if (!S_ISDIR(st.st_mode))
+			rc = fail(&r, RTF_E_TRACE, "not a directory");
+		else if ((rc = find_traces(&r, dir, 0, &pl)) == 0 && pl.n == 0)
+			rc = fail(&r, RTF_E_TRACE, "no CTF trace below it (no 'metadata' file found)");
+		for (unsigned i = 0; rc == 0 && i < pl.n; i++)
+			rc = check_metadata(&r, pl.p[i]);
+		if (rc == 0)
+			limit = 30 + (unsigned)(trace_bytes(&pl) / (5u << 20));
+		for (unsigned i = 0; i < pl.n; i++)
+			free(pl.p[i]);
+		free(pl.p);
+		if (rc < 0) {
+			rtf_diag_set(diag, rc, NULL, 0, "%s", d0.msg);
+			return rc;
+		}
+	}
+	int fds[2];
+	if (pipe2(fds, O_CLOEXEC) < 0)
+		return rtf_diag_set(diag, -errno, dir, 0, "pipe: %s", strerror(errno));
+	/* the child's stderr goes to a memory file: libbabeltrace2's assertion text
+	 * becomes part of our one-line message instead of extra console lines */
+	int errfd = memfd_create("rtf-trace-reader-stderr", MFD_CLOEXEC);
+	fflush(NULL);
+	pid_t pid = fork();
+	if (pid < 0) {
+		int e = errno;
+		close(fds[0]);
+		close(fds[1]);
+		if (errfd >= 0)
+			close(errfd);
+		return rtf_diag_set(diag, -e, dir, 0, "fork: %s", strerror(e));
+	}
+	if (pid == 0) {
+		close(fds[0]);
+		if (errfd >= 0)
+			dup2(errfd, STDERR_FILENO);
+		signal(SIGALRM, SIG_DFL);
+		signal(SIGPIPE, SIG_DFL);
+		alarm(limit);
+		child_main(fds[1], dir, count_event, rs != NULL);
+	}
+	close(fds[1]);
+	FILE *f = fdopen(fds[0], "r");
+	if (!f) {
+		close(fds[0]);
+		kill(pid, SIGKILL);
+		waitpid(pid, NULL, 0);
+		return rtf_diag_set(diag, -ENOMEM, dir, 0, "out of memory");
+	}
+	uint32_t magic = 0;
+	int32_t rc32 = 0;
+	struct rtf_diag cd;
+	struct rtf_recset tmp;
+	rtf_recset_init(&tmp);
+	bool ok = get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC &&
+		  get(f, &rc32, sizeof(rc32)) && get(f, &cd, sizeof(cd)) &&
+		  get(f, info, sizeof(*info));
+	cd.msg[sizeof(cd.msg) - 1] = '\0';
+	if (ok && rc32 == 0 && rs) {
+		uint32_t n_tasks = 0;
+		uint64_t n = 0;
+		ok = get(f, &n_tasks, sizeof(n_tasks)) && n_tasks < (1u << 20);
+		for (uint32_t i = 0; ok && i < n_tasks; i++) {
+			uint32_t len = 0;
+			char name[4096];
+			ok = get(f, &len, sizeof(len)) && len < sizeof(name) && get(f, name, len);
+			if (ok) {
+				name[len] = '\0';
+				ok = rtf_recset_task(&tmp, name) == (int)i;
+			}
+		}
+		ok = ok && get(f, &n, sizeof(n)) && rtf_recset_reserve(&tmp, n) == 0 &&
+		     get(f, tmp.rec, n * sizeof(*tmp.rec)) && get(f, &tmp.discarded, sizeof(tmp.discarded));
+		if (ok)
+			tmp.n = n;
+	}
+	ok = ok && get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC;
+	fclose(f);
+	int st = 0;
+	pid_t w;
+	while ((w = waitpid(pid, &st, 0)) < 0 && errno == EINTR)
+		;
+	char why[300] = "";
+	if (!ok && errfd >= 0)
+		last_error_line(errfd, why, sizeof(why));
+	if (errfd >= 0)
+		close(errfd);
+	if (!ok) {
+		rtf_recset_free(&tmp);
+		if (w == pid && WIFSIGNALED(st) && WTERMSIG(st) == SIGALRM)
+			return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
+					    "invalid or corrupted trace: libbabeltrace2 did not finish "
+					    "decoding it within %u s", limit);
+		if (w == pid && WIFSIGNALED(st))
+			return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
+					    "invalid or corrupted trace: libbabeltrace2 crashed decoding "
+					    "it (%s)%s%s", strsignal(WTERMSIG(st)), why[0] ? ": " : "", why);
+		return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
+				    "the trace reader process failed (exit status %d)",
+				    w == pid && WIFEXITED(st) ? WEXITSTATUS(st) : -1);
+	}
+	if (rc32 < 0) {
+		rtf_recset_free(&tmp);
+		rtf_diag_set(diag, rc32, NULL, 0, "%s", cd.msg);
+		return rc32;
+	}
+	if (rs) {
+		rtf_recset_free(rs);
+		*rs = tmp;
+	}
+	return 0;
+}
+
+int rtf_trace_read_ex(const char *dir, struct rtf_recset *rs, struct rtf_trace_info *info,
+		      struct rtf_diag *diag)
+{
+	struct rtf_recset tmp;
+	rtf_recset_init(&tmp);
+	int rc = read_dir(dir, NULL, &tmp, info, diag);
+	if (rc < 0) {
+		rtf_recset_free(&tmp);
+		return rc;
+	}
+	rtf_recset_free(rs);
+	*rs = tmp;
+	return 0;
+}
+
+int rtf_trace_read(const char *dir, struct rtf_recset *rs, struct rtf_diag *diag)
+{
+	return rtf_trace_read_ex(dir, rs, NULL, diag);
+}
+
+int rtf_trace_count(const char *dir, const char *event_name, struct rtf_trace_info *info,
+		    struct rtf_diag *diag)
+{
+	return read_dir(dir, event_name, NULL, info, diag);
+}

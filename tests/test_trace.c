@@ -1,0 +1,777 @@
+/* test_trace.c - LTTng-UST tracing, session control and the babeltrace2 reader.
+ *
+ * Runs as root with lttng-tools installed (CI). Traced programs are separate
+ * processes (tests/trace_probe, $RTFRAME run), since LTTng-UST registers a process
+ * when it starts. What is asserted is structure: every emitted job is in the trace
+ * and reads back equal, the babeltrace2 CLI counts the same job events, export
+ * equals the emitted / instances.csv records byte for byte, a missing daemon is
+ * started and only that one stopped, a killed daemon leaves complete records and
+ * a warning, bad traces exit 2 with a message naming them, a channel that cannot
+ * record fails loudly, and traces of several runs are refused.
+ *
+ * Cases that need "no session daemon running" skip (with a message) when one that
+ * this test did not start is alive; they kill only daemons their own programs
+ * started, by pid.
+ */
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <lttng/lttng.h>
+#include <signal.h>
+#include <stdbool.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rtf_record.h"
+#include "rtf_test.h"
+#include "rtf_trace_read.h"
+
+#define OUT_CAP 65536
+
+/* snprintf into an array, failing the case on truncation */
+#define FMT(buf, ...)                                                              \
+	do {                                                                       \
+		if (snprintf(buf, sizeof(buf), __VA_ARGS__) >= (int)sizeof(buf))     \
+			rtf_test_fail(__FILE__, __LINE__, "path too long: %s", #buf); \
+	} while (0)
+
+static char out[OUT_CAP];
+
+static const char *probe(void)
+{
+	static char p[4096];
+	if (!p[0]) {
+		const char *b = getenv("RTF_BUILD_ROOT");
+		FMT(p, "%s/tests/trace_probe", b ? b : ".");
+	}
+	return p;
+}
+
+static char *path_in_tmp(const char *name)
+{
+	static char bufs[16][4096];
+	static int i;
+	char *b = bufs[i++ % 16];
+	snprintf(b, 4096, "%s/%s", rtf_test_tmpdir(), name);
+	return b;
+}
+
+static void sleep_ms(long ms)
+{
+	struct timespec ts = { ms / 1000, (ms % 1000) * 1000000L };
+	while (nanosleep(&ts, &ts) < 0 && errno == EINTR)
+		;
+}
+
+static char *slurp(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	size_t cap = 1 << 16, n = 0;
+	char *b = malloc(cap + 1);
+	size_t r;
+	while ((r = fread(b + n, 1, cap - n, f)) > 0) {
+		n += r;
+		if (n == cap)
+			b = realloc(b, (cap *= 2) + 1);
+	}
+	fclose(f);
+	b[n] = '\0';
+	if (len)
+		*len = n;
+	return b;
+}
+
+static bool exists(const char *p)
+{
+	struct stat st;
+	return lstat(p, &st) == 0;
+}
+
+/* Main lttng-sessiond processes (not zombies, not their run-as children). */
+static int sessiond_pids(pid_t *pids, int max)
+{
+	DIR *d = opendir("/proc");
+	int n = 0;
+	struct dirent *e;
+	while (d && (e = readdir(d)) && n < max) {
+		char p[300], buf[512];
+		if (e->d_name[0] < '0' || e->d_name[0] > '9')
+			continue;
+		FMT(p, "/proc/%s/stat", e->d_name);
+		FILE *f = fopen(p, "r");
+		if (!f)
+			continue;
+		size_t k = fread(buf, 1, sizeof(buf) - 1, f);
+		fclose(f);
+		buf[k] = '\0';
+		char *o = strchr(buf, '('), *c = strrchr(buf, ')');
+		if (!o || !c || strncmp(o + 1, "lttng-sessiond)", 15) != 0 || c[2] == 'Z')
+			continue;
+		int ppid = atoi(c + 4);
+		FMT(p, "/proc/%d/comm", ppid);
+		f = fopen(p, "r");
+		char comm[64] = "";
+		if (f) {
+			if (!fgets(comm, sizeof(comm), f))
+				comm[0] = '\0';
+			fclose(f);
+		}
+		if (strncmp(comm, "lttng-sessiond", 14) == 0)
+			continue; /* its run-as helper */
+		pids[n++] = atoi(e->d_name);
+	}
+	if (d)
+		closedir(d);
+	return n;
+}
+
+static bool pid_alive(pid_t pid)
+{
+	char p[64], buf[512];
+	FMT(p, "/proc/%d/stat", (int)pid);
+	FILE *f = fopen(p, "r");
+	if (!f)
+		return false;
+	size_t k = fread(buf, 1, sizeof(buf) - 1, f);
+	fclose(f);
+	buf[k] = '\0';
+	char *c = strrchr(buf, ')');
+	return c && c[2] != 'Z';
+}
+
+/* The daemon a program we started is starting: wait until it answers, let its
+ * launcher process exit, then return its pid(s). */
+static int wait_new_sessiond(pid_t *d, int max)
+{
+	for (int i = 0; i < 1000 && lttng_session_daemon_alive() != 1; i++)
+		sleep_ms(10);
+	sleep_ms(300);
+	return sessiond_pids(d, max);
+}
+
+/* true (and a message) when a session daemon we did not start is alive */
+static bool skip_if_daemon(const char *why)
+{
+	pid_t p[8];
+	int n = sessiond_pids(p, 8);
+	if (n == 0 && lttng_session_daemon_alive() != 1)
+		return false;
+	printf("SKIP: an lttng-sessiond this test did not start is running (pid %d); %s needs "
+	       "none\n", n ? (int)p[0] : -1, why);
+	return true;
+}
+
+/* Start argv in the background; stdout+stderr to logfile. */
+static pid_t spawn_bg(const char *cmdline, const char *logfile)
+{
+	pid_t pid = fork();
+	if (pid == 0) {
+		int fd = open(logfile, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+		dup2(fd, 1);
+		dup2(fd, 2);
+		execl("/bin/sh", "sh", "-c", cmdline, (char *)NULL);
+		_exit(127);
+	}
+	return pid;
+}
+
+static int wait_status(pid_t pid)
+{
+	int st = 0;
+	waitpid(pid, &st, 0);
+	return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+/* Run the probe: DIR, extra args; returns its exit status, output in out. */
+static int run_probe(const char *dir, const char *args)
+{
+	char cmd[8192];
+	FMT(cmd, "timeout -k 5 60 '%s' '%s' %s", probe(), dir, args ? args : "");
+	return rtf_test_run(cmd, out, sizeof(out));
+}
+
+static void load_sorted_csv(const char *path, struct rtf_recset *rs)
+{
+	struct rtf_diag d = { "" };
+	rtf_recset_init(rs);
+	int rc = rtf_recset_read_csv(path, rs, &d);
+	if (rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "reading %s: %s", path, d.msg);
+	rtf_recset_sort(rs);
+}
+
+/* Write rs (sorted) as CSV into a file and return its bytes. */
+static char *csv_bytes(struct rtf_recset *rs, const char *name, size_t *len)
+{
+	const char *p = path_in_tmp(name);
+	FILE *f = fopen(p, "w");
+	RTF_ASSERT(f);
+	RTF_EQ_INT(rtf_recset_write_csv(rs, f), 0);
+	fclose(f);
+	return slurp(p, len);
+}
+
+static void assert_same_records(const struct rtf_recset *a, const struct rtf_recset *b)
+{
+	RTF_EQ_INT(a->n, b->n);
+	for (size_t i = 0; i < a->n; i++) {
+		const struct rtf_record *x = &a->rec[i], *y = &b->rec[i];
+		RTF_EQ_STR(a->tasks[x->task], b->tasks[y->task]);
+		RTF_EQ_INT(x->job, y->job);
+		RTF_EQ_INT(x->arrival_ns, y->arrival_ns);
+		RTF_EQ_INT(x->start_ns, y->start_ns);
+		RTF_EQ_INT(x->end_ns, y->end_ns);
+		RTF_EQ_INT(x->exec_ns, y->exec_ns);
+		RTF_EQ_INT(x->deadline_ns, y->deadline_ns);
+		RTF_EQ_INT(x->cpu, y->cpu);
+	}
+}
+
+/* Count rtframe:job events with the babeltrace2 command line. */
+static long bt2_count_jobs(const char *dir)
+{
+	char cmd[8192];
+	FMT(cmd, "babeltrace2 '%s' 2>/dev/null | grep -c ' rtframe:job: '", dir);
+	char buf[64] = "";
+	rtf_test_run(cmd, buf, sizeof(buf));
+	return atol(buf);
+}
+
+static long csv_rows(const char *path)
+{
+	size_t len;
+	char *b = slurp(path, &len);
+	if (!b)
+		return -1;
+	long n = 0;
+	for (size_t i = 0; i < len; i++)
+		n += b[i] == '\n';
+	free(b);
+	return n - 1; /* header */
+}
+
+/* A traced probe run (3 tasks x 400 jobs) into tmp/NAME with NAME.csv. */
+static const char *make_trace(const char *name)
+{
+	const char *dir = path_in_tmp(name);
+	char args[4200];
+	FMT(args, "--tasks 3 --jobs 400 --csv '%s.csv'", dir);
+	int rc = run_probe(dir, args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "trace_probe exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "\"complete\":true");
+	return dir;
+}
+
+/* ---- the probe: begin / events / end, read back ------------------------------ */
+
+RTF_TEST(probe_trace_reads_back_equal)
+{
+	const char *dir = make_trace("p1");
+	RTF_HAS_STR(out, "\"discarded\":0,\"lost_packets\":0");
+	struct rtf_recset want, got;
+	char csv[4200];
+	FMT(csv, "%s.csv", dir);
+	load_sorted_csv(csv, &want);
+	rtf_recset_init(&got);
+	struct rtf_trace_info info;
+	struct rtf_diag d = { "" };
+	int rc = rtf_trace_read_ex(dir, &got, &info, &d);
+	if (rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtf_trace_read: %s", d.msg);
+	RTF_EQ_INT(got.n_tasks, 3);
+	RTF_EQ_STR(got.tasks[0], "t0"); /* task ids in order */
+	RTF_EQ_STR(got.tasks[2], "t2");
+	RTF_EQ_INT(got.discarded, 0);
+	RTF_EQ_INT(info.job_events, 1200);
+	RTF_EQ_STR(info.set_name, "probe");
+	RTF_EQ_STR(info.scheduler, "rm");
+	RTF_EQ_INT(info.n_runs, 1);
+	/* records come out by task id, then job */
+	for (size_t i = 1; i < got.n; i++)
+		RTF_ASSERT(got.rec[i - 1].task < got.rec[i].task ||
+			   (got.rec[i - 1].task == got.rec[i].task &&
+			    got.rec[i - 1].job < got.rec[i].job));
+	rtf_recset_sort(&got);
+	assert_same_records(&want, &got);
+	/* rtf_recset_load on the trace directory goes through the same reader */
+	struct rtf_recset viaload;
+	rtf_recset_init(&viaload);
+	RTF_EQ_INT(rtf_recset_load(dir, &viaload, &d), 0);
+	RTF_EQ_INT(viaload.n, 1200);
+	rtf_recset_free(&viaload);
+	rtf_recset_free(&want);
+	rtf_recset_free(&got);
+}
+
+RTF_TEST(babeltrace2_cli_counts_every_job)
+{
+	const char *dir = make_trace("p2");
+	RTF_EQ_INT(bt2_count_jobs(dir), 1200);
+	/* and the trace is readable by the CLI with a dummy sink (Trace Compass and
+	 * friends read the same CTF) */
+	char cmd[8192];
+	FMT(cmd, "babeltrace2 -c sink.utils.dummy '%s'", dir);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	/* files 0644, folders 0755 */
+	char meta[4200];
+	FMT(meta, "%s/ust/uid/0/64-bit/metadata", dir);
+	struct stat st;
+	RTF_EQ_INT(stat(meta, &st), 0);
+	RTF_EQ_INT(st.st_mode & 07777, 0644);
+	FMT(meta, "%s/ust", dir);
+	RTF_EQ_INT(stat(meta, &st), 0);
+	RTF_EQ_INT(st.st_mode & 07777, 0755);
+}
+
+RTF_TEST(export_equals_emitted_records_bytewise)
+{
+	const char *dir = make_trace("p3");
+	char csv[4200], cmd[12000];
+	FMT(csv, "%s.csv", dir);
+	const char *exp = path_in_tmp("p3-export.csv");
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, exp);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "export exit %d: %s", rc, out);
+	struct rtf_recset want;
+	load_sorted_csv(csv, &want);
+	size_t la, lb;
+	char *a = csv_bytes(&want, "p3-want.csv", &la);
+	char *b = slurp(exp, &lb);
+	RTF_ASSERT(b);
+	RTF_EQ_INT(lb, la);
+	RTF_ASSERT(memcmp(a, b, la) == 0);
+	/* no temporary file left next to it */
+	DIR *d = opendir(rtf_test_tmpdir());
+	struct dirent *e;
+	while ((e = readdir(d)))
+		RTF_ASSERT(!strstr(e->d_name, "p3-export.csv.tmp"));
+	closedir(d);
+	free(a);
+	free(b);
+	rtf_recset_free(&want);
+}
+
+RTF_TEST(burst_of_events_is_not_discarded)
+{
+	/* 4 tasks x 50000 jobs emitted back to back: far above any real set's rate */
+	const char *dir = path_in_tmp("burst");
+	int rc = run_probe(dir, "--tasks 4 --jobs 50000");
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "trace_probe exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "\"discarded\":0,\"lost_packets\":0,\"complete\":true");
+	struct rtf_trace_info info;
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_trace_count(dir, "rtframe:job", &info, &d), 0);
+	RTF_EQ_INT(info.counted, 200000);
+	RTF_EQ_INT(info.discarded_events, 0);
+}
+
+RTF_TEST(channel_that_records_nothing_is_an_error)
+{
+	/* A hardware perf counter context: where the machine has no PMU (VMs), the
+	 * channel cannot be set up in the process and would silently record nothing. */
+	const char *dir = path_in_tmp("perf");
+	int rc = run_probe(dir, "--jobs 50 --contexts perf:thread:cpu-cycles");
+	if (rc == 0) {
+		/* the PMU exists: then the events must really be there */
+		RTF_HAS_STR(out, "\"complete\":true");
+		struct rtf_trace_info info;
+		struct rtf_diag d = { "" };
+		RTF_EQ_INT(rtf_trace_count(dir, "rtframe:job", &info, &d), 0);
+		RTF_EQ_INT(info.counted, 100);
+	} else {
+		RTF_EQ_INT(rc, 1);
+		if (!strstr(out, "records nothing") && !strstr(out, "refused context"))
+			rtf_test_fail(__FILE__, __LINE__, "unclear message: %s", out);
+	}
+	/* and an unknown context name is refused up front */
+	rc = run_probe(path_in_tmp("perf2"), "--jobs 1 --contexts no-such-context");
+	RTF_EQ_INT(rc, 1);
+	RTF_HAS_STR(out, "unknown LTTng context 'no-such-context'");
+}
+
+/* ---- the session daemon -------------------------------------------------------- */
+
+RTF_TEST(no_daemon_one_is_started_and_only_it_stopped)
+{
+	if (skip_if_daemon("starting one"))
+		return;
+	const char *dir = path_in_tmp("nod");
+	char cmd[8400], log[4200];
+	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 200 --hold-ms 1500 --csv '%s.csv'", probe(),
+		 dir, dir);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	pid_t d[8];
+	int n = wait_new_sessiond(d, 8);
+	int rc = wait_status(p);
+	char *l = slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
+	RTF_CMP_INT(n, ==, 1); /* the probe started exactly one */
+	RTF_HAS_STR(l, "\"complete\":true");
+	for (int i = 0; i < 500 && pid_alive(d[0]); i++)
+		sleep_ms(10);
+	RTF_ASSERT(!pid_alive(d[0])); /* and stopped it */
+	RTF_EQ_INT(bt2_count_jobs(dir), 400);
+	free(l);
+}
+
+RTF_TEST(daemon_killed_mid_run_warns_and_keeps_records)
+{
+	if (skip_if_daemon("killing the daemon its run started"))
+		return;
+	const char *dir = path_in_tmp("killed");
+	char cmd[8400], log[4200], csv[4200];
+	FMT(csv, "%s.csv", dir);
+	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 1500 --gap-us 1000 --csv '%s'", probe(), dir,
+		 csv);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	pid_t d[8];
+	int n = wait_new_sessiond(d, 8);
+	RTF_EQ_INT(n, 1);
+	sleep_ms(1000); /* the probe is emitting jobs by now */
+	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
+	int rc = wait_status(p);
+	char *l = slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
+	RTF_HAS_STR(l, "\"complete\":false");
+	RTF_HAS_STR(l, "session daemon vanished");
+	RTF_EQ_INT(csv_rows(csv), 3000); /* the records the program kept are complete */
+	free(l);
+	/* the killed daemon's consumer daemons follow it (they exit on their own) */
+	int left = 0;
+	for (int i = 0; i < 100; i++) {
+		left = rtf_test_run("pgrep -x lttng-consumerd", out, sizeof(out)) == 0;
+		if (!left)
+			break;
+		sleep_ms(100);
+	}
+	RTF_ASSERT(!left);
+}
+
+/* ---- bad traces ------------------------------------------------------------------ */
+
+static void copy_tree(const char *from, const char *to)
+{
+	char cmd[9000];
+	FMT(cmd, "rm -rf '%s' && cp -r '%s' '%s'", to, from, to);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+}
+
+static void expect_export_fails(const char *dir, const char *what)
+{
+	char cmd[9000];
+	const char *csv = path_in_tmp("bad.csv");
+	unlink(csv);
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, csv);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 2)
+		rtf_test_fail(__FILE__, __LINE__, "%s: export exit %d (want 2): %s", what, rc, out);
+	RTF_HAS_STR(out, dir);
+	RTF_ASSERT(strchr(out, '\n') == strrchr(out, '\n')); /* one line */
+	RTF_ASSERT(!exists(csv));
+}
+
+RTF_TEST(truncated_or_corrupted_trace_exits_2)
+{
+	const char *good = make_trace("good");
+	const char *bad = path_in_tmp("bad");
+	char f[4300];
+	/* a stream file cut in the middle of a packet */
+	copy_tree(good, bad);
+	FMT(f, "%s/ust/uid/0/64-bit/rtframe_0", bad);
+	struct stat st;
+	if (stat(f, &st) != 0 || st.st_size < 8192) {
+		FMT(f, "%s/ust/uid/0/64-bit/rtframe_1", bad);
+		RTF_EQ_INT(stat(f, &st), 0);
+	}
+	RTF_EQ_INT(truncate(f, st.st_size / 2 + 13), 0);
+	expect_export_fails(bad, "truncated stream");
+	/* metadata cut short */
+	copy_tree(good, bad);
+	FMT(f, "%s/ust/uid/0/64-bit/metadata", bad);
+	RTF_EQ_INT(stat(f, &st), 0);
+	RTF_EQ_INT(truncate(f, st.st_size / 3), 0);
+	expect_export_fails(bad, "truncated metadata");
+	/* metadata overwritten with garbage in the middle */
+	copy_tree(good, bad);
+	int fd = open(f, O_WRONLY);
+	RTF_ASSERT(fd >= 0);
+	char junk[512];
+	memset(junk, '}', sizeof(junk));
+	RTF_EQ_INT(pwrite(fd, junk, sizeof(junk), 300), (long)sizeof(junk));
+	close(fd);
+	expect_export_fails(bad, "corrupted metadata");
+	/* a packet context whose content size has its top bit set: libbabeltrace2
+	 * 2.0 aborts on an assertion here; the reader isolates that */
+	copy_tree(good, bad);
+	FMT(f, "%s/ust/uid/0/64-bit/rtframe_0", bad);
+	if (stat(f, &st) != 0 || st.st_size < 64)
+		FMT(f, "%s/ust/uid/0/64-bit/rtframe_1", bad);
+	fd = open(f, O_RDWR);
+	RTF_ASSERT(fd >= 0);
+	unsigned char byte;
+	RTF_EQ_INT(pread(fd, &byte, 1, 55), 1); /* content_size: bytes 48..55, LE */
+	byte ^= 0x80;
+	RTF_EQ_INT(pwrite(fd, &byte, 1, 55), 1);
+	close(fd);
+	expect_export_fails(bad, "packet content size");
+	/* empty metadata */
+	copy_tree(good, bad);
+	FMT(f, "%s/ust/uid/0/64-bit/metadata", bad);
+	RTF_EQ_INT(truncate(f, 0), 0);
+	expect_export_fails(bad, "empty metadata");
+	/* no trace at all */
+	char cmd[4300];
+	FMT(cmd, "rm -rf '%s' && mkdir -p '%s/sub'", bad, bad);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	expect_export_fails(bad, "no trace");
+	RTF_HAS_STR(out, "no CTF trace");
+	expect_export_fails(path_in_tmp("missing"), "missing directory");
+	/* the good one still exports */
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s.csv2'", rtf_test_rtframe(), good,
+		 good);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+}
+
+RTF_TEST(garbage_in_a_stream_never_crashes)
+{
+	const char *good = make_trace("good2");
+	const char *bad = path_in_tmp("bad2");
+	char f[4300];
+	FMT(f, "%s/ust/uid/0/64-bit/rtframe_1", bad);
+	unsigned seed = 12345;
+	for (int round = 0; round < 6; round++) {
+		copy_tree(good, bad);
+		struct stat st;
+		if (stat(f, &st) != 0)
+			FMT(f, "%s/ust/uid/0/64-bit/rtframe_0", bad);
+		RTF_EQ_INT(stat(f, &st), 0);
+		int fd = open(f, O_WRONLY);
+		RTF_ASSERT(fd >= 0);
+		char junk[64];
+		for (size_t i = 0; i < sizeof(junk); i++)
+			junk[i] = (char)(rand_r(&seed) & 0xff);
+		off_t at = (off_t)(rand_r(&seed) % (unsigned)(st.st_size - (off_t)sizeof(junk)));
+		RTF_EQ_INT(pwrite(fd, junk, sizeof(junk), at), (long)sizeof(junk));
+		close(fd);
+		char cmd[9000];
+		FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s.csv'", rtf_test_rtframe(),
+		    bad, bad);
+		int rc = rtf_test_run(cmd, out, sizeof(out));
+		/* garbage may land in a field value (then it decodes); never a crash */
+		if (rc != 0 && rc != 2)
+			rtf_test_fail(__FILE__, __LINE__, "round %d: export exit %d: %s", round, rc,
+				      out);
+	}
+}
+
+RTF_TEST(traces_of_several_runs_are_refused)
+{
+	const char *a = make_trace("runa");
+	const char *b = make_trace("runb");
+	const char *both = path_in_tmp("both");
+	char cmd[13000];
+	FMT(cmd, "rm -rf '%s' && mkdir -p '%s' && cp -r '%s' '%s/a' && cp -r '%s' '%s/b'",
+		 both, both, a, both, b, both);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_trace_read(both, &rs, &d), RTF_E_TRACE);
+	RTF_HAS_STR(d.msg, "2 runs");
+	RTF_HAS_STR(d.msg, both);
+	expect_export_fails(both, "two runs");
+	/* the same run twice (a trace copied next to itself) is refused too */
+	FMT(cmd, "rm -rf '%s' && mkdir -p '%s' && cp -r '%s' '%s/a' && cp -r '%s' '%s/b'",
+		 both, both, a, both, a, both);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	d.msg[0] = '\0';
+	RTF_ASSERT(rtf_trace_read(both, &rs, &d) < 0);
+	if (!strstr(d.msg, "twice") && !strstr(d.msg, "runs"))
+		rtf_test_fail(__FILE__, __LINE__, "unclear message: %s", d.msg);
+	/* each one alone reads fine */
+	RTF_EQ_INT(rtf_trace_read(a, &rs, &d), 0);
+	RTF_EQ_INT(rs.n, 1200);
+	rtf_recset_free(&rs);
+}
+
+/* ---- a user's own session (--trace-external): per-uid and per-pid buffers ----- */
+
+static void external_session(const char *name, const char *buffers)
+{
+	pid_t ours = 0;
+	if (lttng_session_daemon_alive() != 1) {
+		char pidf[4200];
+		FMT(pidf, "%s.pid", path_in_tmp(name));
+		char cmd[4400];
+		FMT(cmd, "lttng-sessiond --daemonize --no-kernel --pidfile='%s'", pidf);
+		RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+		char *s = slurp(pidf, NULL);
+		RTF_ASSERT(s);
+		ours = atoi(s);
+		free(s);
+	}
+	const char *dir = path_in_tmp(name);
+	char sess[64], cmd[9000];
+	FMT(sess, "rtftest-%d-%s", (int)getpid(), name);
+	snprintf(cmd, sizeof(cmd),
+		 "lttng create %s --output='%s' >/dev/null && "
+		 "lttng enable-channel -u %s -s %s c >/dev/null && "
+		 "lttng enable-event -u -s %s -c c 'rtframe:*' >/dev/null && "
+		 "lttng start %s >/dev/null && "
+		 "timeout -k 5 60 '%s' '%s.unused' --external --tasks 2 --jobs 300 --csv '%s.csv'; rc=$?; "
+		 "lttng stop %s >/dev/null; lttng destroy %s >/dev/null; exit $rc",
+		 sess, dir, buffers, sess, sess, sess, probe(), dir, dir, sess, sess);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (ours > 0) {
+		kill(ours, SIGTERM);
+		for (int i = 0; i < 500 && pid_alive(ours); i++)
+			sleep_ms(10);
+	}
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "external session: exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "\"complete\":true");
+	char unused[4200];
+	FMT(unused, "%s.unused", dir);
+	RTF_ASSERT(!exists(unused)); /* external: rtframe creates no session or directory */
+	struct rtf_recset want, got;
+	char csv[4200];
+	FMT(csv, "%s.csv", dir);
+	load_sorted_csv(csv, &want);
+	rtf_recset_init(&got);
+	struct rtf_diag d = { "" };
+	if (rtf_trace_read(dir, &got, &d) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s", d.msg);
+	rtf_recset_sort(&got);
+	assert_same_records(&want, &got);
+	rtf_recset_free(&want);
+	rtf_recset_free(&got);
+}
+
+RTF_TEST(external_session_per_uid_buffers)
+{
+	external_session("ext-uid", "--buffers-uid");
+}
+
+RTF_TEST(external_session_per_pid_buffers)
+{
+	external_session("ext-pid", "--buffers-pid");
+	/* per-pid: the trace sits in nested ust/pid/NAME-PID-DATE folders */
+	char cmd[4400];
+	FMT(cmd, "ls '%s/ust/pid'", path_in_tmp("ext-pid"));
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "trace_probe-");
+}
+
+/* ---- rtframe run ---------------------------------------------------------------- */
+
+static int rtframe_run(const char *dir, const char *dur, const char *extra)
+{
+	char cmd[9000];
+	FMT(cmd, "timeout -k 5 60 '%s' run '%s/configs/paper.yaml' --duration %s --out '%s' %s",
+		 rtf_test_rtframe(), rtf_test_srcdir(), dur, dir, extra ? extra : "");
+	return rtf_test_run(cmd, out, sizeof(out));
+}
+
+RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
+{
+	const char *dir = path_in_tmp("run");
+	int rc = rtframe_run(dir, "2s", NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, out);
+	char csv[4200], trace[4200], sum[4200], cmd[13000];
+	FMT(csv, "%s/instances.csv", dir);
+	FMT(trace, "%s/trace", dir);
+	FMT(sum, "%s/summary.json", dir);
+	long jobs = csv_rows(csv);
+	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms */
+	RTF_EQ_INT(bt2_count_jobs(trace), jobs);
+	char *s = slurp(sum, NULL);
+	RTF_ASSERT(s);
+	RTF_HAS_STR(s, "\"traced\":true,\"complete\":true,\"discarded\":0");
+	free(s);
+	/* export (from trace/, not instances.csv) equals instances.csv, sorted */
+	const char *exp = path_in_tmp("run-export.csv");
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, exp);
+	rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "export exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "/trace ->");
+	struct rtf_recset want;
+	load_sorted_csv(csv, &want);
+	size_t la, lb;
+	char *a = csv_bytes(&want, "run-want.csv", &la);
+	char *b = slurp(exp, &lb);
+	RTF_EQ_INT(lb, la);
+	RTF_ASSERT(memcmp(a, b, la) == 0);
+	free(a);
+	free(b);
+	rtf_recset_free(&want);
+}
+
+RTF_TEST(rtframe_run_without_daemon_still_traces)
+{
+	if (skip_if_daemon("a run started without one"))
+		return;
+	const char *dir = path_in_tmp("run-nod");
+	int rc = rtframe_run(dir, "1s", NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, out);
+	char csv[4200], trace[4200];
+	FMT(csv, "%s/instances.csv", dir);
+	FMT(trace, "%s/trace", dir);
+	RTF_EQ_INT(bt2_count_jobs(trace), csv_rows(csv));
+	pid_t d[8];
+	sleep_ms(100);
+	RTF_EQ_INT(sessiond_pids(d, 8), 0); /* the daemon it started is gone */
+}
+
+RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
+{
+	if (skip_if_daemon("killing the daemon its run started"))
+		return;
+	const char *dir = path_in_tmp("run-killed");
+	char cmd[9000], log[4200];
+	FMT(cmd, "timeout -k 5 60 '%s' run '%s/configs/paper.yaml' --duration 3s --out '%s'",
+		 rtf_test_rtframe(), rtf_test_srcdir(), dir);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	pid_t d[8];
+	int n = wait_new_sessiond(d, 8);
+	RTF_EQ_INT(n, 1);
+	sleep_ms(1500);
+	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
+	int rc = wait_status(p);
+	char *l = slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, l);
+	RTF_HAS_STR(l, "session daemon vanished");
+	char csv[4200], sum[4200];
+	FMT(csv, "%s/instances.csv", dir);
+	FMT(sum, "%s/summary.json", dir);
+	long jobs = csv_rows(csv);
+	RTF_CMP_INT(jobs, >=, 119); /* 3 s / 25 ms, +-1 */
+	RTF_CMP_INT(jobs, <=, 121);
+	char *s = slurp(sum, NULL);
+	RTF_ASSERT(s);
+	RTF_HAS_STR(s, "\"complete\":false");
+	RTF_HAS_STR(s, "vanished");
+	free(s);
+	free(l);
+}
+
+int main(int argc, char **argv)
+{
+	return rtf_test_main(argc, argv);
+}
