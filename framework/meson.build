@@ -29,6 +29,6 @@ runtime_sources = config_sources + run_sources + trace_sources
 cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c', 'cmd_export.c', 'cmd_run.c',
   'cmd_compare.c', 'cmd_sweep.c')
 # simulator, taskgen, experiments (area: sim)
-cli_sources += files('cmd_taskgen.c')
+cli_sources += files('cmd_simulate.c', 'cmd_taskgen.c', 'cmd_experiment.c')
 
 plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h', 'rtf_plugin.h')

@@ -95,7 +95,8 @@ test_analysis_exe = executable('test_analysis', 'test_analysis.c',
 test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
 test_sim_exe = executable('test_sim', 'test_sim.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
-test('sim', test_sim_exe, env : test_env, timeout : 60, suite : 'sim')
+test('sim', test_sim_exe, env : test_env, timeout : 120, suite : 'sim',
+  depends : [rtframe_exe])
 test_taskgen_exe = executable('test_taskgen', 'test_taskgen.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
 test('taskgen', test_taskgen_exe, env : test_env, timeout : 60, suite : 'sim',

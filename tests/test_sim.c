@@ -8,10 +8,12 @@
  * simulator and RTA / QPA must agree on every set.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "json_mini.h"
 #include "rtf_analysis.h"
 #include "rtf_record.h"
 #include "rtf_sched.h"
@@ -571,6 +573,213 @@ RTF_TEST(simulation_agrees_with_analysis)
 	RTF_CMP_INT(rm_yes, >, 10); /* both outcomes occur, so the agreement means something */
 	RTF_CMP_INT(rm_no, >, 10);
 	rtf_sim_destroy(sim);
+}
+
+/* ---- the command line: simulate and experiment ---------------------------------- */
+
+static char out[1 << 16];
+
+static int sh(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int sh(const char *fmt, ...)
+{
+	char cmd[4096];
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(cmd, sizeof(cmd), fmt, ap);
+	va_end(ap);
+	return rtf_test_run(cmd, out, sizeof(out));
+}
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "cannot open %s", path);
+	static char buf[1 << 22];
+	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
+	buf[n] = 0;
+	fclose(f);
+	return strdup(buf);
+}
+
+RTF_TEST(cli_simulate_writes_a_run_directory)
+{
+	const char *rf = rtf_test_rtframe(), *tmp = rtf_test_tmpdir(), *src = rtf_test_srcdir();
+	RTF_EQ_INT(sh("%s simulate %s/configs/mixed-rm.yaml --duration 1s --out %s/s1", rf, src, tmp),
+		   0);
+	RTF_HAS_STR(out, "simulation written to");
+	char p[512];
+	snprintf(p, sizeof(p), "%s/s1/instances.csv", tmp);
+	char *csv = slurp(p);
+	RTF_ASSERT(!strncmp(csv, RTF_CSV_HEADER "\n", strlen(RTF_CSV_HEADER) + 1));
+	snprintf(p, sizeof(p), "%s/s1/summary.json", tmp);
+	char *js = slurp(p);
+	struct jm doc;
+	RTF_ASSERT(jm_parse(js, &doc));
+	RTF_EQ_STR(jm_get(&doc, "mode")->str, "simulate");
+	RTF_EQ_INT(jm_get(&doc, "real_time")->b, 0);
+	RTF_EQ_INT(jm_get(&doc, "duration_ns")->num, RTF_NS_PER_S);
+	struct jm *tasks = jm_get(&doc, "tasks");
+	RTF_CMP_INT(tasks->n, >, 0);
+	RTF_EQ_INT(jm_get(&tasks->items[0], "preemptions")->t, JM_NUM);
+	RTF_EQ_INT(jm_get(&tasks->items[0], "migrations")->t, JM_NUM);
+	RTF_EQ_STR(jm_get(jm_get(&doc, "simulation"), "etm")->str, "wcet");
+	/* every job of the CSV is counted in the summary */
+	size_t rows = 0;
+	for (char *c = csv; *c; c++)
+		rows += *c == '\n';
+	RTF_EQ_INT(jm_get(&doc, "jobs")->num, rows - 1);
+	/* the analyses read it like a run */
+	RTF_EQ_INT(sh("%s tcc %s/s1 --json", rf, tmp), 0);
+	/* config.yaml is the resolved set, loadable again, with the simulated duration */
+	RTF_EQ_INT(sh("%s check %s/s1/config.yaml --json", rf, tmp), 0);
+	RTF_HAS_STR(out, "\"duration_ns\":1000000000");
+	/* an existing directory is kept without --force */
+	RTF_EQ_INT(sh("%s simulate %s/configs/mixed-rm.yaml --out %s/s1", rf, src, tmp), 2);
+	RTF_EQ_INT(sh("%s simulate %s/configs/mixed-rm.yaml --out %s/s1 --force --quiet", rf, src,
+		      tmp),
+		   0);
+	free(csv);
+	free(js);
+}
+
+RTF_TEST(cli_simulate_seeds_and_models)
+{
+	const char *rf = rtf_test_rtframe(), *tmp = rtf_test_tmpdir();
+	RTF_EQ_INT(sh("%s taskgen --tasks 5 --util 0.8 --bcet-ratio 0.3 --periods "
+		      "loguniform:1ms-20ms --duration 2s --output %s/set.yaml",
+		      rf, tmp),
+		   0);
+	const char *q = "--quiet --etm uniform";
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml %s --seed 5 --out %s/a", rf, tmp, q, tmp), 0);
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml %s --seed 5 --out %s/b", rf, tmp, q, tmp), 0);
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml %s --seed 6 --out %s/c", rf, tmp, q, tmp), 0);
+	RTF_EQ_INT(sh("cmp %s/a/instances.csv %s/b/instances.csv", tmp, tmp), 0);
+	RTF_EQ_INT(sh("cmp -s %s/a/instances.csv %s/c/instances.csv", tmp, tmp), 1);
+	/* replay the measured (here: simulated) execution times under edf */
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --quiet --scheduler edf --etm trace:%s/a "
+		      "--out %s/d",
+		      rf, tmp, tmp, tmp),
+		   0);
+	/* llf is simulation-only, but simulates */
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --quiet --scheduler llf --out %s/e", rf, tmp, tmp),
+		   0);
+	/* bad input: exit 2 and a message naming the problem */
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --etm gauss", rf, tmp), 2);
+	RTF_HAS_STR(out, "gauss");
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --scheduler other --out %s/f", rf, tmp, tmp), 2);
+	RTF_HAS_STR(out, "cannot be simulated");
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --etm trace:%s/nonexistent", rf, tmp, tmp), 2);
+	RTF_EQ_INT(sh("%s simulate %s/set.yaml --duration 10", rf, tmp), 2);
+	RTF_EQ_INT(sh("%s simulate", rf), 2);
+	RTF_EQ_INT(sh("%s simulate --help", rf), 0);
+	RTF_HAS_STR(out, "EXAMPLES");
+}
+
+/* Column `name` of the CSV row for utilization `u` (as printed). */
+static long csv_count(const char *csv, const char *name, const char *u)
+{
+	const char *hdr = strstr(csv, "utilization,");
+	RTF_ASSERT(hdr);
+	int col = -1, c = 0;
+	size_t nl = strlen(name);
+	for (const char *p = hdr; *p && *p != '\n'; c++) {
+		const char *e = p;
+		while (*e && *e != ',' && *e != '\n')
+			e++;
+		if ((size_t)(e - p) == nl && !strncmp(p, name, nl))
+			col = c;
+		p = *e == ',' ? e + 1 : e;
+	}
+	if (col < 0)
+		rtf_test_fail(__FILE__, __LINE__, "no column %s", name);
+	char key[64];
+	snprintf(key, sizeof(key), "\n%s,", u);
+	const char *row = strstr(hdr, key);
+	if (!row)
+		rtf_test_fail(__FILE__, __LINE__, "no row %s", u);
+	row++;
+	for (int k = 0; k < col; k++)
+		row = strchr(row, ',') + 1;
+	return strtol(row, NULL, 10);
+}
+
+RTF_TEST(cli_experiment_deterministic_threads_and_shards)
+{
+	const char *rf = rtf_test_rtframe(), *tmp = rtf_test_tmpdir();
+	const char *args = "--sets 40 --util 0.6:0.95:0.05 --seed 3 --deadlines constrained "
+			   "--tests rm-ll,rm-hyperbolic,rm-rta,dm-rta,sim-dm,edf,sim-edf,sim-llf "
+			   "--quiet";
+	RTF_EQ_INT(sh("OMP_NUM_THREADS=1 %s experiment %s --out %s/t1.csv", rf, args, tmp), 0);
+	RTF_EQ_INT(sh("OMP_NUM_THREADS=2 %s experiment %s --out %s/t2.csv", rf, args, tmp), 0);
+	RTF_EQ_INT(sh("cmp %s/t1.csv %s/t2.csv", tmp, tmp), 0);
+	RTF_EQ_INT(sh("%s experiment %s --threads 2 > %s/t3.csv", rf, args, tmp), 0);
+	RTF_EQ_INT(sh("cmp %s/t1.csv %s/t3.csv", tmp, tmp), 0);
+	for (int i = 0; i < 3; i++)
+		RTF_EQ_INT(sh("%s experiment %s --shard %d/3 --out %s/p%d.csv", rf, args, i, tmp, i),
+			   0);
+	RTF_EQ_INT(sh("%s experiment merge %s/p1.csv %s/p2.csv %s/p0.csv --out %s/m.csv", rf, tmp,
+		      tmp, tmp, tmp),
+		   0);
+	RTF_EQ_INT(sh("cmp %s/t1.csv %s/m.csv", tmp, tmp), 0);
+	/* a missing or repeated slice, or a slice of another experiment, is refused */
+	RTF_EQ_INT(sh("%s experiment merge %s/p0.csv %s/p1.csv", rf, tmp, tmp), 2);
+	RTF_EQ_INT(sh("%s experiment merge %s/p0.csv %s/p1.csv %s/p1.csv", rf, tmp, tmp, tmp), 2);
+	RTF_EQ_INT(sh("%s experiment %s --shard 2/3 --seed 4 --out %s/q2.csv && %s experiment "
+		      "merge %s/p0.csv %s/p1.csv %s/q2.csv",
+		      rf, args, tmp, rf, tmp, tmp, tmp),
+		   2);
+	RTF_HAS_STR(out, "parameters differ");
+	RTF_EQ_INT(sh("%s experiment merge %s/t1.csv", rf, tmp), 2); /* not a shard */
+
+	/* the simulations agree with the exact analyses they should agree with */
+	char *csv = slurp(strcat(strcpy((char[512]){ 0 }, tmp), "/t1.csv"));
+	const char *us[] = { "0.6", "0.7", "0.8", "0.9", "0.95" };
+	long varied = 0;
+	for (int k = 0; k < 5; k++) {
+		RTF_EQ_INT(csv_count(csv, "sim-dm_accepted", us[k]),
+			   csv_count(csv, "dm-rta_accepted", us[k]));
+		RTF_EQ_INT(csv_count(csv, "sim-edf_accepted", us[k]),
+			   csv_count(csv, "edf_accepted", us[k]));
+		RTF_EQ_INT(csv_count(csv, "sim-llf_accepted", us[k]), /* LLF is optimal too */
+			   csv_count(csv, "edf_accepted", us[k]));
+		/* dominance: LL <= hyperbolic <= RTA(rm) <= EDF */
+		RTF_CMP_INT(csv_count(csv, "rm-ll_accepted", us[k]), <=,
+			    csv_count(csv, "rm-hyperbolic_accepted", us[k]));
+		RTF_CMP_INT(csv_count(csv, "rm-hyperbolic_accepted", us[k]), <=,
+			    csv_count(csv, "rm-rta_accepted", us[k]));
+		RTF_CMP_INT(csv_count(csv, "rm-rta_accepted", us[k]), <=,
+			    csv_count(csv, "edf_accepted", us[k]));
+		RTF_CMP_INT(csv_count(csv, "dm-rta_accepted", us[k]), >=,
+			    csv_count(csv, "rm-rta_accepted", us[k])); /* DM optimal for D <= T */
+		varied += csv_count(csv, "edf_accepted", us[k]) != 40;
+	}
+	RTF_CMP_INT(varied, >, 0);
+	free(csv);
+
+	/* the plot script (and the SVG, with gnuplot) */
+	RTF_EQ_INT(sh("%s experiment --sets 5 --util 0.5:0.7:0.1 --quiet --out %s/x.csv "
+		      "--plot %s/x.svg",
+		      rf, tmp, tmp),
+		   0);
+	RTF_EQ_INT(sh("grep -c \"using 1:\" %s/x.gp", tmp), 0);
+	RTF_HAS_STR(out, "6");
+	/* the documented Slurm script, in its local mode (GNU parallel or a loop) */
+	RTF_EQ_INT(sh("OUT=%s/sl ARGS='--sets 20 --util 0.6:0.9:0.1 --seed 2' RTFRAME=%s "
+		      "bash %s/bench/slurm-experiment.sh local 3 && %s experiment --sets 20 "
+		      "--util 0.6:0.9:0.1 --seed 2 --quiet --out %s/sl/full.csv && "
+		      "cmp %s/sl/full.csv %s/sl/acc.csv",
+		      tmp, rf, rtf_test_srcdir(), rf, tmp, tmp, tmp),
+		   0);
+	/* bad input */
+	RTF_EQ_INT(sh("%s experiment --tests rm-qpa", rf), 2);
+	RTF_HAS_STR(out, "not an EDF scheduler");
+	RTF_EQ_INT(sh("%s experiment --tests nosuch-rta", rf), 2);
+	RTF_EQ_INT(sh("%s experiment --tests other", rf), 2);
+	RTF_EQ_INT(sh("%s experiment --util 1:0.5:0.1", rf), 2);
+	RTF_EQ_INT(sh("%s experiment --shard 3/3", rf), 2);
+	RTF_EQ_INT(sh("%s experiment --help", rf), 0);
+	RTF_HAS_STR(out, "SYNOPSIS");
 }
 
 int main(int argc, char **argv)

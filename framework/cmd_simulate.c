@@ -1,0 +1,449 @@
+/* cmd_simulate.c - `rtframe simulate CONFIG`: discrete-event simulation into a run
+ * directory.
+ *
+ * Loads the task set like `run` does (plugins, --set, --scheduler, --duration), lets
+ * the scheduler plugin assign it, simulates it (schedulers/sim.c) and writes the
+ * same run directory as a real run - config.yaml, instances.csv (ordered by task as
+ * declared, then job), summary.json (mode "simulate", with per-task preemptions and
+ * migrations) - through rtf_rundir.h, so `rtframe tcc`, `compare` and every other
+ * analysis read a simulation exactly like a measurement. Nothing real-time happens:
+ * simulate needs no privilege and runs as fast as the machine allows.
+ */
+#include <errno.h>
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rtf_cmd.h"
+#include "rtf_config.h"
+#include "rtf_record.h"
+#include "rtf_rundir.h"
+#include "rtf_sched.h"
+#include "rtf_sim.h"
+#include "rtf_summary.h"
+#include "rtf_time.h"
+
+#pragma weak rtf_cli_plugin
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Woverlength-strings"
+static const char help[] =
+	"NAME\n"
+	"    rtframe simulate - simulate a task set under a scheduler, job by job\n"
+	"\n"
+	"SYNOPSIS\n"
+	"    rtframe simulate CONFIG [--scheduler NAME[:ARG]] [--duration D]\n"
+	"                     [--etm wcet|uniform|trace:RUN] [--seed N] [--out DIR]\n"
+	"                     [--force] [--set KEY=VALUE]... [--plugin FILE.so]...\n"
+	"                     [--prio-range LO-HI] [--quiet]\n"
+	"\n"
+	"DESCRIPTION\n"
+	"    A preemptive discrete-event simulation of the YAML task set CONFIG on its\n"
+	"    CPUs, driven by the same scheduler plugin as `rtframe run` (its assign op\n"
+	"    and its simulator hooks): rm, dm, fifo (fixed priorities), edf (absolute\n"
+	"    deadlines), and llf (least laxity first, a simulation-only policy). Tasks\n"
+	"    pinned by `cpu:` or `partition:` run on their CPU only (partitioned); the\n"
+	"    others may run on any CPU of the set's `cpus` (global), migrating when a\n"
+	"    CPU frees up. There is no time quantum: the simulation jumps from event to\n"
+	"    event (releases, completions, and for llf the instants laxities cross).\n"
+	"\n"
+	"    Jobs follow the runtime's rules: job k arrives at offset + k * period, a\n"
+	"    task's jobs run in order, on_overrun: skip drops a job whose period has\n"
+	"    elapsed, and after the duration a pending job whose deadline has passed is\n"
+	"    dropped. The result is written like a real run, so `rtframe tcc DIR` and\n"
+	"    `rtframe compare` work on it:\n"
+	"      config.yaml    the resolved task set (with --duration applied)\n"
+	"      instances.csv  task,job,arrival_ns,start_ns,end_ns,exec_ns,deadline_ns,cpu\n"
+	"                     start = first dispatch, exec = the job's execution time\n"
+	"      summary.json   mode \"simulate\", real_time false, per task the usual\n"
+	"                     counts and distributions plus \"preemptions\" and\n"
+	"                     \"migrations\"; top level \"simulation\": etm, seed, events\n"
+	"\n"
+	"    Execution-time models (--etm):\n"
+	"      wcet           every job runs its task's wcet (default)\n"
+	"      uniform        uniform in [bcet, wcet] (both required), seeded\n"
+	"      trace:RUN      each job's time drawn (uniformly, with replacement) from\n"
+	"                     the exec_ns measured for the same task name in RUN (a run\n"
+	"                     directory, trace directory or instance CSV): measured\n"
+	"                     behaviour replayed under another policy or load\n"
+	"    Random draws come from one splitmix64 stream per task, seeded by --seed and\n"
+	"    the task's name: the same seed gives the same simulation, on any machine.\n"
+	"\n"
+	"OPTIONS\n"
+	"    --scheduler NAME[:ARG]  use this scheduler instead of the file's\n"
+	"    --duration D            releases during D (e.g. 10s) instead of the file's\n"
+	"    --etm MODEL             wcet (default), uniform, trace:RUN\n"
+	"    --seed N                seed of the execution-time draws (default 1)\n"
+	"    --out DIR               the run directory (default runs/<name>-<UTC time>)\n"
+	"    --force                 reuse an existing DIR (rtframe's own files only)\n"
+	"    --set KEY=VALUE         override a value of the set (see rtframe check)\n"
+	"    --plugin FILE.so        load a scheduler or task kind first; repeatable\n"
+	"    --prio-range LO-HI      SCHED_FIFO band the fixed-priority plugins assign\n"
+	"                            from (default 10-89); decides ties between levels\n"
+	"    --quiet                 no console summary\n"
+	"    -h, --help              show this text\n"
+	"\n"
+	"EXIT STATUS\n"
+	"    0  simulated and written (deadline misses are results)\n"
+	"    1  the output could not be written\n"
+	"    2  bad input or usage: the file, an override, a scheduler that cannot be\n"
+	"       simulated, a task without wcet (or bcet for uniform), a trace without\n"
+	"       the task, an existing --out without --force\n"
+	"\n"
+	"EXAMPLES\n"
+	"    rtframe simulate configs/mixed-rm.yaml --out runs/sim-rm\n"
+	"    rtframe tcc runs/sim-rm\n"
+	"    rtframe simulate configs/mixed-rm.yaml --scheduler llf --duration 60s\n"
+	"    rtframe run configs/mixed-rm.yaml --out runs/real\n"
+	"    rtframe simulate configs/mixed-rm.yaml --scheduler edf --etm trace:runs/real\n";
+#pragma GCC diagnostic pop
+
+static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*bad = 1;
+		return NULL;
+	}
+	return argv[++*i];
+}
+
+static int parse_prio_range(const char *s, int *lo, int *hi)
+{
+	int a, b, n = 0;
+	if (!s || sscanf(s, "%d-%d%n", &a, &b, &n) != 2 || s[n] || a < 1 || b > 99 || a > b)
+		return -EINVAL;
+	*lo = a;
+	*hi = b;
+	return 0;
+}
+
+/* config.yaml through the run directory: the saver writes by path, so it gets the
+ * open .tmp file's /proc path (as run.c does). */
+static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
+			struct rtf_diag *diag)
+{
+	FILE *f = rtf_rundir_fopen(rd, "config.yaml", diag);
+	if (!f)
+		return -EIO;
+	char p[64], alt[PATH_MAX + 16];
+	snprintf(p, sizeof(p), "/proc/self/fd/%d", fileno(f));
+	if (access(p, W_OK) != 0) {
+		snprintf(alt, sizeof(alt), "%s/config.yaml.tmp", rd->path);
+		p[0] = 0;
+	}
+	int rc = rtf_config_save(set, p[0] ? p : alt, diag);
+	if (rc < 0) {
+		rtf_rundir_abort(rd, f, "config.yaml");
+		return rc;
+	}
+	if (fseek(f, 0, SEEK_END) != 0)
+		clearerr(f);
+	return rtf_rundir_commit(rd, f, "config.yaml", diag);
+}
+
+static int cmp_rec(const void *a, const void *b)
+{
+	const struct rtf_record *x = a, *y = b;
+	if (x->task != y->task)
+		return x->task < y->task ? -1 : 1;
+	return (x->job > y->job) - (x->job < y->job);
+}
+
+static int open_rundir(struct rtf_rundir *rd, const char *out, bool force,
+		       const struct rtf_taskset *set, struct rtf_diag *diag)
+{
+	if (out)
+		return rtf_rundir_create(rd, out, force, diag);
+	char base[PATH_MAX - 16], p[PATH_MAX];
+	int rc = rtf_rundir_default_path(base, sizeof(base), set->name);
+	if (rc < 0)
+		return rtf_diag_set(diag, rc, NULL, 0, "cannot make a default output path");
+	for (int k = 1; k < 100; k++) {
+		snprintf(p, sizeof(p), k == 1 ? "%s-sim" : "%s-sim-%d", base, k);
+		struct rtf_diag d2 = { "" };
+		rc = rtf_rundir_create(rd, p, false, &d2);
+		if (rc != RTF_E_EXISTS) {
+			if (rc < 0)
+				rtf_diag_set(diag, rc, NULL, 0, "%s", d2.msg);
+			return rc;
+		}
+	}
+	return rtf_diag_set(diag, RTF_E_EXISTS, NULL, 0, "%s-sim and 98 variants exist; use --out",
+			    base);
+}
+
+static int simulate_main(int argc, char **argv)
+{
+	const char *config = NULL, *scheduler = NULL, *out = NULL, *etm_spec = "wcet";
+	int64_t duration = 0;
+	uint64_t seed = 1;
+	bool force = false, quiet = false;
+	int bad = 0, rc = RTF_EXIT_USAGE, prio_lo = 10, prio_hi = 89;
+	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
+	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
+	size_t n_ov = 0, n_plugins = 0;
+	struct rtf_diag diag = { "" };
+	struct rtf_taskset *set = NULL;
+	struct rtf_recset rs, trace;
+	struct rtf_sim *sim = NULL;
+	struct rtf_rundir rd = { .fd = -1 };
+	uint64_t *skipped = NULL, *dropped = NULL;
+	char **extra = NULL;
+	rtf_recset_init(&rs);
+	rtf_recset_init(&trace);
+	if (!ov || !plugins) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	for (int i = 1; i < argc; i++) {
+		const char *v;
+		if (!strcmp(argv[i], "--force")) {
+			force = true;
+		} else if (!strcmp(argv[i], "--quiet")) {
+			quiet = true;
+		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad))) {
+			scheduler = v;
+		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad))) {
+			if (rtf_duration_parse(v, &duration) < 0 || duration <= 0) {
+				rc = rtf_cli_usage("simulate",
+						   "--duration '%s': expected a duration > 0 with a "
+						   "unit (10s, 500ms)",
+						   v);
+				goto out;
+			}
+		} else if ((v = opt_value(argc, argv, &i, "--etm", &bad))) {
+			etm_spec = v;
+		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad))) {
+			char *end;
+			errno = 0;
+			unsigned long long s = strtoull(v, &end, 10);
+			if (!*v || *v == '-' || *end || errno) {
+				rc = rtf_cli_usage("simulate",
+						   "--seed '%s': expected a non-negative integer", v);
+				goto out;
+			}
+			seed = s;
+		} else if ((v = opt_value(argc, argv, &i, "--out", &bad))) {
+			if (!*v) {
+				rc = rtf_cli_usage("simulate", "--out needs a directory name");
+				goto out;
+			}
+			out = v;
+		} else if ((v = opt_value(argc, argv, &i, "--prio-range", &bad))) {
+			if (parse_prio_range(v, &prio_lo, &prio_hi) < 0) {
+				rc = rtf_cli_usage("simulate",
+						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
+						   "HI <= 99",
+						   v);
+				goto out;
+			}
+		} else if ((v = opt_value(argc, argv, &i, "--set", &bad))) {
+			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
+				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+				goto out;
+			}
+			n_ov++;
+		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad))) {
+			plugins[n_plugins++] = v;
+		} else if (bad) {
+			rc = rtf_cli_usage("simulate", "option %s needs a value", argv[i]);
+			goto out;
+		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
+			config = argv[++i];
+		} else if (argv[i][0] == '-' && argv[i][1]) {
+			rc = rtf_cli_usage("simulate", "unknown option '%s'", argv[i]);
+			goto out;
+		} else if (!config) {
+			config = argv[i];
+		} else {
+			rc = rtf_cli_usage("simulate", "one CONFIG only (got '%s' and '%s')", config,
+					   argv[i]);
+			goto out;
+		}
+	}
+	if (!config) {
+		rc = rtf_cli_usage("simulate", "missing CONFIG (a YAML task-set file)");
+		goto out;
+	}
+	enum rtf_etm_kind etm;
+	const char *trace_path = NULL;
+	if (rtf_etm_parse(etm_spec, &etm, &trace_path, &diag) < 0) {
+		rc = rtf_cli_usage("simulate", "%s", diag.msg);
+		goto out;
+	}
+	if (scheduler) /* last, so it wins over any --set scheduler= */
+		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
+	for (size_t i = 0; i < n_plugins; i++) {
+		int prc = rtf_cli_plugin ? rtf_cli_plugin(plugins[i], &diag) : RTF_E_PLUGIN;
+		if (prc < 0) {
+			if (!rtf_cli_plugin)
+				rtf_diag_set(&diag, prc, plugins[i], 0,
+					     "this rtframe was built without plugin support");
+			rc = rtf_cli_bad_input(&diag, prc);
+			goto out;
+		}
+	}
+	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
+	if (lrc < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	if (duration)
+		set->duration_ns = duration; /* config.yaml records what was simulated */
+
+	const char *arg = NULL;
+	const struct rtf_sched_ops *ops = rtf_sched_resolve(set->scheduler, &arg, &diag);
+	if (!ops) {
+		rc = rtf_cli_bad_input(&diag, -EINVAL);
+		goto out;
+	}
+	if (RTF_SCHED_HAS(ops, configure) && (lrc = ops->configure(arg, &diag)) < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	struct rtf_sched_ctx ctx = { .prio_min = prio_lo, .prio_max = prio_hi, .arg = arg,
+				     .partition = set->partition, .set = set };
+	if ((lrc = rtf_sched_assign(ops, set, &ctx, &diag)) < 0) {
+		if (lrc == RTF_E_NOTSUP && !diag.msg[0])
+			rtf_diag_set(&diag, lrc, set->path, 0,
+				     "scheduler '%s' has no assign op", ops->name);
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	if (trace_path && (lrc = rtf_recset_load(trace_path, &trace, &diag)) < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	struct rtf_sim_opts so = { .duration_ns = set->duration_ns, .seed = seed, .etm = etm,
+				   .trace = trace_path ? &trace : NULL };
+	struct rtf_sim_result res;
+	if (!(sim = rtf_sim_create())) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	struct timespec w0, w1;
+	clock_gettime(CLOCK_MONOTONIC, &w0);
+	if ((lrc = rtf_sim_exec(sim, set, ops, &so, &rs, &res, &diag)) < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	clock_gettime(CLOCK_MONOTONIC, &w1);
+	qsort(rs.rec, rs.n, sizeof(*rs.rec), cmp_rec); /* as instances.csv of a run */
+
+	/* the run directory */
+	if ((lrc = open_rundir(&rd, out, force, set, &diag)) < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	const unsigned n = set->n_tasks;
+	skipped = calloc(n ? n : 1, sizeof(*skipped));
+	dropped = calloc(n ? n : 1, sizeof(*dropped));
+	extra = calloc(n ? n : 1, sizeof(*extra));
+	if (!skipped || !dropped || !extra) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
+	for (unsigned i = 0; i < n; i++) {
+		skipped[i] = res.task[i].skipped;
+		dropped[i] = res.task[i].dropped;
+		if (asprintf(&extra[i], ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64,
+			     res.task[i].preemptions, res.task[i].migrations) < 0) {
+			extra[i] = NULL;
+			rc = rtf_cli_bad_input(NULL, -ENOMEM);
+			goto out;
+		}
+	}
+	char top[512];
+	double wall_s = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
+	snprintf(top, sizeof(top),
+		 ",\"simulation\":{\"etm\":\"%s\",\"seed\":%" PRIu64 ",\"events\":%" PRIu64
+		 ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64
+		 ",\"wall_s\":%.6f},\"seed\":%" PRIu64,
+		 rtf_etm_name(etm), seed, res.events, res.preemptions, res.migrations, wall_s,
+		 seed);
+	struct rtf_summary_meta meta = {
+		.mode = "simulate",
+		.scheduler = set->scheduler,
+		.duration_ns = set->duration_ns,
+		.elapsed_ns = res.end_ns,
+		.real_time = false,
+		.skipped = skipped,
+		.dropped = dropped,
+		.extra_json = top,
+		.task_extra_json = (const char *const *)extra,
+	};
+	int wrc = write_config(&rd, set, &diag);
+	FILE *f = NULL;
+	if (wrc == 0) {
+		f = rtf_rundir_fopen(&rd, "instances.csv", &diag);
+		if (!f)
+			wrc = -EIO;
+		else if ((wrc = rtf_recset_write_csv(&rs, f)) < 0) {
+			rtf_rundir_abort(&rd, f, "instances.csv");
+			rtf_diag_set(&diag, wrc, NULL, 0, "%s/instances.csv: cannot write: %s",
+				     rd.path, strerror(-wrc));
+		} else {
+			wrc = rtf_rundir_commit(&rd, f, "instances.csv", &diag);
+		}
+	}
+	if (wrc == 0) {
+		f = rtf_rundir_fopen(&rd, "summary.json", &diag);
+		if (!f)
+			wrc = -EIO;
+		else if ((wrc = rtf_summary_write_json(f, &meta, set, &rs)) < 0) {
+			rtf_rundir_abort(&rd, f, "summary.json");
+			rtf_diag_set(&diag, wrc, NULL, 0, "%s/summary.json: cannot write: %s",
+				     rd.path, rtf_strerror(wrc));
+		} else {
+			wrc = rtf_rundir_commit(&rd, f, "summary.json", &diag);
+		}
+	}
+	if (wrc < 0) {
+		fprintf(stderr, "rtframe: %s\n", diag.msg[0] ? diag.msg : rtf_strerror(wrc));
+		rc = RTF_EXIT_FAIL;
+		goto out;
+	}
+	if (!quiet) {
+		rtf_summary_print(stdout, &meta, set, &rs);
+		char d[32];
+		rtf_duration_human(res.end_ns, d, sizeof(d));
+		printf("simulated %s: %" PRIu64 " jobs, %" PRIu64 " misses, %" PRIu64
+		       " skipped, %" PRIu64 " preemptions, %" PRIu64 " migrations (%s, %.3f s)\n",
+		       d, res.jobs, res.misses, res.skipped, res.preemptions, res.migrations,
+		       ops->name, wall_s);
+	}
+	printf("simulation written to %s\n", rd.path);
+	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
+out:
+	if (rd.fd >= 0)
+		rtf_rundir_close(&rd);
+	for (unsigned i = 0; extra && set && i < set->n_tasks; i++)
+		free(extra[i]);
+	free(extra);
+	free(skipped);
+	free(dropped);
+	rtf_sim_destroy(sim);
+	rtf_recset_free(&rs);
+	rtf_recset_free(&trace);
+	rtf_taskset_free(set);
+	free(ov);
+	free(plugins);
+	return rc;
+}
+
+const struct rtf_cmd rtf_cmd_simulate = {
+	.name = "simulate",
+	.summary = "simulate a task set (discrete events) into a run directory",
+	.help = help,
+	.main = simulate_main,
+};
