@@ -964,13 +964,9 @@ static void json_num(FILE *out, double v)
 		fputs("null", out);
 }
 
-void rtf_check_report_write_json(FILE *out, const struct rtf_check_report *rep,
-				 const struct rtf_taskset *set, const char *extra_members)
+void rtf_check_report_write_members(FILE *out, const struct rtf_check_report *rep,
+				    const struct rtf_taskset *set)
 {
-	fputs("{\"file_version\": 1, \"scheduler\": ", out);
-	rtf_json_str(out, rep->scheduler ? rep->scheduler : "");
-	fputs(", \"utilization\": ", out);
-	json_num(out, rep->utilization);
 	fputs(", \"tests\": [", out);
 	for (unsigned i = 0; i < rep->n_tests; i++) {
 		const struct rtf_check_test *t = &rep->tests[i];
@@ -1013,7 +1009,45 @@ void rtf_check_report_write_json(FILE *out, const struct rtf_check_report *rep,
 		fputs(", \"note\": ", out);
 		rtf_json_str(out, rep->note);
 	}
+}
+
+void rtf_check_report_write_json(FILE *out, const struct rtf_check_report *rep,
+				 const struct rtf_taskset *set, const char *extra_members)
+{
+	fputs("{\"file_version\": 1, \"scheduler\": ", out);
+	rtf_json_str(out, rep->scheduler ? rep->scheduler : "");
+	fputs(", \"utilization\": ", out);
+	json_num(out, rep->utilization);
+	rtf_check_report_write_members(out, rep, set);
 	if (extra_members)
 		fputs(extra_members, out);
 	fputs("}\n", out);
+}
+
+int rtf_analysis_check_set(struct rtf_taskset *set, struct rtf_check_report *rep,
+			   struct rtf_diag *diag)
+{
+	memset(rep, 0, sizeof(*rep));
+	const char *arg = NULL;
+	int rc = -EINVAL;
+	const struct rtf_sched_ops *ops = rtf_sched_resolve(set->scheduler, &arg, diag);
+	if (ops && RTF_SCHED_HAS(ops, configure))
+		rc = ops->configure(arg, diag);
+	else if (ops)
+		rc = 0;
+	struct rtf_sched_ctx ctx = { .prio_min = 10, .prio_max = 89, .arg = arg,
+				     .partition = set->partition, .set = set };
+	if (rc == 0)
+		rc = rtf_sched_assign(ops, set, &ctx, diag);
+	if (rc == 0)
+		return rtf_analysis_run(set, ops, rep);
+	/* a report that says why nothing was analysed */
+	if (rtf_check_report_init(rep, set->n_tasks) < 0)
+		return -ENOMEM;
+	rep->scheduler = set->scheduler;
+	rep->utilization = rtf_taskset_util(set);
+	snprintf(rep->note, sizeof(rep->note), "the scheduler could not assign the set: %s",
+		 diag->msg[0] ? diag->msg : rtf_strerror(rc));
+	rep->schedulable = RTF_SCHEDULABLE_UNKNOWN;
+	return rc;
 }

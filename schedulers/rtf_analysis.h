@@ -140,7 +140,7 @@ struct rtf_check_report {
 	const int *global_cpus; /* the set's cpus, for the report of a global group */
 	unsigned n_global_cpus;
 	enum rtf_schedulable schedulable;
-	char note[256];         /* e.g. "no test applies to a best-effort policy" */
+	char note[1152];        /* e.g. "no test applies to a best-effort policy" */
 };
 
 int rtf_check_report_init(struct rtf_check_report *rep, unsigned n_tasks);
@@ -183,5 +183,17 @@ void rtf_check_report_print(FILE *out, const struct rtf_check_report *rep,
  * NULL) before the closing brace, and a newline. */
 void rtf_check_report_write_json(FILE *out, const struct rtf_check_report *rep,
 				 const struct rtf_taskset *set, const char *extra_members);
+/* Only the members after "utilization" (", \"tests\": ..." up to "note"), each
+ * starting with a comma: for a caller that writes the object's other members. */
+void rtf_check_report_write_members(FILE *out, const struct rtf_check_report *rep,
+				    const struct rtf_taskset *set);
+
+/* `rtframe check`'s step in one call: resolve set->scheduler ("NAME:ARG"), configure
+ * and assign it with the default --prio-range band (10..89) and the set's partition,
+ * then rtf_analysis_run. When the plugin refuses the set (e.g. edf without wcet),
+ * returns its error with diag, and rep still holds a valid report (no tests,
+ * "unknown", note = the message); free rep with rtf_check_report_free either way. */
+int rtf_analysis_check_set(struct rtf_taskset *set, struct rtf_check_report *rep,
+			   struct rtf_diag *diag);
 
 #endif
