@@ -48,6 +48,9 @@ ninja -C "$build"
 logs="$build/sanitizer-logs"
 rm -rf "$logs"
 mkdir -p "$logs"
+chmod 1777 "$logs"   # tests that drop root privileges must still write their reports
+# rtf_test.h cases run ~2-3x slower under ASan: scale their per-case timeout as well
+export RTF_TEST_TIMEOUT=${RTF_TEST_TIMEOUT:-180}
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:log_path=$logs/asan:log_exe_name=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan:log_exe_name=1${UBSAN_OPTIONS:+:$UBSAN_OPTIONS}"
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}"

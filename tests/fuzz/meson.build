@@ -26,6 +26,10 @@ if config_sources.length() > 0
   }
 endif
 
+# replays inherit the caller's sanitizer options (tests/sanitize.sh sets log_path);
+# libFuzzer needs UBSan to halt, or undefined behaviour would not count as a crash
+replay_env = environment()
+replay_env.set('RTF_SOURCE_ROOT', meson.project_source_root())
 fuzz_env = environment()
 fuzz_env.set('RTF_SOURCE_ROOT', meson.project_source_root())
 fuzz_env.set('ASAN_OPTIONS', 'detect_leaks=1:abort_on_error=1')
@@ -38,7 +42,7 @@ foreach name, t : fuzz_targets
     build_by_default : true)
   test('fuzz-replay-' + name, replay,
     args : [fuzz_src_dir / 'regressions' / name, fuzz_src_dir / 'corpus' / name],
-    env : fuzz_env, suite : 'fuzz-replay', timeout : 120)
+    env : replay_env, suite : 'fuzz-replay', timeout : 120)
 endforeach
 
 if get_option('fuzz')
