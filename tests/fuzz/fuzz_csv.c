@@ -13,7 +13,8 @@
  *            records in the same order;
  *   consumers: rtf_recset_sort and rtf_task_stats (what `rtframe tcc` runs on a
  *            CSV it accepted) run on the set without undefined behaviour, and each
- *            task's stats count its jobs and order min <= p50 <= p99 <= max.
+ *            task's stats count its jobs, order min <= p50 <= p99 <= max, and
+ *            give no negative execution, response or release latency.
  */
 #include <limits.h>
 #include <stdio.h>
@@ -82,10 +83,15 @@ static void check_stats(const struct rtf_recset *rs)
 		RTF_FUZZ_ASSERT(st.jobs == n, "stats: %zu jobs, counted %zu", st.jobs, n);
 		RTF_FUZZ_ASSERT(st.misses <= st.jobs, "stats: more misses than jobs");
 		const struct rtf_dist *d[] = { &st.exec, &st.response, &st.latency };
-		for (int k = 0; k < 3; k++)
+		for (int k = 0; k < 3; k++) {
 			RTF_FUZZ_ASSERT(d[k]->min <= d[k]->p50 && d[k]->p50 <= d[k]->p90 &&
 						d[k]->p90 <= d[k]->p99 && d[k]->p99 <= d[k]->max,
 					"stats: percentiles out of order");
+			/* c >= 0, f - l >= 0 and s - l >= 0 hold for every accepted record */
+			RTF_FUZZ_ASSERT(d[k]->min >= 0, "stats: %s min %lld < 0 (overflow?)",
+					k == 0 ? "exec" : k == 1 ? "response" : "latency",
+					(long long)d[k]->min);
+		}
 	}
 }
 
