@@ -11,10 +11,12 @@
  *            data, only a line's trailing ones are line ending);
  *   round trip: rtf_recset_write_csv of the set, read again, gives the same
  *            records in the same order;
- *   consumers: rtf_recset_sort and rtf_task_stats (what `rtframe tcc` runs on a
- *            CSV it accepted) run on the set without undefined behaviour, and each
- *            task's stats count its jobs, order min <= p50 <= p99 <= max, and
- *            give no negative execution, response or release latency.
+ *   consumers: what `rtframe tcc FILE --json` runs on a CSV it accepted
+ *            (rtf_recset_sort, rtf_task_stats, rtf_tcc_task_analyze and the text
+ *            and JSON reports) runs without undefined behaviour; each task's stats
+ *            count its jobs, order min <= p50 <= p99 <= max, and give no negative
+ *            execution, response or release latency; the analysis accepts the set
+ *            and its JSON report is valid JSON (no nan/inf).
  */
 #include <limits.h>
 #include <stdio.h>
@@ -23,6 +25,7 @@
 
 #include "fuzz_util.h"
 #include "rtf_record.h"
+#include "rtf_tcc.h"
 
 static void check_set(const struct rtf_recset *rs)
 {
@@ -95,6 +98,148 @@ static void check_stats(const struct rtf_recset *rs)
 	}
 }
 
+/* A strict JSON (RFC 8259) recogniser: returns the end of the value at p, or NULL. */
+static const char *json_ws(const char *p)
+{
+	while (*p == ' ' || *p == '\n' || *p == '\t' || *p == '\r')
+		p++;
+	return p;
+}
+
+static const char *json_value(const char *p, int depth);
+
+static const char *json_string(const char *p)
+{
+	if (*p++ != '"')
+		return NULL;
+	for (; *p != '"'; p++) {
+		if ((unsigned char)*p < 0x20)
+			return NULL; /* includes the terminating NUL */
+		if (*p != '\\')
+			continue;
+		p++;
+		if (*p == 'u') {
+			for (int i = 1; i <= 4; i++)
+				if (!strchr("0123456789abcdefABCDEF", p[i]) || !p[i])
+					return NULL;
+			p += 4;
+		} else if (!*p || !strchr("\"\\/bfnrt", *p)) {
+			return NULL;
+		}
+	}
+	return p + 1;
+}
+
+static const char *json_digits(const char *p)
+{
+	if (*p < '0' || *p > '9')
+		return NULL;
+	while (*p >= '0' && *p <= '9')
+		p++;
+	return p;
+}
+
+static const char *json_number(const char *p)
+{
+	if (*p == '-')
+		p++;
+	if (*p == '0')
+		p++;
+	else if (!(p = json_digits(p)))
+		return NULL;
+	if (*p == '.' && !(p = json_digits(p + 1)))
+		return NULL;
+	if (*p == 'e' || *p == 'E') {
+		p++;
+		if (*p == '+' || *p == '-')
+			p++;
+		if (!(p = json_digits(p)))
+			return NULL;
+	}
+	return p;
+}
+
+static const char *json_members(const char *p, char close, int depth)
+{
+	p = json_ws(p + 1);
+	if (*p == close)
+		return p + 1;
+	for (;;) {
+		if (close == '}') {
+			if (!(p = json_string(p)))
+				return NULL;
+			p = json_ws(p);
+			if (*p++ != ':')
+				return NULL;
+		}
+		if (!(p = json_value(p, depth + 1)))
+			return NULL;
+		p = json_ws(p);
+		if (*p == close)
+			return p + 1;
+		if (*p++ != ',')
+			return NULL;
+		p = json_ws(p);
+	}
+}
+
+static const char *json_value(const char *p, int depth)
+{
+	p = json_ws(p);
+	if (depth > 64)
+		return NULL;
+	switch (*p) {
+	case '{':
+		return json_members(p, '}', depth);
+	case '[':
+		return json_members(p, ']', depth);
+	case '"':
+		return json_string(p);
+	case 't':
+		return strncmp(p, "true", 4) == 0 ? p + 4 : NULL;
+	case 'f':
+		return strncmp(p, "false", 5) == 0 ? p + 5 : NULL;
+	case 'n':
+		return strncmp(p, "null", 4) == 0 ? p + 4 : NULL;
+	default:
+		return json_number(p);
+	}
+}
+
+static void check_tcc(const struct rtf_recset *rs, const char *path)
+{
+	FILE *null = fopen("/dev/null", "w");
+	if (!null)
+		abort();
+	for (unsigned ti = 0; ti < rs->n_tasks; ti++) {
+		struct rtf_tcc_params par = RTF_TCC_PARAMS_DEFAULT;
+		struct rtf_tcc_task t;
+		struct rtf_diag diag = { "" };
+		int rc = rtf_tcc_task_analyze(rs, ti, &par, path, &t, &diag);
+		RTF_FUZZ_ASSERT(rc == 0, "rtf_tcc_task_analyze(%u) = %d on an accepted CSV: %s", ti,
+				rc, diag.msg);
+		char *json = NULL;
+		size_t len = 0;
+		FILE *m = open_memstream(&json, &len);
+		if (!m)
+			abort();
+		rtf_tcc_report_json(m, &t);
+		fclose(m);
+		const char *end = json_value(json, 0);
+		RTF_FUZZ_ASSERT(end && *json_ws(end) == '\0',
+				"task %s: JSON report is not valid JSON near offset %td: %.300s",
+				t.name, end ? end - json : (ptrdiff_t)-1, json);
+		free(json);
+		rtf_tcc_report_text(null, &t);
+		char line[512];
+		rtf_tcc_conclusion(&t, line, sizeof(line));
+		RTF_FUZZ_ASSERT(line[0] && !strchr(line, '\n'), "task %s: conclusion \"%s\"",
+				t.name, line);
+		rtf_tcc_task_free(&t);
+	}
+	fclose(null);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	char path[4096];
@@ -135,6 +280,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	rtf_recset_free(&rs2);
 
 	check_stats(&rs);
+	check_tcc(&rs, path);
 	rtf_recset_sort(&rs);
 	check_stats(&rs);
 	rtf_recset_free(&rs);
