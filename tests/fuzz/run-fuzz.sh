@@ -3,6 +3,7 @@
 #
 # Usage: tests/fuzz/run-fuzz.sh [--build-dir DIR] [--time SECONDS] [--keep-going]
 #                               [--jobs N] [TARGET...]
+#        tests/fuzz/run-fuzz.sh --suite [--build-dir DIR]
 #   --build-dir DIR  fuzz build directory (default: build-fuzz under the source root);
 #                    configured when missing with clang, -Dfuzz=true, ASan + UBSan and
 #                    -fsanitize=fuzzer-no-link on every library (coverage feedback)
@@ -11,6 +12,9 @@
 #                    crash and collect every crashing input, for long campaigns
 #   --jobs N         fork-mode workers (default 1; implies --keep-going)
 #   TARGET           duration, csv, config, override (default: every harness built)
+#   --suite          what CI runs: configure DIR if needed, then
+#                    `meson test -C DIR --suite fuzz` (20 s per harness, see
+#                    tests/fuzz/meson.build), closing with "N passed, N failed"
 #
 # Inputs libFuzzer finds accumulate in DIR/tests/fuzz/corpus-TARGET (a copy of
 # tests/fuzz/corpus/TARGET; the source tree is never written); the regression inputs
@@ -27,6 +31,7 @@ build="$src/build-fuzz"
 time=60
 fork=0
 jobs=1
+suite=0
 targets=()
 while [ $# -gt 0 ]; do
 	case "$1" in
@@ -34,7 +39,8 @@ while [ $# -gt 0 ]; do
 	--time) time=$2; shift ;;
 	--keep-going) fork=1 ;;
 	--jobs) jobs=$2; fork=1; shift ;;
-	-h|--help) sed -n '2,24p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+	--suite) suite=1 ;;
+	-h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
 	-*) echo "run-fuzz.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
 	*) targets+=("$1") ;;
 	esac
@@ -48,6 +54,16 @@ if [ ! -f "$build/build.ninja" ]; then
 		-Dc_args=-fsanitize=fuzzer-no-link -Dc_link_args=-fsanitize=fuzzer-no-link
 fi
 fz="$build/tests/fuzz"
+if [ "$suite" -eq 1 ]; then
+	rc=0
+	meson test -C "$build" --suite fuzz --print-errorlogs || rc=$?
+	json="$build/meson-logs/testlog.json"
+	ok=$(grep -c '"result": "OK"' "$json" || true)
+	bad=$(grep -c -E '"result": "(FAIL|TIMEOUT|ERROR)"' "$json" || true)
+	[ "$rc" -ne 0 ] && [ "${bad:-0}" -eq 0 ] && bad=1
+	echo "${ok:-0} passed, ${bad:-0} failed"
+	exit $((bad > 0 ? 1 : 0))
+fi
 if [ ${#targets[@]} -eq 0 ]; then
 	for t in duration csv config override; do
 		# only harnesses this build defines (config/override need the YAML loader)
