@@ -32,7 +32,9 @@
  * Guarantees: deterministic - the same set, options and seed give the same result
  * on any machine and thread count (execution times come from a per-task
  * splitmix64 stream seeded by (seed, task name)); no allocation per event or job
- * (memory is sized when a run starts; records are reserved up front); an engine
+ * (memory is sized when a run starts; room for the records of every release is
+ * reserved up front, except with a stop condition, where it starts small and
+ * doubles when full); an engine
  * (struct rtf_sim) is used by one thread at a time, and any number of engines may
  * run in parallel.
  */

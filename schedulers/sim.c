@@ -89,6 +89,7 @@ struct rtf_sim {
 	struct rtf_recset *rs;
 	struct rtf_sim_result *res;
 	int64_t dur;            /* releases happen before this time */
+	int rec_err;            /* records could not grow */
 };
 
 /* ---- heaps ------------------------------------------------------------------ */
@@ -370,8 +371,12 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 			.exec_ns = t->job.exec_ns,
 			.deadline_ns = t->job.deadline_ns,
 		};
-		/* room was reserved for every release: this cannot allocate */
-		s->rs->rec[s->rs->n++] = r;
+		/* room for every release up to the horizon was reserved; only a run that
+		 * stops early (stop_at_idle, a miss) reserves less and grows by doubling */
+		if (s->rs->n == s->rs->cap && rtf_recset_reserve(s->rs, s->rs->cap + 1) < 0)
+			s->rec_err = -ENOMEM;
+		else
+			s->rs->rec[s->rs->n++] = r;
 	}
 	if (s->ops->on_complete)
 		s->ops->on_complete(&t->job, now);
@@ -646,8 +651,11 @@ static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct 
 	return 0;
 }
 
-static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int64_t dur)
+static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int64_t dur,
+			   const struct rtf_sim_opts *o)
 {
+	if (o->horizon_ns > 0 && o->horizon_ns < dur)
+		dur = o->horizon_ns + 1;
 	size_t total = 0;
 	for (unsigned i = 0; i < set->n_tasks; i++) {
 		const struct rtf_task *t = &set->tasks[i];
@@ -658,6 +666,8 @@ static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int
 		if (t->offset_ns < dur)
 			total += (size_t)((dur - t->offset_ns - 1) / t->period_ns + 1);
 	}
+	if ((o->stop_at_idle || o->stop_at_first_miss) && total > 4096)
+		total = 4096; /* it usually stops long before; grows if not */
 	return rtf_recset_reserve(s->rs, total);
 }
 
@@ -681,7 +691,8 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	s->rs = rs;
 	s->res = res;
 	s->dur = dur;
-	if (rs && (rc = reserve_records(s, set, dur)) < 0)
+	s->rec_err = 0;
+	if (rs && (rc = reserve_records(s, set, dur, o)) < 0)
 		return rc;
 	res->n_tasks = set->n_tasks;
 	res->task = s->st;
@@ -773,5 +784,8 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	}
 	res->stopped_at_miss = o->stop_at_first_miss && res->misses > 0;
 	res->end_ns = now;
+	if (s->rec_err)
+		return rtf_diag_set(diag, s->rec_err, NULL, 0,
+				    "out of memory for the simulation's records");
 	return 0;
 }

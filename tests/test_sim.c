@@ -528,7 +528,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 				T[i] = (double)g[i].T / MS;
 				D[i] = (double)g[i].D / MS;
 			}
-			fx_make(&f, 6, C, T, D, 1, 1e6);
+			fx_make(&f, 6, C, T, D, 1, 1e5); /* releases during 100 s */
 			for (int i = 0; i < 6; i++) { /* exact ns, not via double ms */
 				f.tasks[i].wcet_ns = g[i].C;
 				f.tasks[i].period_ns = g[i].T;
@@ -550,6 +550,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 			struct rtf_recset rs;
 			rtf_recset_init(&rs);
 			RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o, &rs, &res, &d), 0);
+			RTF_CMP_INT(res.end_ns, <, f.set.duration_ns);
 			int sim_ok = res.misses == 0;
 			agree_rm += sim_ok == rta;
 			rm_yes += rta;
@@ -561,10 +562,10 @@ RTF_TEST(simulation_agrees_with_analysis)
 			assign(&f, "edf");
 			int qpa = rtf_qpa(6, Cs, Ts, Ds, 0, NULL, NULL);
 			RTF_CMP_INT(qpa, >=, 0);
-			struct rtf_sim_opts o2 = { .stop_at_first_miss = true, .stop_at_idle = true,
-						   .horizon_ns = 1000 * RTF_NS_PER_S };
+			struct rtf_sim_opts o2 = { .stop_at_first_miss = true, .stop_at_idle = true };
 			RTF_EQ_INT(rtf_sim_exec(sim, &f.set, edf, &o2, NULL, &res, &d), 0);
-			RTF_ASSERT(!res.truncated);
+			/* the busy period (or the miss) came before releases stopped */
+			RTF_CMP_INT(res.end_ns, <, f.set.duration_ns);
 			agree_edf += (res.misses == 0) == qpa;
 		}
 	}
