@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rtf_analysis.h"
 #include "rtf_cmd.h"
 #include "rtf_config.h"
 #include "rtf_task.h"
@@ -29,6 +30,17 @@ static const char help[] =
 	"    every task with its kind, C (wcet), T (period), D (deadline, = T when not\n"
 	"    given), offset, cpu, priority and utilization C/T, then the total\n"
 	"    utilization, the scheduler and the CPUs. Nothing is run.\n"
+	"\n"
+	"    Then the schedulability analysis of the set under its scheduler, per CPU\n"
+	"    after the plugin's assignment (pinned or partitioned tasks: per CPU;\n"
+	"    unpinned tasks on several CPUs: global). Fixed priorities (rm, dm, fifo):\n"
+	"    the Liu & Layland and hyperbolic bounds (both need D = T and rate-monotonic\n"
+	"    priorities) and exact response-time analysis with the set's jitter and\n"
+	"    blocking; EDF (edf, and llf on one CPU): U <= 1 (exact for D = T) and the\n"
+	"    processor-demand test QPA; global scheduling: the GFB bound, else\n"
+	"    inconclusive. Each test says pass, fail or inconclusive and whether it is\n"
+	"    sufficient, exact or necessary; the set is schedulable yes / no / unknown\n"
+	"    (see schedulers/rtf_analysis.h for the rules).\n"
 	"\n"
 	"    The file is checked strictly: unknown keys, missing required keys, wrong\n"
 	"    types, integers with junk or out of range, lists of the wrong length, an\n"
@@ -58,13 +70,19 @@ static const char help[] =
 	"    --json\n"
 	"        Print {\"file_version\": 1, \"name\", \"scheduler\", \"utilization\",\n"
 	"        \"tasks\": [{\"task\", \"kind\", \"wcet_ns\", \"period_ns\", \"deadline_ns\",\n"
-	"        \"utilization\", ...}], ...} instead of the table.\n"
+	"        \"utilization\", ...}], ..., \"tests\": [{\"name\", \"verdict\":\n"
+	"        \"pass\"|\"fail\"|\"inconclusive\", \"kind\", \"cpus\", ...}],\n"
+	"        \"response_time_ns\": {TASK: ns | null}, \"schedulable\":\n"
+	"        \"yes\"|\"no\"|\"unknown\"} instead of the tables (tests: liu-layland,\n"
+	"        hyperbolic, rta, edf-utilization, qpa, gfb; null: no response time\n"
+	"        within the deadline).\n"
 	"    -h, --help\n"
 	"        Show this text.\n"
 	"\n"
 	"EXIT STATUS\n"
-	"    0  the task set is valid\n"
-	"    2  bad input (the file, an override, a plugin) or usage\n"
+	"    0  the task set is valid (whatever the analysis concludes)\n"
+	"    2  bad input (the file, an override, a plugin, a set the scheduler cannot\n"
+	"       assign, e.g. edf without wcet) or usage\n"
 	"\n"
 	"EXAMPLES\n"
 	"    rtframe check configs/paper.yaml\n"
@@ -221,6 +239,22 @@ static int check_main(int argc, char **argv)
 	/* 3. schedulability analysis: see schedulers/rtf_analysis.h
 	 *    (per-CPU tests after the policy's assign; with --json, members are added
 	 *    to the object before json_end closes it) */
+	struct rtf_check_report rep;
+	int arc = rtf_analysis_check_set(set, &rep, &diag);
+	if (json)
+		rtf_check_report_write_members(stdout, &rep, set);
+	else if (arc == 0) {
+		fputc('\n', stdout);
+		rtf_check_report_print(stdout, &rep, set);
+	}
+	rtf_check_report_free(&rep);
+	if (arc < 0) { /* the plugin refused the set: still valid JSON, then the error */
+		if (json)
+			json_end(stdout);
+		fflush(stdout);
+		rc = rtf_cli_bad_input(&diag, arc);
+		goto out;
+	}
 
 	if (json)
 		json_end(stdout);

@@ -736,6 +736,34 @@ static void global_group(const struct rtf_taskset *set, const struct group *g,
 			       "U = %.4f > m = %u processors", u, m);
 		return;
 	}
+	if (n <= m) {
+		/* At most one active job per task and no more tasks than CPUs: a work-
+		 * conserving global scheduler gives every job a CPU at its release, so
+		 * R_i = C_i + J_i (+ B_i, which makes it an upper bound). */
+		int ok = 1, blk = 0;
+		unsigned bad_k = 0;
+		for (unsigned k = 0; k < n; k++) {
+			int64_t R = a->C[k] + a->J[k] + a->B[k];
+			blk |= a->B[k] != 0;
+			rep->response_ns[g->idx[k]] = R <= a->D[k] ? R : RTF_RESPONSE_NONE;
+			if (R > a->D[k] && ok) {
+				ok = 0;
+				bad_k = k;
+			}
+		}
+		if (ok)
+			add_group_test(rep, "rta", blk ? RTF_TEST_SUFFICIENT : RTF_TEST_EXACT,
+				       RTF_VERDICT_PASS, g, u, NAN, NAN,
+				       "%u task%s on %u CPUs: every job gets a CPU at its release, "
+				       "R = C + J%s <= D",
+				       n, n == 1 ? "" : "s", m, blk ? " + B" : "");
+		else
+			add_group_test(rep, "rta", blk ? RTF_TEST_SUFFICIENT : RTF_TEST_EXACT,
+				       blk ? RTF_VERDICT_INCONCLUSIVE : RTF_VERDICT_FAIL, g, u, NAN,
+				       NAN, "task '%s': C + J%s > D even with a CPU of its own",
+				       set->tasks[g->idx[bad_k]].name, blk ? " + B" : "");
+		return;
+	}
 	if (jb) {
 		add_group_test(rep, "gfb", RTF_TEST_SUFFICIENT, RTF_VERDICT_INCONCLUSIVE, g, u, NAN,
 			       NAN, "release jitter or blocking is not modelled by the global bound");

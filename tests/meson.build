@@ -92,7 +92,8 @@ test('sched', test_sched_exe, env : test_env, timeout : 120, suite : 'sched',
 sim_test_deps = [sched_dep, core_dep, tcc_dep, m_dep, thread_dep, openmp_dep, test_dep]
 test_analysis_exe = executable('test_analysis', 'test_analysis.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
-test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim')
+test('analysis', test_analysis_exe, env : test_env, timeout : 60, suite : 'sim',
+  depends : [rtframe_exe])
 test_sim_exe = executable('test_sim', 'test_sim.c',
   include_directories : [inc, config_inc], dependencies : sim_test_deps)
 test('sim', test_sim_exe, env : test_env, timeout : 120, suite : 'sim',

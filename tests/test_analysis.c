@@ -369,9 +369,9 @@ RTF_TEST(check_partitioned_and_global)
 	RTF_EQ_STR(rtf_schedulable_name(rep.schedulable), "yes");
 	rtf_check_report_free(&rep);
 
-	/* u = 0.9 x 2: the bound fails -> inconclusive, unknown */
-	double C3[] = { 9, 9 };
-	fx_make(&f, 2, C3, T2, NULL, 2);
+	/* u = 0.9, 0.9, 0.1: U = 1.9 > 2 - 0.9 = 1.1, the bound fails -> inconclusive */
+	double C3[] = { 9, 9, 1 };
+	fx_make(&f, 3, C3, T2, NULL, 2);
 	analyse(&f, "edf", &rep);
 	VERDICT(&rep, "gfb", -1, "inconclusive");
 	RTF_EQ_STR(rtf_schedulable_name(rep.schedulable), "unknown");
@@ -382,6 +382,22 @@ RTF_TEST(check_partitioned_and_global)
 	analyse(&f, "rm", &rep);
 	VERDICT(&rep, "gfb", -1, "fail");
 	RTF_EQ_STR(rtf_schedulable_name(rep.schedulable), "no");
+	rtf_check_report_free(&rep);
+
+	/* no more tasks than CPUs: every job has a CPU, R = C: exact even where GFB
+	 * (2 - 0.9 = 1.1 < U = 1.775) would be inconclusive */
+	fx_make(&f, 2, (double[]){ 9, 7 }, (double[]){ 10, 8 }, NULL, 2);
+	analyse(&f, "edf", &rep);
+	VERDICT(&rep, "rta", -1, "pass");
+	RTF_EQ_INT(rep.response_ns[0], 9 * MS);
+	RTF_EQ_INT(rep.response_ns[1], 7 * MS);
+	RTF_EQ_STR(rtf_schedulable_name(rep.schedulable), "yes");
+	rtf_check_report_free(&rep);
+	fx_make(&f, 1, (double[]){ 9 }, (double[]){ 10 }, NULL, 2);
+	f.tasks[0].jitter_ns = 2 * MS; /* C + J = 11 > D = 10 */
+	analyse(&f, "rm", &rep);
+	VERDICT(&rep, "rta", -1, "fail");
+	RTF_EQ_INT(rep.response_ns[0], RTF_RESPONSE_NONE);
 	rtf_check_report_free(&rep);
 
 	/* mixed: one pinned, two global on the same CPUs -> inconclusive everywhere */
@@ -556,6 +572,56 @@ RTF_TEST(check_set_one_call)
 	f.set.scheduler = "nosuch";
 	RTF_CMP_INT(rtf_analysis_check_set(&f.set, &rep, &d), <, 0);
 	rtf_check_report_free(&rep);
+}
+
+/* `rtframe check` prints the analysis (text, and the JSON members). */
+RTF_TEST(cli_check_reports_the_analysis)
+{
+	const char *tmp = rtf_test_tmpdir();
+	char path[512], cmd[2048];
+	static char out[1 << 16];
+	snprintf(path, sizeof(path), "%s/bw.yaml", tmp);
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f);
+	/* Burns & Wellings again, as load tasks on one CPU, plus a task without wcet
+	 * for the second part */
+	fputs("name: bw\nduration: 1s\nscheduler: rm\ncpus: [0]\ntasks:\n"
+	      "  - {name: a, kind: load, period: 7ms, wcet: 3ms, load: {exec: 3ms}}\n"
+	      "  - {name: b, kind: load, period: 12ms, wcet: 3ms, load: {exec: 3ms}}\n"
+	      "  - {name: c, kind: load, period: 20ms, wcet: 5ms, load: {exec: 5ms}}\n",
+	      f);
+	fclose(f);
+	snprintf(cmd, sizeof(cmd), "%s check %s --json", rtf_test_rtframe(), path);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	struct jm doc;
+	RTF_ASSERT(jm_parse(out, &doc));
+	RTF_EQ_INT(jm_get(&doc, "file_version")->num, 1);
+	RTF_EQ_STR(jm_get(&doc, "scheduler")->str, "rm");
+	RTF_EQ_INT(jm_get(&doc, "utilization")->t, JM_NUM);
+	RTF_EQ_STR(jm_get(&doc, "schedulable")->str, "yes");
+	struct jm *tests = jm_get(&doc, "tests");
+	RTF_EQ_INT(tests->n, 3);
+	RTF_EQ_STR(jm_get(&tests->items[0], "name")->str, "liu-layland");
+	RTF_EQ_STR(jm_get(&tests->items[0], "verdict")->str, "fail");
+	RTF_EQ_STR(jm_get(&tests->items[2], "name")->str, "rta");
+	RTF_EQ_STR(jm_get(&tests->items[2], "verdict")->str, "pass");
+	struct jm *rt = jm_get(&doc, "response_time_ns");
+	RTF_EQ_INT(jm_get(rt, "a")->num, 3 * MS);
+	RTF_EQ_INT(jm_get(rt, "b")->num, 6 * MS);
+	RTF_EQ_INT(jm_get(rt, "c")->num, 20 * MS);
+	RTF_EQ_INT(jm_get(&doc, "tasks")->n, 3); /* the loader's members are kept */
+	/* text */
+	snprintf(cmd, sizeof(cmd), "%s check %s --scheduler edf", rtf_test_rtframe(), path);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "qpa");
+	RTF_HAS_STR(out, "schedulable: yes");
+	/* a set the plugin refuses: exit 2, the message, and still valid JSON */
+	snprintf(cmd, sizeof(cmd), "{ %s check %s --scheduler edf --set tasks.c.wcet=0ns --json "
+		 "2>/dev/null; }", rtf_test_rtframe(), path);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	RTF_ASSERT(jm_parse(out, &doc));
+	RTF_EQ_STR(jm_get(&doc, "schedulable")->str, "unknown");
+	RTF_HAS_STR(jm_get(&doc, "note")->str, "wcet");
 }
 
 int main(int argc, char **argv)
