@@ -206,7 +206,10 @@ int rtf_recset_read_csv(const char *path, struct rtf_recset *rs, struct rtf_diag
 			goto out;
 		}
 		r.cpu = (int32_t)v[6];
+		/* Times are ns since the run's t0, so never negative; that also keeps
+		 * every difference (response, latency) inside int64. */
 		const char *bad = r.job < 0 ? "job < 0"
+				  : r.arrival_ns < 0 ? "arrival_ns < 0 (times are ns since the run's start)"
 				  : r.start_ns < r.arrival_ns ? "start_ns < arrival_ns"
 				  : r.end_ns < r.start_ns     ? "end_ns < start_ns"
 				  : r.exec_ns < 0             ? "exec_ns < 0"
