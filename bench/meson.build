@@ -6,3 +6,12 @@ bench_sim_exe = executable('bench_sim', 'bench_sim.c',
   include_directories : [inc, config_inc], dependencies : bench_sim_deps)
 bench_analysis_exe = executable('bench_analysis', 'bench_analysis.c',
   include_directories : [inc, config_inc], dependencies : bench_sim_deps)
+
+# --- tracing cost and trace reading (area: trace); bench/run.sh runs
+# `bench_trace [--quick] --rtframe RTFRAME --config configs/mixed-rm.yaml`.
+if have_lttng and have_bt2
+  bench_trace_exe = executable('bench_trace', 'bench_trace.c', trace_sources,
+    include_directories : [inc, config_inc],
+    dependencies : [core_dep, tcc_dep, lttng_ust_dep, lttng_ctl_dep, cyaml_dep, dl_dep,
+                    thread_dep])
+endif

@@ -10,8 +10,12 @@
  * error with a one-line diag naming dir (RTF_E_TRACE for an unreadable, truncated or
  * corrupted trace, or one holding several runs); never partial data as success.
  * Discarded-events messages met in the trace are counted in rs->discarded (the
- * records are then incomplete, and callers must say so). Records come out sorted by
- * task id (the task set's order), then job; rs->tasks[i] is the task with id i.
+ * records are then incomplete, and callers must say so; it also counts discarded
+ * packets, at least 1 each). rs->tasks[i] is the task with id i (the task set's
+ * order); records are in time order, each task's jobs in increasing job order
+ * (rtf_recset_sort gives export's CSV order). The decoding runs in a child
+ * process (libbabeltrace2 2.0 aborts or hangs on some corrupted traces), bounded
+ * in time; a crash or timeout there is reported as RTF_E_TRACE.
  * Built without babeltrace2, these functions do not exist (RTF_HAVE_BABELTRACE2).
  */
 #ifndef RTF_TRACE_READ_H

@@ -33,6 +33,7 @@
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
@@ -62,7 +63,7 @@ struct ev_cls {
 
 struct stream_cls {
 	const bt_stream_class *cls;
-	bool has_vpid;
+	bool has_vpid, vpid_signed;
 	uint64_t vpid_idx;
 };
 
@@ -86,6 +87,8 @@ struct reader {
 	const char *dir;
 	const char *count_event;
 	bool build;
+	size_t est_records;     /* initial record capacity of a run */
+	bool exiting;           /* in the reader child: leave teardown to _exit */
 	struct ev_cls *cls;
 	unsigned n_cls, cap_cls;
 	struct ev_cls *last_cls;
@@ -118,6 +121,16 @@ static int grow(void **p, unsigned *cap, unsigned need, size_t elem)
 	*p = q;
 	*cap = c;
 	return 0;
+}
+
+/* Large record arrays are written once, front to back: transparent huge pages
+ * (where the kernel offers them on madvise) save most of the page faults. */
+static void advise_huge(void *p, size_t n)
+{
+	const uintptr_t huge = (uintptr_t)2 << 20;
+	uintptr_t a = ((uintptr_t)p + huge - 1) & ~(huge - 1), e = ((uintptr_t)p + n) & ~(huge - 1);
+	if (e > a)
+		madvise((void *)a, e - a, MADV_HUGEPAGE);
 }
 
 static int fail(struct reader *r, int code, const char *fmt, ...)
@@ -379,7 +392,7 @@ static int64_t event_vpid(struct reader *r, const bt_event *ev)
 			found->cls = sc;
 			found->has_vpid =
 				member_index(bt_stream_class_borrow_event_common_context_field_class_const(sc),
-					     "vpid", &found->vpid_idx, NULL, false) == 0;
+					     "vpid", &found->vpid_idx, &found->vpid_signed, false) == 0;
 		}
 		r->last_scls = found;
 		r->last_stream = s;
@@ -393,10 +406,9 @@ static int64_t event_vpid(struct reader *r, const bt_event *ev)
 	}
 	if (r->last_scls->has_vpid) {
 		const bt_field *cc = bt_event_borrow_common_context_field_const(ev);
-		const bt_field *f = bt_field_structure_borrow_member_field_by_index_const(
-			cc, r->last_scls->vpid_idx);
-		bt_field_class_type t = bt_field_get_class_type(f);
-		return field_int(f, bt_field_class_type_is(t, BT_FIELD_CLASS_TYPE_SIGNED_INTEGER));
+		return field_int(bt_field_structure_borrow_member_field_by_index_const(
+					 cc, r->last_scls->vpid_idx),
+				 r->last_scls->vpid_signed);
 	}
 	return r->last_stream_env_vpid;
 }
@@ -466,12 +478,15 @@ static void on_event(struct reader *r, const bt_event *ev)
 		if (!run)
 			return;
 		if (run->n == run->cap) {
-			size_t cap = run->cap ? run->cap * 2 : 4096;
+			/* first: room for every job the trace can hold (untouched pages cost
+			 * nothing); growing past it doubles */
+			size_t cap = run->cap ? run->cap * 2 : r->est_records;
 			struct rtf_record *n = realloc(run->rec, cap * sizeof(*n));
 			if (!n) {
 				fail(r, -ENOMEM, "out of memory");
 				return;
 			}
+			advise_huge(n, cap * sizeof(*n));
 			run->rec = n;
 			run->cap = cap;
 		}
@@ -696,9 +711,11 @@ static int run_graph(struct reader *r, const struct pathlist *pl)
 	rc = r->err;
 out:
 	bt_value_put_ref(params);
-	bt_graph_put_ref(g);
-	bt_plugin_put_ref(ctf);
-	bt_plugin_put_ref(utils);
+	if (!r->exiting) { /* a child that exits next skips the graph's teardown */
+		bt_graph_put_ref(g);
+		bt_plugin_put_ref(ctf);
+		bt_plugin_put_ref(utils);
+	}
 	return rc;
 }
 
@@ -758,29 +775,52 @@ static int build_recset(struct reader *r, struct rtf_recset *rs)
 			}
 		}
 	}
-	qsort(one->rec, one->n, sizeof(*one->rec), cmp_task_job);
-	if ((rc = rtf_recset_reserve(&tmp, one->n)) < 0) {
-		fail(r, rc, "out of memory");
+	/* The records stay in time order (the muxer's), in place: only task ids are
+	 * mapped to record-set indices. Each task's jobs come from one thread, so they
+	 * are normally in increasing job order already; when not (or when a job
+	 * appears twice), the set is sorted by (task, job) and checked again. */
+	int64_t *last = malloc((tmp.n_tasks ? tmp.n_tasks : 1) * sizeof(*last));
+	if (!last) {
+		rc = fail(r, -ENOMEM, "out of memory");
 		goto out;
 	}
+	for (unsigned t = 0; t < tmp.n_tasks; t++)
+		last[t] = INT64_MIN;
+	bool ordered = true;
 	for (size_t i = 0; i < one->n; i++) {
-		struct rtf_record rec = one->rec[i];
-		if (map[rec.task] < 0) {
+		struct rtf_record *rec = &one->rec[i];
+		if (map[rec->task] < 0) {
+			free(last);
 			rc = fail(r, RTF_E_TRACE, "rtframe:job events of task id %u but no rtframe:task "
-				  "event naming it (trace incomplete: its start is missing)", rec.task);
+				  "event naming it (trace incomplete: its start is missing)", rec->task);
 			goto out;
 		}
-		if (i > 0 && one->rec[i - 1].task == rec.task && one->rec[i - 1].job == rec.job) {
-			rc = fail(r, RTF_E_TRACE, "job %" PRId64 " of task '%s' appears twice (the "
-				  "directory holds several traces of the same run?)", rec.job,
-				  one->names[rec.task]);
-			goto out;
-		}
-		rec.task = (uint32_t)map[rec.task];
-		tmp.rec[tmp.n++] = rec;
+		rec->task = (uint32_t)map[rec->task];
+		if (rec->job <= last[rec->task])
+			ordered = false;
+		last[rec->task] = rec->job;
 	}
+	free(last);
+	if (!ordered) {
+		qsort(one->rec, one->n, sizeof(*one->rec), cmp_task_job);
+		for (size_t i = 1; i < one->n; i++)
+			if (one->rec[i - 1].task == one->rec[i].task &&
+			    one->rec[i - 1].job == one->rec[i].job) {
+				rc = fail(r, RTF_E_TRACE, "job %" PRId64 " of task '%s' appears twice "
+					  "(the directory holds several traces of the same run?)",
+					  one->rec[i].job, tmp.tasks[one->rec[i].task]);
+				goto out;
+			}
+	}
+	/* hand the array over */
+	free(tmp.rec);
+	tmp.rec = one->rec;
+	tmp.n = one->n;
+	tmp.cap = one->cap;
+	one->rec = NULL;
+	one->n = one->cap = 0;
 	tmp.discarded = r->info.discarded_events + r->info.discarded_packets;
-	r->info.job_events = one->n;
+	r->info.job_events = tmp.n;
 	r->info.duration_ns = one->duration_ns;
 	snprintf(r->info.set_name, sizeof(r->info.set_name), "%s", one->set_name);
 	snprintf(r->info.scheduler, sizeof(r->info.scheduler), "%s", one->scheduler);
@@ -817,7 +857,7 @@ static int read_dir_local(const char *dir, const char *count_event, struct rtf_r
 			  struct rtf_trace_info *info, struct rtf_diag *diag)
 {
 	struct reader r = { .dir = dir, .count_event = count_event, .build = rs != NULL,
-			    .diag = diag };
+			    .diag = diag, .exiting = true };
 	r.info.duration_ns = -1;
 	struct pathlist pl = { 0 };
 	struct stat st;
@@ -841,6 +881,11 @@ static int read_dir_local(const char *dir, const char *count_event, struct rtf_r
 	for (unsigned i = 0; i < pl.n; i++)
 		if ((rc = check_metadata(&r, pl.p[i])) < 0)
 			goto out;
+	/* a job event takes more than 64 bytes of stream (header, contexts, 56 of
+	 * payload), so this bounds the jobs of a run (capped: 2^24, then doubling) */
+	r.est_records = (size_t)(trace_bytes(&pl) / 64) + 1024;
+	if (r.est_records > ((size_t)1 << 24))
+		r.est_records = (size_t)1 << 24;
 	if ((rc = run_graph(&r, &pl)) < 0)
 		goto out;
 	r.info.n_runs = r.n_runs;
@@ -867,11 +912,18 @@ out:
 
 /* ---- isolation: the decoding runs in a child process ------------------------------ */
 
-/* libbabeltrace2 2.0 aborts on some corrupted packet headers (assertions) and has
- * hung on some truncated metadata: a corrupted trace must give an error, not kill
- * or freeze rtframe. So the decoding runs in a forked child, bounded in time
- * (30 s + 1 s per 5 MiB of trace), which sends the result back through a pipe;
- * a child that dies or times out is reported as an unreadable trace. */
+/* libbabeltrace2 2.0 aborts on some corrupted packet headers (assertions) and
+ * hangs on some truncated metadata: a corrupted trace must give an error, not kill
+ * or freeze rtframe (which reads its own trace back at the end of a run, before
+ * writing the summary). So the decoding runs in a forked child, bounded in time
+ * (30 s + 1 s per 5 MiB of trace). The child writes a small header into a memory
+ * file (status, diag, info, task names, the address and count of its records),
+ * says it is ready through a pipe and waits; the parent copies the records
+ * straight out of the child's memory (process_vm_readv: one copy) and releases
+ * it. Where that is not permitted, the child writes the records into the memory
+ * file instead. A child that dies or times out is reported as an unreadable trace.
+ * Its stderr goes to another memory file, so libbabeltrace2's assertion text
+ * becomes part of our one-line message instead of extra console lines. */
 #define WIRE_MAGIC 0x54465452u /* "RTFT" */
 
 static bool put(FILE *f, const void *p, size_t n)
@@ -884,9 +936,32 @@ static bool get(FILE *f, void *p, size_t n)
 	return fread(p, 1, n, f) == n;
 }
 
-static void child_main(int fd, const char *dir, const char *count_event, bool build)
+static bool pwrite_all(int fd, const void *p, size_t n, off_t at)
 {
-	FILE *f = fdopen(fd, "w");
+	for (size_t done = 0; done < n;) {
+		ssize_t k = pwrite(fd, (const char *)p + done, n - done, at + (off_t)done);
+		if (k <= 0)
+			return false;
+		done += (size_t)k;
+	}
+	return true;
+}
+
+static bool pread_all(int fd, void *p, size_t n, off_t at)
+{
+	for (size_t done = 0; done < n;) {
+		ssize_t k = pread(fd, (char *)p + done, n - done, at + (off_t)done);
+		if (k <= 0)
+			return false;
+		done += (size_t)k;
+	}
+	return true;
+}
+
+static void child_main(int outfd, int ready, int release, const char *dir,
+		       const char *count_event, bool build)
+{
+	FILE *f = fdopen(outfd, "w");
 	if (!f)
 		_exit(3);
 	struct rtf_recset rs;
@@ -896,20 +971,28 @@ static void child_main(int fd, const char *dir, const char *count_event, bool bu
 	int rc = read_dir_local(dir, count_event, build ? &rs : NULL, &info, &diag);
 	uint32_t magic = WIRE_MAGIC, n_tasks = rs.n_tasks;
 	int32_t rc32 = rc;
+	uint64_t n = rs.n, disc = rs.discarded, addr = (uint64_t)(uintptr_t)rs.rec;
 	bool ok = put(f, &magic, sizeof(magic)) && put(f, &rc32, sizeof(rc32)) &&
 		  put(f, &diag, sizeof(diag)) && put(f, &info, sizeof(info));
 	if (ok && rc == 0 && build) {
-		uint64_t n = rs.n, disc = rs.discarded;
 		ok = put(f, &n_tasks, sizeof(n_tasks));
 		for (uint32_t i = 0; ok && i < n_tasks; i++) {
 			uint32_t len = (uint32_t)strlen(rs.tasks[i]);
 			ok = put(f, &len, sizeof(len)) && put(f, rs.tasks[i], len);
 		}
-		ok = ok && put(f, &n, sizeof(n)) && put(f, rs.rec, n * sizeof(*rs.rec)) &&
+		ok = ok && put(f, &n, sizeof(n)) && put(f, &addr, sizeof(addr)) &&
 		     put(f, &disc, sizeof(disc));
 	}
-	ok = ok && put(f, &magic, sizeof(magic));
-	ok = fclose(f) == 0 && ok;
+	ok = ok && put(f, &magic, sizeof(magic)) && fflush(f) == 0;
+	long hdr = ftell(f);
+	char c = ok ? 'R' : 'E';
+	if (write(ready, &c, 1) != 1)
+		_exit(3);
+	/* wait for the parent: EOF = done (it copied the records), 'W' = write them
+	 * after the header (explicit offsets: the file offset is shared with it) */
+	if (read(release, &c, 1) == 1 && c == 'W' && ok && rc == 0 && build) {
+		ok = hdr > 0 && pwrite_all(fileno(f), rs.rec, rs.n * sizeof(*rs.rec), hdr);
+	}
 	_exit(ok ? 0 : 3);
 }
 
@@ -929,6 +1012,21 @@ static void last_error_line(int fd, char *buf, size_t len)
 		return;
 	char *a = strstr(best, "Assertion");
 	snprintf(buf, len, "%s", a ? a : best);
+}
+
+/* Copy n bytes at addr in process pid to dst (process_vm_readv, in pieces). */
+static bool copy_from_child(pid_t pid, uint64_t addr, void *dst, size_t n)
+{
+	size_t done = 0;
+	while (done < n) {
+		struct iovec local = { (char *)dst + done, n - done };
+		struct iovec remote = { (void *)(uintptr_t)(addr + done), n - done };
+		ssize_t k = process_vm_readv(pid, &local, 1, &remote, 1, 0);
+		if (k <= 0)
+			return false;
+		done += (size_t)k;
+	}
+	return true;
 }
 
 static int read_dir(const char *dir, const char *count_event, struct rtf_recset *rs,
@@ -966,51 +1064,73 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 			return rc;
 		}
 	}
-	int fds[2];
-	if (pipe2(fds, O_CLOEXEC) < 0)
-		return rtf_diag_set(diag, -errno, dir, 0, "pipe: %s", strerror(errno));
-	/* the child's stderr goes to a memory file: libbabeltrace2's assertion text
-	 * becomes part of our one-line message instead of extra console lines */
+	int outfd = memfd_create("rtf-trace-reader", MFD_CLOEXEC);
+	if (outfd < 0) {
+		FILE *t = tmpfile();
+		outfd = t ? dup(fileno(t)) : -1;
+		if (t)
+			fclose(t);
+	}
 	int errfd = memfd_create("rtf-trace-reader-stderr", MFD_CLOEXEC);
-	fflush(NULL);
-	pid_t pid = fork();
-	if (pid < 0) {
-		int e = errno;
-		close(fds[0]);
-		close(fds[1]);
-		if (errfd >= 0)
-			close(errfd);
-		return rtf_diag_set(diag, -e, dir, 0, "fork: %s", strerror(e));
+	int ready[2] = { -1, -1 }, release[2] = { -1, -1 };
+	int e = 0;
+	if (outfd < 0 || pipe2(ready, O_CLOEXEC) < 0 || pipe2(release, O_CLOEXEC) < 0)
+		e = errno;
+	pid_t pid = -1;
+	if (!e) {
+		fflush(NULL);
+		if ((pid = fork()) < 0)
+			e = errno;
 	}
 	if (pid == 0) {
-		close(fds[0]);
 		if (errfd >= 0)
 			dup2(errfd, STDERR_FILENO);
+		close(ready[0]);
+		close(release[1]);
 		signal(SIGALRM, SIG_DFL);
-		signal(SIGPIPE, SIG_DFL);
+		signal(SIGPIPE, SIG_IGN);
 		alarm(limit);
-		child_main(fds[1], dir, count_event, rs != NULL);
+		child_main(dup(outfd), ready[1], release[0], dir, count_event, rs != NULL);
 	}
-	close(fds[1]);
-	FILE *f = fdopen(fds[0], "r");
-	if (!f) {
-		close(fds[0]);
-		kill(pid, SIGKILL);
-		waitpid(pid, NULL, 0);
-		return rtf_diag_set(diag, -ENOMEM, dir, 0, "out of memory");
+	if (ready[1] >= 0)
+		close(ready[1]);
+	if (release[0] >= 0)
+		close(release[0]);
+	if (e) {
+		int fds[] = { outfd, errfd, ready[0], release[1] };
+		for (size_t i = 0; i < 4; i++)
+			if (fds[i] >= 0)
+				close(fds[i]);
+		return rtf_diag_set(diag, -e, dir, 0, "cannot start the trace reader: %s",
+				    strerror(e));
 	}
+
+	/* wait until the child has its result (or died) */
+	char c = 0;
+	ssize_t got;
+	while ((got = read(ready[0], &c, 1)) < 0 && errno == EINTR)
+		;
+	bool ok = got == 1 && c == 'R';
 	uint32_t magic = 0;
 	int32_t rc32 = 0;
-	struct rtf_diag cd;
+	struct rtf_diag cd = { "" };
 	struct rtf_recset tmp;
 	rtf_recset_init(&tmp);
-	bool ok = get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC &&
-		  get(f, &rc32, sizeof(rc32)) && get(f, &cd, sizeof(cd)) &&
-		  get(f, info, sizeof(*info));
-	cd.msg[sizeof(cd.msg) - 1] = '\0';
+	FILE *f = NULL;
+	if (ok) {
+		int dfd = dup(outfd);
+		f = dfd >= 0 && lseek(dfd, 0, SEEK_SET) == 0 ? fdopen(dfd, "r") : NULL;
+		if (!f && dfd >= 0)
+			close(dfd);
+		ok = f && get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC &&
+		     get(f, &rc32, sizeof(rc32)) && get(f, &cd, sizeof(cd)) &&
+		     get(f, info, sizeof(*info));
+		cd.msg[sizeof(cd.msg) - 1] = '\0';
+	}
+	bool copied = true;
 	if (ok && rc32 == 0 && rs) {
 		uint32_t n_tasks = 0;
-		uint64_t n = 0;
+		uint64_t n = 0, addr = 0;
 		ok = get(f, &n_tasks, sizeof(n_tasks)) && n_tasks < (1u << 20);
 		for (uint32_t i = 0; ok && i < n_tasks; i++) {
 			uint32_t len = 0;
@@ -1021,17 +1141,43 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 				ok = rtf_recset_task(&tmp, name) == (int)i;
 			}
 		}
-		ok = ok && get(f, &n, sizeof(n)) && rtf_recset_reserve(&tmp, n) == 0 &&
-		     get(f, tmp.rec, n * sizeof(*tmp.rec)) && get(f, &tmp.discarded, sizeof(tmp.discarded));
-		if (ok)
-			tmp.n = n;
+		ok = ok && get(f, &n, sizeof(n)) && get(f, &addr, sizeof(addr)) &&
+		     get(f, &tmp.discarded, sizeof(tmp.discarded)) && get(f, &magic, sizeof(magic)) &&
+		     magic == WIRE_MAGIC && rtf_recset_reserve(&tmp, n) == 0;
+		if (ok) {
+			advise_huge(tmp.rec, n * sizeof(*tmp.rec));
+			copied = copy_from_child(pid, addr, tmp.rec, n * sizeof(*tmp.rec));
+			if (!copied) { /* not permitted here: have the child write them */
+				long pos = ftell(f);
+				ok = write(release[1], "W", 1) == 1;
+				close(release[1]);
+				release[1] = -1;
+				int st = 0;
+				while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
+					;
+				pid = -1;
+				ok = ok && pos > 0 && WIFEXITED(st) && WEXITSTATUS(st) == 0 &&
+				     pread_all(outfd, tmp.rec, n * sizeof(*tmp.rec), pos);
+			}
+			if (ok)
+				tmp.n = n;
+		}
+	} else if (ok) {
+		ok = get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC;
 	}
-	ok = ok && get(f, &magic, sizeof(magic)) && magic == WIRE_MAGIC;
-	fclose(f);
+	if (f)
+		fclose(f);
+	if (release[1] >= 0)
+		close(release[1]); /* releases the child */
+	close(ready[0]);
+	close(outfd);
 	int st = 0;
-	pid_t w;
-	while ((w = waitpid(pid, &st, 0)) < 0 && errno == EINTR)
-		;
+	pid_t w = pid;
+	if (pid > 0)
+		while ((w = waitpid(pid, &st, 0)) < 0 && errno == EINTR)
+			;
+	if (ok && pid > 0)
+		ok = w == pid && WIFEXITED(st) && WEXITSTATUS(st) == 0;
 	char why[300] = "";
 	if (!ok && errfd >= 0)
 		last_error_line(errfd, why, sizeof(why));
@@ -1039,17 +1185,17 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 		close(errfd);
 	if (!ok) {
 		rtf_recset_free(&tmp);
-		if (w == pid && WIFSIGNALED(st) && WTERMSIG(st) == SIGALRM)
+		if (pid > 0 && w == pid && WIFSIGNALED(st) && WTERMSIG(st) == SIGALRM)
 			return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
 					    "invalid or corrupted trace: libbabeltrace2 did not finish "
 					    "decoding it within %u s", limit);
-		if (w == pid && WIFSIGNALED(st))
+		if (pid > 0 && w == pid && WIFSIGNALED(st))
 			return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
 					    "invalid or corrupted trace: libbabeltrace2 crashed decoding "
 					    "it (%s)%s%s", strsignal(WTERMSIG(st)), why[0] ? ": " : "", why);
 		return rtf_diag_set(diag, RTF_E_TRACE, dir, 0,
 				    "the trace reader process failed (exit status %d)",
-				    w == pid && WIFEXITED(st) ? WEXITSTATUS(st) : -1);
+				    pid > 0 && w == pid && WIFEXITED(st) ? WEXITSTATUS(st) : -1);
 	}
 	if (rc32 < 0) {
 		rtf_recset_free(&tmp);

@@ -292,11 +292,13 @@ RTF_TEST(probe_trace_reads_back_equal)
 	RTF_EQ_STR(info.set_name, "probe");
 	RTF_EQ_STR(info.scheduler, "rm");
 	RTF_EQ_INT(info.n_runs, 1);
-	/* records come out by task id, then job */
-	for (size_t i = 1; i < got.n; i++)
-		RTF_ASSERT(got.rec[i - 1].task < got.rec[i].task ||
-			   (got.rec[i - 1].task == got.rec[i].task &&
-			    got.rec[i - 1].job < got.rec[i].job));
+	/* records come out in time order, each task's jobs in increasing order */
+	int64_t last[3] = { -1, -1, -1 };
+	for (size_t i = 0; i < got.n; i++) {
+		RTF_CMP_INT(got.rec[i].task, <, 3);
+		RTF_CMP_INT(got.rec[i].job, >, last[got.rec[i].task]);
+		last[got.rec[i].task] = got.rec[i].job;
+	}
 	rtf_recset_sort(&got);
 	assert_same_records(&want, &got);
 	/* rtf_recset_load on the trace directory goes through the same reader */
@@ -608,6 +610,18 @@ RTF_TEST(traces_of_several_runs_are_refused)
 
 /* ---- a user's own session (--trace-external): per-uid and per-pid buffers ----- */
 
+static void lttng_cmd(const char *fmt, const char *a, const char *b)
+{
+	char cmd[9000];
+	FMT(cmd, fmt, a, b);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s: exit %d: %s", cmd, rc, out);
+}
+
+/* A user's own session records the probe (--trace-external). The session tracks
+ * only the probe's pid, so other programs emitting rtframe events meanwhile (other
+ * rtframe runs on this machine) are not recorded into it. */
 static void external_session(const char *name, const char *buffers)
 {
 	pid_t ours = 0;
@@ -623,25 +637,32 @@ static void external_session(const char *name, const char *buffers)
 		free(s);
 	}
 	const char *dir = path_in_tmp(name);
-	char sess[64], cmd[9000];
+	char sess[64], cmd[9000], log[4200], pid_s[32];
 	FMT(sess, "rtftest-%d-%s", (int)getpid(), name);
-	snprintf(cmd, sizeof(cmd),
-		 "lttng create %s --output='%s' >/dev/null && "
-		 "lttng enable-channel -u %s -s %s c >/dev/null && "
-		 "lttng enable-event -u -s %s -c c 'rtframe:*' >/dev/null && "
-		 "lttng start %s >/dev/null && "
-		 "timeout -k 5 60 '%s' '%s.unused' --external --tasks 2 --jobs 300 --csv '%s.csv'; rc=$?; "
-		 "lttng stop %s >/dev/null; lttng destroy %s >/dev/null; exit $rc",
-		 sess, dir, buffers, sess, sess, sess, probe(), dir, dir, sess, sess);
-	int rc = rtf_test_run(cmd, out, sizeof(out));
+	FMT(log, "%s.log", dir);
+	lttng_cmd("lttng create %s --output='%s'", sess, dir);
+	lttng_cmd("lttng enable-channel -u %s -s %s c", buffers, sess);
+	lttng_cmd("lttng untrack -u -s %s --vpid --all%s", sess, "");
+	lttng_cmd("lttng start %s%s", sess, "");
+	FMT(cmd, "exec '%s' '%s.unused' --external --hold-ms 1500 --tasks 2 --jobs 300 --csv '%s.csv'",
+	    probe(), dir, dir);
+	pid_t p = spawn_bg(cmd, log);
+	FMT(pid_s, "%d", (int)p);
+	lttng_cmd("lttng track -u -s %s --vpid %s", sess, pid_s);
+	lttng_cmd("lttng enable-event -u -s %s -c c 'rtframe:*'", sess, "");
+	int rc = wait_status(p);
+	lttng_cmd("lttng stop %s%s", sess, "");
+	lttng_cmd("lttng destroy %s%s", sess, "");
 	if (ours > 0) {
 		kill(ours, SIGTERM);
 		for (int i = 0; i < 500 && pid_alive(ours); i++)
 			sleep_ms(10);
 	}
+	char *l = slurp(log, NULL);
 	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "external session: exit %d: %s", rc, out);
-	RTF_HAS_STR(out, "\"complete\":true");
+		rtf_test_fail(__FILE__, __LINE__, "external probe: exit %d: %s", rc, l);
+	RTF_HAS_STR(l, "\"complete\":true");
+	free(l);
 	char unused[4200];
 	FMT(unused, "%s.unused", dir);
 	RTF_ASSERT(!exists(unused)); /* external: rtframe creates no session or directory */

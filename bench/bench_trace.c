@@ -1,0 +1,369 @@
+/* bench_trace.c - what LTTng tracing costs, and how fast traces are read back.
+ *
+ *   bench_trace [--quick] [--only event|reader|run] [--events N]
+ *               [--rtframe PATH] [--config FILE] [--duration D] [--pairs P]
+ *
+ * Three measurements, each printed as one JSON line on stdout (medians over
+ * repetitions, and the ratio or difference that matters), for bench/run.sh:
+ *
+ *   trace_event   raw cost of one rtf_trace_job() call: a tight loop of calls with
+ *                 the session recording, minus the same loop with no session (the
+ *                 disabled tracepoint's branch). The session is real: its own
+ *                 lttng-sessiond if none runs, the channel rtframe sizes, and the
+ *                 run must end with nothing discarded (reported).
+ *   trace_reader  events per second decoding a trace of N job events into instance
+ *                 records with rtframe's reader (rtf_trace_read: babeltrace2 graph,
+ *                 records, sorting), against `babeltrace2 -c sink.utils.dummy` on
+ *                 the same trace (decoding only); ratio = rtframe / babeltrace2.
+ *   trace_run     the same task set run with and without tracing (`rtframe run`,
+ *                 then `--no-trace`, alternating, P pairs): per task the median
+ *                 execution time c and response time f - l of its jobs; the added
+ *                 cost per job is traced minus untraced (the tracepoint runs after
+ *                 a job's f is taken, so this shows its indirect cost: cache,
+ *                 consumer daemon interference). Needs root (real-time policies).
+ *
+ * Not a test: nothing is asserted; numbers depend on the machine.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <ftw.h>
+#include <inttypes.h>
+#include <spawn.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "rtf_record.h"
+#include "rtf_time.h"
+#include "rtf_trace.h"
+#include "rtf_trace_read.h"
+
+extern char **environ;
+
+static bool g_locked;
+
+static int cmp_double(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+	qsort(v, (size_t)n, sizeof(*v), cmp_double);
+	return n % 2 ? v[n / 2] : (v[n / 2 - 1] + v[n / 2]) / 2;
+}
+
+static int rm_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+	return remove(p);
+}
+
+static void rm_tree(const char *p)
+{
+	nftw(p, rm_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+/* a one-task set for the in-process measurements */
+static struct rtf_task bench_task = { .name = "bench", .period_ns = RTF_NS_PER_MS,
+				      .deadline_ns = RTF_NS_PER_MS, .cpu = -1,
+				      .as = { .cpu = -1 } };
+static struct rtf_taskset bench_set = { .name = "bench", .duration_ns = RTF_NS_PER_S,
+					.scheduler = "other", .tasks = &bench_task,
+					.n_tasks = 1 };
+
+static int begin(const char *dir, double rate, struct rtf_trace_session **s)
+{
+	struct rtf_trace_opts o = { .events_per_sec = rate, .duration_ns = RTF_NS_PER_S };
+	struct rtf_diag d = { "" };
+	if (rtf_trace_begin(&bench_set, dir, &o, s, &d) < 0) {
+		fprintf(stderr, "bench_trace: %s\n", d.msg);
+		return -1;
+	}
+	rtf_trace_run_begin(bench_set.name, bench_set.scheduler, bench_set.duration_ns);
+	rtf_trace_task(0, &bench_task);
+	return 0;
+}
+
+static void emit(int64_t first, int64_t n)
+{
+	for (int64_t k = first; k < first + n; k++)
+		rtf_trace_job(0, k, k * 1000000, k * 1000000 + 5000, k * 1000000 + 250000,
+			      240000 + (k & 1023), k * 1000000 + 1000000, (int32_t)(k & 1));
+}
+
+/* CPU time of this thread per call (the consumer daemon, which empties the
+ * buffers concurrently, may preempt the loop: that is not the call's cost), and
+ * wall time per call */
+static double loop_ns_per_event(int64_t first, int64_t n, double *wall)
+{
+	int64_t t = rtf_now_ns(), c = rtf_thread_cpu_ns();
+	emit(first, n);
+	double cpu = (double)(rtf_thread_cpu_ns() - c) / (double)n;
+	*wall = (double)(rtf_now_ns() - t) / (double)n;
+	return cpu;
+}
+
+static int bench_event(const char *tmp, bool quick)
+{
+	int reps = quick ? 5 : 11;
+	int64_t n = quick ? 20000 : 100000;
+	double traced[16], untraced[16], traced_wall[16], untraced_wall[16];
+	/* untraced: no session, the tracepoint is disabled (a load and a branch) */
+	for (int r = 0; r < reps; r++)
+		untraced[r] = loop_ns_per_event(0, n, &untraced_wall[r]);
+	char dir[4096];
+	snprintf(dir, sizeof(dir), "%s/event", tmp);
+	struct rtf_trace_session *s;
+	if (begin(dir, (double)n * reps * 2, &s) < 0)
+		return -1;
+	for (int r = 0; r < reps; r++)
+		traced[r] = loop_ns_per_event((int64_t)r * n, n, &traced_wall[r]);
+	rtf_trace_run_end(bench_set.name, (uint64_t)(n * reps), 0, 0);
+	struct rtf_trace_stats st;
+	rtf_trace_end(s, &st);
+	double t = median(traced, reps), u = median(untraced, reps);
+	double tw = median(traced_wall, reps), uw = median(untraced_wall, reps);
+	printf("{\"bench\":\"trace_event\",\"events_per_rep\":%" PRId64 ",\"reps\":%d,"
+	       "\"traced_ns_per_event_p50\":%.1f,\"untraced_ns_per_event_p50\":%.2f,"
+	       "\"added_ns_per_event\":%.1f,\"added_wall_ns_per_event\":%.1f,"
+	       "\"memory_locked\":%s,\"discarded\":%" PRIu64 ",\"complete\":%s}\n",
+	       n, reps, t, u, t - u, tw - uw, g_locked ? "true" : "false", st.discarded,
+	       st.complete ? "true" : "false");
+	fflush(stdout);
+	return 0;
+}
+
+static double run_cmd_s(char *const argv[])
+{
+	pid_t pid;
+	posix_spawn_file_actions_t fa;
+	posix_spawn_file_actions_init(&fa);
+	posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+	posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+	int64_t t = rtf_now_ns();
+	int e = posix_spawnp(&pid, argv[0], &fa, NULL, argv, environ);
+	posix_spawn_file_actions_destroy(&fa);
+	if (e != 0)
+		return -1;
+	int st = 0;
+	waitpid(pid, &st, 0);
+	if (!WIFEXITED(st) || WEXITSTATUS(st) != 0)
+		return -1;
+	return (double)(rtf_now_ns() - t) / 1e9;
+}
+
+static int bench_reader(const char *tmp, bool quick, int64_t n)
+{
+	if (n <= 0)
+		n = quick ? 100000 : 1000000;
+	int reps = quick ? 3 : 5;
+	char dir[4096];
+	snprintf(dir, sizeof(dir), "%s/reader", tmp);
+	struct rtf_trace_session *s;
+	if (begin(dir, (double)n, &s) < 0)
+		return -1;
+	emit(0, n);
+	rtf_trace_run_end(bench_set.name, (uint64_t)n, 0, 0);
+	struct rtf_trace_stats st;
+	rtf_trace_end(s, &st);
+	struct rtf_trace_info info;
+	struct rtf_diag d = { "" };
+	if (rtf_trace_count(dir, NULL, &info, &d) < 0) {
+		fprintf(stderr, "bench_trace: %s\n", d.msg);
+		return -1;
+	}
+	double ours[8], bt2[8];
+	for (int r = 0; r < reps; r++) {
+		struct rtf_recset rs;
+		rtf_recset_init(&rs);
+		int64_t t = rtf_now_ns();
+		if (rtf_trace_read(dir, &rs, &d) < 0) {
+			fprintf(stderr, "bench_trace: %s\n", d.msg);
+			return -1;
+		}
+		ours[r] = (double)info.events / ((double)(rtf_now_ns() - t) / 1e9);
+		rtf_recset_free(&rs);
+		char *argv[] = { "babeltrace2", "-c", "sink.utils.dummy", dir, NULL };
+		double sec = run_cmd_s(argv);
+		if (sec <= 0) {
+			fprintf(stderr, "bench_trace: babeltrace2 -c sink.utils.dummy %s failed\n", dir);
+			return -1;
+		}
+		bt2[r] = (double)info.events / sec;
+	}
+	double o = median(ours, reps), b = median(bt2, reps);
+	printf("{\"bench\":\"trace_reader\",\"events\":%" PRIu64 ",\"job_events\":%" PRId64
+	       ",\"reps\":%d,\"rtframe_events_per_s_p50\":%.0f,"
+	       "\"babeltrace2_dummy_events_per_s_p50\":%.0f,\"ratio\":%.3f,"
+	       "\"trace_complete\":%s}\n",
+	       info.events, n, reps, o, b, o / b, st.complete ? "true" : "false");
+	fflush(stdout);
+	return 0;
+}
+
+struct task_med {
+	double exec, resp;
+};
+
+/* per-task medians of exec and response in run directory dir */
+static int run_medians(const char *dir, struct rtf_recset *names, struct task_med *m, int max)
+{
+	char p[4400];
+	if (snprintf(p, sizeof(p), "%s/instances.csv", dir) >= (int)sizeof(p))
+		return -1;
+	struct rtf_recset rs;
+	struct rtf_diag d = { "" };
+	rtf_recset_init(&rs);
+	if (rtf_recset_read_csv(p, &rs, &d) < 0) {
+		fprintf(stderr, "bench_trace: %s\n", d.msg);
+		return -1;
+	}
+	for (unsigned t = 0; t < rs.n_tasks && (int)t < max; t++) {
+		int ti = rtf_recset_task(names, rs.tasks[t]);
+		if (ti < 0 || ti >= max)
+			continue;
+		struct rtf_task_stats ts;
+		if (rtf_task_stats(&rs, t, &ts) == 0) {
+			m[ti].exec = (double)ts.exec.p50;
+			m[ti].resp = (double)ts.response.p50;
+		}
+	}
+	rtf_recset_free(&rs);
+	return 0;
+}
+
+#define MAX_TASKS 32
+#define MAX_PAIRS 16
+
+static int bench_run(const char *tmp, bool quick, const char *rtframe, const char *config,
+		     const char *duration, int pairs)
+{
+	if (pairs <= 0)
+		pairs = quick ? 2 : 5;
+	if (pairs > MAX_PAIRS)
+		pairs = MAX_PAIRS;
+	if (!duration)
+		duration = quick ? "2s" : "10s";
+	struct rtf_recset names;
+	rtf_recset_init(&names);
+	static struct task_med med[2][MAX_PAIRS][MAX_TASKS];
+	memset(med, 0, sizeof(med));
+	for (int p = 0; p < pairs; p++) {
+		for (int traced = 1; traced >= 0; traced--) {
+			/* alternate which goes first, so drift hurts both alike */
+			int which = (p % 2) ? !traced : traced;
+			char dir[4200];
+			if (snprintf(dir, sizeof(dir), "%s/run-%d-%s", tmp, p,
+				     which ? "traced" : "untraced") >= (int)sizeof(dir))
+				return -1;
+			char *argv[] = { (char *)rtframe, "run", (char *)config, "--duration",
+					 (char *)duration, "--out", dir, "--quiet",
+					 which ? NULL : "--no-trace", NULL };
+			if (run_cmd_s(argv) < 0) {
+				fprintf(stderr, "bench_trace: %s run %s failed (root needed?)\n",
+					rtframe, config);
+				return -1;
+			}
+			if (run_medians(dir, &names, med[which][p], MAX_TASKS) < 0)
+				return -1;
+			rm_tree(dir);
+		}
+	}
+	printf("{\"bench\":\"trace_run\",\"config\":");
+	rtf_json_str(stdout, config);
+	printf(",\"duration\":\"%s\",\"pairs\":%d,\"tasks\":[", duration, pairs);
+	double sum_e = 0, sum_r = 0;
+	for (unsigned t = 0; t < names.n_tasks && t < MAX_TASKS; t++) {
+		double v[4][MAX_PAIRS];
+		for (int p = 0; p < pairs; p++) {
+			v[0][p] = med[1][p][t].exec;
+			v[1][p] = med[0][p][t].exec;
+			v[2][p] = med[1][p][t].resp;
+			v[3][p] = med[0][p][t].resp;
+		}
+		double et = median(v[0], pairs), eu = median(v[1], pairs);
+		double rt = median(v[2], pairs), ru = median(v[3], pairs);
+		sum_e += et - eu;
+		sum_r += rt - ru;
+		printf("%s{\"task\":", t ? "," : "");
+		rtf_json_str(stdout, names.tasks[t]);
+		printf(",\"exec_p50_ns_traced\":%.0f,\"exec_p50_ns_untraced\":%.0f,"
+		       "\"exec_added_ns\":%.0f,\"response_p50_ns_traced\":%.0f,"
+		       "\"response_p50_ns_untraced\":%.0f,\"response_added_ns\":%.0f}",
+		       et, eu, et - eu, rt, ru, rt - ru);
+	}
+	unsigned nt = names.n_tasks ? names.n_tasks : 1;
+	printf("],\"exec_added_ns_per_job_mean_over_tasks\":%.0f,"
+	       "\"response_added_ns_per_job_mean_over_tasks\":%.0f}\n",
+	       sum_e / nt, sum_r / nt);
+	fflush(stdout);
+	rtf_recset_free(&names);
+	return 0;
+}
+
+int main(int argc, char **argv)
+{
+	bool quick = false;
+	const char *only = NULL, *rtframe = getenv("RTFRAME"), *config = NULL, *duration = NULL;
+	int64_t events = 0;
+	int pairs = 0;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+		if (strcmp(a, "--quick") == 0)
+			quick = true;
+		else if (strcmp(a, "--only") == 0 && v)
+			only = v, i++;
+		else if (strcmp(a, "--events") == 0 && v)
+			events = atoll(v), i++;
+		else if (strcmp(a, "--rtframe") == 0 && v)
+			rtframe = v, i++;
+		else if (strcmp(a, "--config") == 0 && v)
+			config = v, i++;
+		else if (strcmp(a, "--duration") == 0 && v)
+			duration = v, i++;
+		else if (strcmp(a, "--pairs") == 0 && v)
+			pairs = atoi(v), i++;
+		else {
+			fprintf(stderr, "usage: bench_trace [--quick] [--only event|reader|run] "
+					"[--events N] [--rtframe PATH] [--config FILE] "
+					"[--duration D] [--pairs P]\n");
+			return 2;
+		}
+	}
+	char cfg[4096];
+	if (!config) {
+		const char *src = getenv("RTF_SOURCE_ROOT");
+		snprintf(cfg, sizeof(cfg), "%s/configs/mixed-rm.yaml", src ? src : ".");
+		config = cfg;
+	}
+	if (!rtframe)
+		rtframe = "rtframe";
+	const char *base = getenv("TMPDIR");
+	char tmpl[4096];
+	snprintf(tmpl, sizeof(tmpl), "%s/rtf-bench-trace-XXXXXX", base ? base : "/tmp");
+	char *t = mkdtemp(tmpl);
+	if (!t) {
+		fprintf(stderr, "bench_trace: mkdtemp %s: %s\n", tmpl, strerror(errno));
+		return 1;
+	}
+	/* as `rtframe run` does before its session starts: the tracer's buffers are then
+	 * mapped locked and populated, so no page fault lands on the job path */
+	g_locked = mlockall(MCL_CURRENT | MCL_FUTURE) == 0;
+	if (!g_locked)
+		fprintf(stderr, "bench_trace: mlockall failed (%s): event costs include page "
+				"faults\n", strerror(errno));
+	int rc = 0;
+	if (!only || strcmp(only, "event") == 0)
+		rc |= bench_event(t, quick) < 0;
+	if (!only || strcmp(only, "reader") == 0)
+		rc |= bench_reader(t, quick, events) < 0;
+	if (!only || strcmp(only, "run") == 0)
+		rc |= bench_run(t, quick, rtframe, config, duration, pairs) < 0;
+	rm_tree(t);
+	return rc;
+}
