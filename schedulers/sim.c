@@ -618,7 +618,8 @@ static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct 
 					    "task '%s': period and deadline must be positive", rt->name);
 		if (o->etm != RTF_ETM_TRACE && rt->wcet_ns <= 0)
 			return rtf_diag_set(diag, -EINVAL, set->path, rt->line,
-					    "task '%s': wcet is required to simulate with --etm %s",
+					    "task '%s': wcet is required to simulate with --etm %s "
+					    "(or replay measured times with --etm trace:RUN)",
 					    rt->name, rtf_etm_name(o->etm));
 		if (o->etm == RTF_ETM_UNIFORM && (rt->bcet_ns <= 0 || rt->bcet_ns > rt->wcet_ns))
 			return rtf_diag_set(diag, -EINVAL, set->path, rt->line,
