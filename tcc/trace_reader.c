@@ -752,13 +752,10 @@ static int build_recset(struct reader *r, struct rtf_recset *rs)
 	if (with_jobs > 1)
 		return fail(r, RTF_E_TRACE, "trace holds %u runs with jobs (%s); records would be "
 			    "ambiguous: read each run's own trace directory", with_jobs, list);
-	/* task id -> index in the record set: ids in increasing order */
-	uint32_t max_id = 0;
-	for (size_t i = 0; i < one->n; i++)
-		if (one->rec[i].task > max_id)
-			max_id = one->rec[i].task;
-	if (one->n_names > max_id + 1)
-		max_id = one->n_names - 1;
+	/* task id -> index in the record set: ids in increasing order; every job's
+	 * task id must have been named by a task event (checked below, before any
+	 * id is used as an index: a corrupted id must not size anything) */
+	uint32_t max_id = one->n_names ? one->n_names - 1 : 0;
 	int *map = calloc((size_t)max_id + 1, sizeof(*map));
 	if (!map)
 		return fail(r, -ENOMEM, "out of memory");
@@ -789,7 +786,7 @@ static int build_recset(struct reader *r, struct rtf_recset *rs)
 	bool ordered = true;
 	for (size_t i = 0; i < one->n; i++) {
 		struct rtf_record *rec = &one->rec[i];
-		if (map[rec->task] < 0) {
+		if (rec->task > max_id || map[rec->task] < 0) {
 			free(last);
 			rc = fail(r, RTF_E_TRACE, "rtframe:job events of task id %u but no rtframe:task "
 				  "event naming it (trace incomplete: its start is missing)", rec->task);

@@ -461,6 +461,26 @@ RTF_TEST(daemon_killed_mid_run_warns_and_keeps_records)
 	RTF_ASSERT(!left);
 }
 
+RTF_TEST(tracing_again_into_the_same_directory_replaces_the_trace)
+{
+	/* rtframe run --force into an existing run directory: the old trace must not
+	 * be read as a second run */
+	const char *dir = path_in_tmp("again");
+	int rc = run_probe(dir, "--tasks 1 --jobs 50");
+	RTF_EQ_INT(rc, 0);
+	rc = run_probe(dir, "--tasks 2 --jobs 70");
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "trace_probe exit %d: %s", rc, out);
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	if (rtf_trace_read(dir, &rs, &d) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s", d.msg);
+	RTF_EQ_INT(rs.n, 140);
+	RTF_EQ_INT(rs.n_tasks, 2);
+	rtf_recset_free(&rs);
+}
+
 /* ---- bad traces ------------------------------------------------------------------ */
 
 static void copy_tree(const char *from, const char *to)
@@ -739,6 +759,73 @@ RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
 	free(a);
 	free(b);
 	rtf_recset_free(&want);
+}
+
+/* policy (field 41 of /proc/PID/task/TID/stat) of each thread of pid */
+static int thread_policies(pid_t pid, char names[][32], int *pol, int max)
+{
+	char p[64];
+	FMT(p, "/proc/%d/task", (int)pid);
+	DIR *d = opendir(p);
+	int n = 0;
+	struct dirent *e;
+	while (d && (e = readdir(d)) && n < max) {
+		if (e->d_name[0] == '.')
+			continue;
+		char f[300], buf[1024];
+		FMT(f, "/proc/%d/task/%s/stat", (int)pid, e->d_name);
+		FILE *fp = fopen(f, "r");
+		if (!fp)
+			continue;
+		size_t k = fread(buf, 1, sizeof(buf) - 1, fp);
+		fclose(fp);
+		buf[k] = '\0';
+		char *o = strchr(buf, '('), *c = strrchr(buf, ')');
+		if (!o || !c)
+			continue;
+		snprintf(names[n], 32, "%.*s", (int)(c - o - 1), o + 1);
+		/* fields after ')' start at field 3 */
+		char *q = c + 2;
+		for (int field = 3; field < 41 && q; field++) {
+			q = strchr(q, ' ');
+			if (q)
+				q++;
+		}
+		pol[n++] = q ? atoi(q) : -1;
+	}
+	if (d)
+		closedir(d);
+	return n;
+}
+
+RTF_TEST(lttng_listener_threads_stay_sched_other)
+{
+	/* LTTng-UST's listener threads exist before main(); the real-time task
+	 * threads get their policy explicitly, so the listeners stay SCHED_OTHER */
+	const char *dir = path_in_tmp("run-threads");
+	char cmd[9000], log[4200];
+	FMT(cmd, "exec '%s' run '%s/configs/paper.yaml' --duration 3s --out '%s' --quiet",
+	    rtf_test_rtframe(), rtf_test_srcdir(), dir);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	char names[64][32];
+	int pol[64], n = 0, ust = 0, plant = -1;
+	for (int i = 0; i < 300 && plant < 0; i++) { /* until the task thread runs */
+		sleep_ms(20);
+		n = thread_policies(p, names, pol, 64);
+		for (int k = 0; k < n; k++)
+			if (strcmp(names[k], "plant") == 0 && pol[k] != 0)
+				plant = pol[k];
+	}
+	for (int k = 0; k < n; k++)
+		if (strstr(names[k], "-ust")) {
+			ust++;
+			RTF_EQ_INT(pol[k], 0); /* SCHED_OTHER */
+		}
+	int rc = wait_status(p);
+	RTF_EQ_INT(rc, 0);
+	RTF_EQ_INT(plant, 1); /* SCHED_FIFO under rm: we looked at the right moment */
+	RTF_CMP_INT(ust, >=, 1);
 }
 
 RTF_TEST(rtframe_run_without_daemon_still_traces)
