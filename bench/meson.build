@@ -15,3 +15,18 @@ if have_lttng and have_bt2
     dependencies : [core_dep, tcc_dep, lttng_ust_dep, lttng_ctl_dep, cyaml_dep, dl_dep,
                     thread_dep])
 endif
+
+# --- benchmarks against peers (area: bench): the plant bench, and the one command
+# bench/run.sh as `ninja -C BUILD bench` (full run, results into bench/results/) and
+# `ninja -C BUILD bench-quick` (the CI smoke run, results under BUILD/bench-quick/).
+bench_plant_exe = executable('bench_plant', 'bench_plant.c',
+  include_directories : [inc, config_inc], dependencies : [runtime_dep])
+bench_depends = [rtframe_exe, bench_plant_exe, bench_sim_exe, bench_analysis_exe]
+if is_variable('bench_trace_exe')
+  bench_depends += [bench_trace_exe]
+endif
+run_target('bench', command : [files('run.sh'), '--build', meson.project_build_root()],
+  depends : bench_depends)
+run_target('bench-quick', command : [files('run.sh'), '--quick', '--build',
+  meson.project_build_root(), '--out', meson.project_build_root() / 'bench-quick'],
+  depends : bench_depends)

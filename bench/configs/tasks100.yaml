@@ -1,0 +1,110 @@
+# tasks100.yaml - bench/run.sh step 7: peak memory of `rtframe run` with 100 tasks.
+# 100 load tasks of 20 us CPU time, ten each at periods 10, 20, ..., 100 ms, rate
+# monotonic (equal periods share a priority), unpinned; utilization by wcet 0.293
+# (by the 20 us actually spent, 0.059).
+#
+#   rtframe run bench/configs/tasks100.yaml --duration 2s
+name: tasks100
+duration: 5s
+scheduler: rm
+tasks:
+  - {name: task000, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task001, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task002, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task003, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task004, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task005, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task006, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task007, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task008, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task009, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task010, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task011, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task012, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task013, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task014, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task015, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task016, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task017, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task018, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task019, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task020, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task021, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task022, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task023, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task024, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task025, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task026, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task027, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task028, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task029, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task030, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task031, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task032, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task033, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task034, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task035, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task036, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task037, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task038, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task039, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task040, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task041, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task042, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task043, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task044, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task045, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task046, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task047, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task048, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task049, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task050, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task051, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task052, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task053, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task054, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task055, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task056, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task057, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task058, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task059, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task060, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task061, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task062, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task063, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task064, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task065, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task066, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task067, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task068, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task069, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task070, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task071, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task072, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task073, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task074, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task075, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task076, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task077, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task078, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task079, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task080, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task081, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task082, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task083, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task084, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task085, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task086, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task087, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task088, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task089, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task090, kind: load, period: 10ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task091, kind: load, period: 20ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task092, kind: load, period: 30ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task093, kind: load, period: 40ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task094, kind: load, period: 50ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task095, kind: load, period: 60ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task096, kind: load, period: 70ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task097, kind: load, period: 80ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task098, kind: load, period: 90ms, wcet: 100us, load: {exec: 20us}}
+  - {name: task099, kind: load, period: 100ms, wcet: 100us, load: {exec: 20us}}

@@ -1,0 +1,1087 @@
+#!/usr/bin/env python3
+"""bench/driver.py - the engine of bench/run.sh: rtframe measured against its peers.
+
+Seven steps (bench/README.md says what each number means):
+  1 release  release latency of a periodic SCHED_FIFO 80 task vs cyclictest
+  2 rtapp    the same two-task set in rtframe and rt-app, SCHED_FIFO and
+             SCHED_DEADLINE: wake-up latency, misses, set-up time, bad input
+  3 trace    the same set traced and --no-trace; raw cost of one trace event
+  4 plant    bench_plant: ns per model step, fleet jobs on 1 and 2 OpenMP threads
+  5 read     events/s reading traces: rtframe vs babeltrace2 -c sink.utils.dummy
+  6 sim      bench_sim (simulated jobs/s), bench_analysis (task sets/s, RTA + QPA)
+  7 memory   peak RSS of `rtframe run` for the paper set and a 100-task set
+
+Rules it keeps: both sides of a comparison run in this invocation, back to back,
+interleaved (A B A B ...), with the same settings; every figure is the median of
+the per-run figures; the ratio is rtframe / peer. A step that cannot run here
+prints "skipped: <reason>" and the others go on. Targets are printed, never
+asserted. Output: a markdown table on stdout, OUT/latest.json and OUT/latest.md.
+Exit status: 0 every row has a number or a stated reason, 1 otherwise, 2 usage.
+
+Only the Python standard library is used (python3 comes with meson).
+"""
+import argparse
+import csv
+import datetime
+import glob
+import json
+import math
+import os
+import re
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+STEPS = ["release", "rtapp", "trace", "plant", "read", "sim", "memory"]
+
+# The two-task set of step 2, as rt-app needs it (us). bench/configs/two-task-*.yaml
+# holds the same set for rtframe; check_two_task() compares them before running.
+TWO_TASK = [
+    # name, period, work per job ("run", calibrated loops), FIFO priority, DL runtime
+    {"name": "plant", "period_us": 25000, "run_us": 5, "prio": 79, "wcet_us": 500},
+    {"name": "load", "period_us": 10000, "run_us": 2000, "prio": 80, "wcet_us": 2500},
+]
+
+
+# ---------------------------------------------------------------- statistics
+
+def pct(values, p):
+    """Nearest-rank percentile (the same rule for rtframe and every peer)."""
+    if not values:
+        return None
+    v = sorted(values)
+    k = max(1, math.ceil(p / 100.0 * len(v)))
+    return v[k - 1]
+
+
+def med(values):
+    v = [x for x in values if x is not None]
+    return statistics.median(v) if v else None
+
+
+def ratio(a, b):
+    if a is None or b is None or b == 0:
+        return None
+    return a / b
+
+
+# ---------------------------------------------------------------- processes
+
+class Result:
+    def __init__(self):
+        self.rc = None
+        self.start_ns = 0
+        self.wall_s = 0.0
+        self.maxrss_kib = 0
+        self.cpu_s = 0.0
+        self.stdout = ""
+        self.stderr = ""
+        self.timed_out = False
+
+    def last_err(self):
+        lines = [x for x in (self.stderr + "\n" + self.stdout).splitlines() if x.strip()]
+        return lines[-1].strip() if lines else "no output"
+
+
+def run(cmd, work, tag, timeout=None, cwd=None, probe=None):
+    """Run cmd to completion with stdout/stderr in files under work; wall time,
+    start time (CLOCK_MONOTONIC ns, the clock rtframe and rt-app log in) and the
+    child's rusage (peak RSS, CPU time) from wait4. A timeout ends the child by its
+    pid (SIGTERM, then SIGKILL). probe = (seconds, fn): fn(pid) is called that long
+    after the start, while the child runs."""
+    r = Result()
+    out_p = os.path.join(work, tag + ".out")
+    err_p = os.path.join(work, tag + ".err")
+    with open(out_p, "wb") as so, open(err_p, "wb") as se:
+        r.start_ns = time.monotonic_ns()
+        try:
+            p = subprocess.Popen(cmd, stdout=so, stderr=se, stdin=subprocess.DEVNULL,
+                                 cwd=cwd)
+        except OSError as e:
+            r.rc = 127
+            r.stderr = "%s: %s" % (cmd[0], e)
+            return r
+        timer = None
+        if timeout:
+            def stop():
+                r.timed_out = True
+                try:
+                    os.kill(p.pid, signal.SIGTERM)
+                    time.sleep(5)
+                    os.kill(p.pid, signal.SIGKILL)
+                except ProcessLookupError:
+                    pass
+            timer = threading.Timer(timeout, stop)
+            timer.daemon = True
+            timer.start()
+        ptimer = None
+        if probe:
+            ptimer = threading.Timer(probe[0], probe[1], args=(p.pid,))
+            ptimer.daemon = True
+            ptimer.start()
+        _, status, ru = os.wait4(p.pid, 0)
+        if ptimer:
+            ptimer.cancel()
+        end = time.monotonic_ns()
+        p.returncode = os.waitstatus_to_exitcode(status)
+        if timer:
+            timer.cancel()
+    r.rc = p.returncode
+    r.wall_s = (end - r.start_ns) / 1e9
+    r.maxrss_kib = ru.ru_maxrss
+    r.cpu_s = ru.ru_utime + ru.ru_stime
+    with open(out_p, "r", errors="replace") as f:
+        r.stdout = f.read()
+    with open(err_p, "r", errors="replace") as f:
+        r.stderr = f.read()
+    return r
+
+
+def top_mappings(pid, n=4):
+    """The n largest mappings of a running process by resident size (KiB)."""
+    sizes, name = {}, None
+    try:
+        with open("/proc/%d/smaps" % pid) as f:
+            for line in f:
+                m = re.match(r"^[0-9a-f]+-[0-9a-f]+\s+\S+\s+\S+\s+\S+\s+\d+\s*(.*)$", line)
+                if m:
+                    name = os.path.basename(m.group(1).strip()) or "[anonymous]"
+                    name = re.sub(r"(-\d+)?( \(deleted\))?$", "", name)  # shm-ust-consumer-PID
+                elif line.startswith("Rss:") and name:
+                    sizes[name] = sizes.get(name, 0) + int(line.split()[1])
+    except (OSError, ValueError):
+        return []
+    return sorted(sizes.items(), key=lambda kv: -kv[1])[:n]
+
+
+def sh(cmd):
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, timeout=30).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        return ""
+
+
+def json_lines(text):
+    out = []
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith("{"):
+            try:
+                out.append(json.loads(line))
+            except ValueError:
+                pass
+    return out
+
+
+# ---------------------------------------------------------------- report model
+
+class Step:
+    def __init__(self, sid, number, title):
+        self.id = sid
+        self.number = number
+        self.title = title
+        self.rows = []
+        self.settings = {}
+        self.notes = []
+        self.raw = {}
+
+    def row(self, case, metric, value, unit="", peer=None, peer_value=None, target=None,
+            met=None, show_ratio=True, note=None):
+        rt = ratio(value, peer_value) if (show_ratio and isinstance(value, (int, float))
+                                          and isinstance(peer_value, (int, float))) else None
+        self.rows.append({"case": case, "metric": metric, "unit": unit, "rtframe": value,
+                          "peer": peer, "peer_value": peer_value, "ratio": rt,
+                          "target": target, "met": met, "skipped": None, "note": note})
+        return rt
+
+    def skip(self, case, metric, reason):
+        self.rows.append({"case": case, "metric": metric, "unit": "", "rtframe": None,
+                          "peer": None, "peer_value": None, "ratio": None, "target": None,
+                          "met": None, "skipped": reason, "note": None})
+
+    def as_json(self):
+        return {"id": self.id, "number": self.number, "title": self.title,
+                "settings": self.settings, "notes": self.notes, "rows": self.rows,
+                "raw": self.raw}
+
+
+def fmt(v, unit=""):
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, str):
+        return v
+    if isinstance(v, int) and abs(v) < 100000:
+        s = str(v)
+    elif abs(v) >= 1e6:
+        s = "%.3g M" % (v / 1e6) if unit.endswith("/s") else "%.4g" % v
+    elif abs(v) >= 1e4 and unit.endswith("/s"):
+        s = "%.3g k" % (v / 1e3)
+    elif abs(v) >= 100:
+        s = "%.0f" % v
+    elif abs(v) >= 10:
+        s = "%.1f" % v
+    else:
+        s = "%.3g" % v
+    if unit:
+        s = s + (unit if s.endswith(" ") else " " + unit)
+    return s.replace("  ", " ")
+
+
+# ---------------------------------------------------------------- the benchmark
+
+class Bench:
+    def __init__(self, a):
+        self.a = a
+        self.src = a.source
+        self.build = a.build
+        self.quick = a.quick
+        self.rtframe = os.path.join(self.build, "rtframe")
+        self.out = a.out or os.path.join(self.src, "bench", "results")
+        self.work = tempfile.mkdtemp(prefix="rtf-bench-")
+        self.steps = []
+        self.root = os.geteuid() == 0
+        cpus = sorted(os.sched_getaffinity(0))
+        self.cpu = cpus[-1]                     # measured CPU: the last one
+        self.other_cpu = cpus[0] if len(cpus) > 1 else None
+        self.t_start = time.monotonic()
+        self.n = 0
+
+    # -- helpers
+    def cfg(self, name):
+        return os.path.join(self.src, "bench", "configs", name)
+
+    def exe(self, name):
+        p = os.path.join(self.build, "bench", name)
+        return p if os.access(p, os.X_OK) else None
+
+    def tag(self, name):
+        self.n += 1
+        return "%03d-%s" % (self.n, name)
+
+    def log(self, msg):
+        print("bench: [%5.1fs] %s" % (time.monotonic() - self.t_start, msg), file=sys.stderr,
+              flush=True)
+
+    def rtframe_run(self, config, name, extra=(), timeout=None, probe=None):
+        """rtframe run CONFIG --out WORK/name --quiet EXTRA; returns (Result, run dir)."""
+        d = os.path.join(self.work, self.tag(name))
+        cmd = [self.rtframe, "run", config, "--out", d, "--quiet"] + list(extra)
+        r = run(cmd, self.work, os.path.basename(d), timeout=timeout, probe=probe)
+        return r, d
+
+    @staticmethod
+    def instances(d):
+        with open(os.path.join(d, "instances.csv"), newline="") as f:
+            return [{k: (v if k == "task" else int(v)) for k, v in row.items()}
+                    for row in csv.DictReader(f)]
+
+    @staticmethod
+    def summary(d):
+        with open(os.path.join(d, "summary.json")) as f:
+            return json.load(f)
+
+    def new_step(self, sid, number, title):
+        s = Step(sid, number, title)
+        self.steps.append(s)
+        self.log("step %d: %s" % (number, title))
+        return s
+
+    def wanted(self, sid):
+        return not self.a.only or sid in self.a.only
+
+    # ------------------------------------------------------------ machine
+    def machine(self):
+        model = ""
+        try:
+            with open("/proc/cpuinfo") as f:
+                for line in f:
+                    if line.startswith("model name"):
+                        model = line.split(":", 1)[1].strip()
+                        break
+        except OSError:
+            pass
+        un = os.uname()
+        virt = sh(["systemd-detect-virt"]) if shutil.which("systemd-detect-virt") else ""
+        if not virt:
+            try:
+                with open("/proc/cpuinfo") as f:
+                    virt = "hypervisor (cpuinfo flag)" if " hypervisor" in f.read() else "none"
+            except OSError:
+                virt = "unknown"
+
+        def read(p):
+            try:
+                with open(p) as f:
+                    return f.read().strip()
+            except OSError:
+                return None
+        commit = sh(["git", "-C", self.src, "rev-parse", "HEAD"])
+        dirty = None
+        if commit:
+            dirty = subprocess.run(["git", "-C", self.src, "diff", "--quiet", "HEAD", "--"],
+                                   capture_output=True).returncode != 0
+        return {
+            "cpu_model": model,
+            "cores": os.cpu_count(),
+            "cpus_usable": sorted(os.sched_getaffinity(0)),
+            "kernel": "%s %s" % (un.release, un.version),
+            "machine": un.machine,
+            "virtualization": virt,
+            "preempt_rt": read("/sys/kernel/realtime") == "1",
+            "sched_rt_runtime_us": read("/proc/sys/kernel/sched_rt_runtime_us"),
+            "clocksource": read("/sys/devices/system/clocksource/clocksource0/current_clocksource"),
+            "date_utc": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+            "commit": commit or None,
+            "tree_dirty": dirty,
+            "loadavg_start": read("/proc/loadavg"),
+            "root": self.root,
+        }
+
+    def tools(self):
+        def pkg(name):
+            v = sh(["dpkg-query", "-W", "-f=${Version}", name]) if shutil.which("dpkg-query") else ""
+            return v or None
+        t = {"rtframe": sh([self.rtframe, "--version"]) or None,
+             "cyclictest": None, "rt-app": None, "babeltrace2": None, "lttng": None}
+        if shutil.which("cyclictest"):
+            m = re.search(r"V\s*([\d.]+)", sh(["cyclictest", "--help"]) +
+                          subprocess.run(["cyclictest", "--help"], capture_output=True,
+                                         text=True).stderr)
+            t["cyclictest"] = m.group(1) if m else pkg("rt-tests")
+        if shutil.which("rt-app"):
+            t["rt-app"] = pkg("rt-app") or "present"
+        if shutil.which("babeltrace2"):
+            t["babeltrace2"] = sh(["babeltrace2", "--version"]).splitlines()[0:1]
+            t["babeltrace2"] = t["babeltrace2"][0] if t["babeltrace2"] else "present"
+        if shutil.which("lttng"):
+            t["lttng"] = (sh(["lttng", "--version"]).splitlines() or ["present"])[0]
+        return t
+
+    # ------------------------------------------------------------ 1. release precision
+    def step_release(self):
+        s = self.new_step("release", 1, "Release precision vs cyclictest")
+        reps = 1 if self.quick else 3
+        dur = 2 if self.quick else 10
+        s.settings = {"periods_us": [1000, 25000], "duration_s": dur, "reps_per_side": reps,
+                      "priority": 80, "policy": "SCHED_FIFO", "cpu": self.cpu,
+                      "rtframe": "bench/configs/release.yaml (load, exec 10us, fifo 80), "
+                                 "traced (the default)",
+                      "cyclictest": "-m -p 80 -i PERIOD -D DUR -q -a CPU --mainaffinity "
+                                    "OTHER -v -N (every sample, in ns)",
+                      "order": "A B A B A B (rtframe, cyclictest)"}
+        target = "p99 ratio <= 1.10"
+        if not self.root:
+            s.skip("1 ms, 25 ms", "release latency", "needs root (SCHED_FIFO 80, mlockall)")
+            return
+        ct = shutil.which("cyclictest")
+        if not ct:
+            s.notes.append("cyclictest not installed (Debian package rt-tests)")
+        for period in (1000, 25000):
+            case = "%g ms" % (period / 1000)
+            A, B, errs = [], [], []
+            for i in range(reps):
+                r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
+                    "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
+                    "--set", "tasks.tick.cpu=%d" % self.cpu])
+                if r.rc != 0:
+                    errs.append("rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                    break
+                lat = [x["start_ns"] - x["arrival_ns"] for x in self.instances(d)]
+                sm = self.summary(d)
+                A.append({"n": len(lat), "p50": pct(lat, 50), "p99": pct(lat, 99),
+                          "max": max(lat), "cpu_dma_latency_zero": sm.get("cpu_dma_latency_zero"),
+                          "memory_locked": sm.get("memory_locked")})
+                if ct:
+                    cmd = [ct, "-m", "-p", "80", "-i", str(period), "-D", str(dur), "-q",
+                           "-a", str(self.cpu), "-v", "-N"]
+                    if self.other_cpu is not None:
+                        cmd += ["--mainaffinity=%d" % self.other_cpu]
+                    r = run(cmd, self.work, self.tag("cyclictest-%d" % period))
+                    v = [int(m.group(3)) for m in
+                         (re.match(r"^\s*(\d+):\s*(\d+):\s*(-?\d+)\s*$", x)
+                          for x in r.stdout.splitlines()) if m]
+                    if r.rc != 0 or not v:
+                        errs.append("cyclictest exit %d: %s" % (r.rc, r.last_err()))
+                        ct = None
+                    else:
+                        B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99), "max": max(v)})
+            s.raw[case] = {"rtframe": A, "cyclictest": B}
+            if not A:
+                s.skip(case, "release latency", errs[0] if errs else "no run")
+                continue
+            for q in ("p50", "p99", "max"):
+                a = med([x[q] for x in A]) / 1e3
+                b = med([x[q] for x in B]) / 1e3 if B else None
+                rt = ratio(a, b)
+                s.row(case, "release latency %s" % q, a, "us", "cyclictest", b,
+                      target if q == "p99" else None,
+                      (rt <= 1.10) if (q == "p99" and rt is not None) else None)
+            if not B:
+                s.skip(case, "cyclictest side",
+                       errs[-1] if errs else "cyclictest not installed (rt-tests)")
+            s.row(case, "samples per run", med([x["n"] for x in A]), "", "cyclictest",
+                  med([x["n"] for x in B]) if B else None, show_ratio=False)
+        s.notes.append("Latency = start_ns - arrival_ns of every job (rtframe) and "
+                       "wake-up minus programmed expiry of every loop (cyclictest), same "
+                       "nearest-rank percentiles; each figure is the median of the "
+                       "per-run percentiles. Both hold /dev/cpu_dma_latency at 0 and "
+                       "mlockall; both sleep with clock_nanosleep(TIMER_ABSTIME).")
+
+    # ------------------------------------------------------------ 2. rt-app
+    def check_two_task(self):
+        """The YAML files and TWO_TASK must describe the same set."""
+        for f, fifo in (("two-task-fifo.yaml", True), ("two-task-edf.yaml", False)):
+            p = subprocess.run([self.rtframe, "check", self.cfg(f), "--json"],
+                               capture_output=True, text=True)
+            if p.returncode != 0:
+                return "rtframe check %s: %s" % (f, (p.stderr or p.stdout).strip())
+            tasks = {t["task"]: t for t in json.loads(p.stdout)["tasks"]}
+            for t in TWO_TASK:
+                y = tasks.get(t["name"])
+                if (not y or y["period_ns"] != t["period_us"] * 1000 or
+                        y["wcet_ns"] != t["wcet_us"] * 1000 or
+                        (fifo and y["priority"] != t["prio"])):
+                    return "%s and bench/driver.py TWO_TASK differ on task %s" % (f, t["name"])
+        return None
+
+    def rtapp_json(self, path, policy, dur, logdir, calib=None, mutate=None):
+        g = {"duration": dur, "default_policy": "SCHED_OTHER", "lock_pages": True,
+             "logdir": logdir, "log_basename": "rtapp"}
+        if calib is not None:
+            g["calibration"] = calib
+        tasks = {}
+        for t in TWO_TASK:
+            o = {"policy": policy}
+            if policy == "SCHED_FIFO":
+                o["priority"] = t["prio"]
+                o["cpus"] = [self.cpu]
+            else:
+                o["dl-runtime"] = t["wcet_us"]
+                o["dl-period"] = t["period_us"]
+                o["dl-deadline"] = t["period_us"]
+            o["run"] = t["run_us"]
+            o["timer"] = {"ref": "unique", "period": t["period_us"], "mode": "absolute"}
+            tasks[t["name"]] = o
+        doc = {"global": g, "tasks": tasks}
+        if mutate:
+            mutate(doc)
+        with open(path, "w") as f:
+            json.dump(doc, f, indent=1)
+
+    def rtapp_run(self, policy, dur, calib=None, mutate=None, name="rtapp", timeout=None):
+        logdir = os.path.join(self.work, self.tag(name))
+        os.makedirs(logdir)
+        js = os.path.join(logdir, "taskset.json")
+        self.rtapp_json(js, policy, dur, logdir, calib, mutate)
+        r = run(["rt-app", js], self.work, os.path.basename(logdir),
+                timeout=timeout or dur + 90)
+        tasks = {}
+        for f in glob.glob(os.path.join(logdir, "rtapp-*.log")):
+            name_m = re.match(r"rtapp-(.+)-\d+\.log$", os.path.basename(f))
+            if not name_m:
+                continue
+            cols, rows, prio = None, [], None
+            with open(f) as fh:
+                for line in fh:
+                    if line.startswith("#"):
+                        m = re.search(r"priority\s*:\s*(\d+)", line)
+                        if m:
+                            prio = int(m.group(1))
+                        if "idx" in line:
+                            cols = line.lstrip("#").split()
+                        continue
+                    parts = line.split()
+                    if cols and len(parts) == len(cols):
+                        rows.append(dict(zip(cols, (int(x) for x in parts))))
+            tasks[name_m.group(1)] = {"rows": rows, "priority_logged": prio}
+        m = re.search(r"pLoad\s*=\s*(\d+)\s*ns", r.stdout + r.stderr)
+        r.pload = int(m.group(1)) if m else None
+        r.tasks = tasks
+        starts = [t["rows"][0]["start"] for t in tasks.values() if t["rows"]]
+        r.first_job_ns = min(starts) * 1000 if starts else None
+        return r
+
+    def step_rtapp(self):
+        s = self.new_step("rtapp", 2, "Two-task set vs rt-app")
+        reps = 1 if self.quick else 3
+        dur = 2 if self.quick else 10
+        s.settings = {"duration_s": dur, "reps_per_side": reps, "cpu_fifo": self.cpu,
+                      "set": TWO_TASK,
+                      "rtframe": "bench/configs/two-task-fifo.yaml, two-task-edf.yaml "
+                                 "(traced, the default)",
+                      "rt-app": "JSON written by bench/driver.py: run + absolute timer per "
+                                "task, lock_pages, FIFO pinned like rtframe, DEADLINE "
+                                "unpinned like rtframe",
+                      "order": "A B A B ... per policy"}
+        if not self.root:
+            s.skip("SCHED_FIFO, SCHED_DEADLINE", "all", "needs root (real-time policies)")
+            return
+        err = self.check_two_task()
+        if err:
+            s.skip("set", "all", err)
+            return
+        have_rtapp = shutil.which("rt-app") is not None
+        if not have_rtapp:
+            s.notes.append("rt-app not installed (Debian package rt-app): rtframe side only")
+
+        # set-up time with rt-app's default calibration (what a first-time user gets);
+        # its measured ns-per-loop is what a fair user then writes into "calibration"
+        calib = None
+        setup_default = []
+        if have_rtapp:
+            for i in range(1 if self.quick else 3):
+                r = self.rtapp_run("SCHED_FIFO", 1, None, name="rtapp-calibrate",
+                                   timeout=120)
+                s.raw.setdefault("rtapp_default_calibration", []).append(
+                    {"rc": r.rc, "pload_ns": r.pload, "wall_s": r.wall_s,
+                     "setup_s": (r.first_job_ns - r.start_ns) / 1e9 if r.first_job_ns else None})
+                if r.rc == 0 and r.first_job_ns:
+                    setup_default.append((r.first_job_ns - r.start_ns) / 1e9)
+                    calib = calib or r.pload
+            if calib is None:
+                calib = 10
+                s.notes.append("rt-app printed no pLoad; calibration fixed at 10 ns/loop")
+        s.settings["rtapp_calibration_ns_per_loop"] = calib
+
+        setup = {"rtframe": [], "rtframe_notrace": [], "rtapp": []}
+        rss = {"rtframe": [], "rtapp": []}
+        for policy, conf in (("SCHED_FIFO", "two-task-fifo.yaml"),
+                             ("SCHED_DEADLINE", "two-task-edf.yaml")):
+            extra = ["--duration", "%ds" % dur]
+            if policy == "SCHED_FIFO":
+                extra += ["--set", "tasks.plant.cpu=%d" % self.cpu,
+                          "--set", "tasks.load.cpu=%d" % self.cpu]
+            A = {t["name"]: [] for t in TWO_TASK}
+            B = {t["name"]: [] for t in TWO_TASK}
+            errs = []
+            for i in range(reps):
+                r, d = self.rtframe_run(self.cfg(conf), "two-%s" % policy[6:].lower(), extra)
+                if r.rc != 0:
+                    errs.append("rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                    break
+                sm = self.summary(d)
+                recs = self.instances(d)
+                first = min(x["start_ns"] for x in recs)
+                setup["rtframe"].append((sm["t0_monotonic_ns"] + first - r.start_ns) / 1e9)
+                rss["rtframe"].append(r.maxrss_kib / 1024)
+                for t in TWO_TASK:
+                    lat = [x["start_ns"] - x["arrival_ns"] for x in recs if x["task"] == t["name"]]
+                    ts = next(x for x in sm["tasks"] if x["task"] == t["name"])
+                    A[t["name"]].append({"jobs": ts["jobs"], "misses": ts["misses"],
+                                         "p50": pct(lat, 50), "p99": pct(lat, 99),
+                                         "kernel": ts.get("kernel")})
+                if have_rtapp:
+                    r = self.rtapp_run(policy, dur, calib, name="rtapp-%s" % policy[6:].lower())
+                    if r.rc != 0 or not r.tasks:
+                        errs.append("rt-app exit %d: %s" % (r.rc, r.last_err()))
+                        have_rtapp_now = False
+                    else:
+                        have_rtapp_now = True
+                    if have_rtapp_now:
+                        setup["rtapp"].append((r.first_job_ns - r.start_ns) / 1e9)
+                        rss["rtapp"].append(r.maxrss_kib / 1024)
+                        for t in TWO_TASK:
+                            rows = r.tasks.get(t["name"], {}).get("rows", [])
+                            wl = [x["wu_lat"] * 1000 for x in rows if "wu_lat" in x]
+                            B[t["name"]].append({
+                                "jobs": len(rows),
+                                "misses": sum(1 for x in rows if x.get("slack", 0) < 0),
+                                "p50": pct(wl, 50), "p99": pct(wl, 99)})
+            s.raw[policy] = {"rtframe": A, "rt-app": B, "errors": errs}
+            if not A[TWO_TASK[0]["name"]]:
+                s.skip(policy, "all", errs[0] if errs else "no run")
+                continue
+            for t in TWO_TASK:
+                a, b = A[t["name"]], B[t["name"]]
+                case = "%s %s" % (policy, t["name"])
+                for q in ("p50", "p99"):
+                    s.row(case, "wake-up latency %s" % q, med([x[q] for x in a]) / 1e3, "us",
+                          "rt-app", med([x[q] for x in b]) / 1e3 if b else None)
+                s.row(case, "deadline misses / jobs (all runs)",
+                      "%d / %d" % (sum(x["misses"] for x in a), sum(x["jobs"] for x in a)),
+                      "", "rt-app",
+                      "%d / %d" % (sum(x["misses"] for x in b), sum(x["jobs"] for x in b))
+                      if b else None)
+            if have_rtapp and not B[TWO_TASK[0]["name"]]:
+                s.skip(policy, "rt-app side", errs[-1] if errs else "rt-app did not run")
+
+        # set-up time: command start to the first job
+        r, d = None, None
+        for i in range(1 if self.quick else 3):
+            r, d = self.rtframe_run(self.cfg("two-task-fifo.yaml"), "two-notrace",
+                                    ["--duration", "1s", "--no-trace",
+                                     "--set", "tasks.plant.cpu=%d" % self.cpu,
+                                     "--set", "tasks.load.cpu=%d" % self.cpu])
+            if r.rc == 0:
+                first = min(x["start_ns"] for x in self.instances(d))
+                setup["rtframe_notrace"].append(
+                    (self.summary(d)["t0_monotonic_ns"] + first - r.start_ns) / 1e9)
+        s.raw["setup_s"] = dict(setup, rtapp_default_calibration=setup_default)
+        s.row("set-up", "start of command to first job (rtframe traced; rt-app "
+              "fixed calibration)", med(setup["rtframe"]), "s", "rt-app",
+              med(setup["rtapp"]))
+        s.row("set-up", "rtframe --no-trace; rt-app default calibration",
+              med(setup["rtframe_notrace"]), "s", "rt-app", med(setup_default))
+        s.row("memory", "peak RSS of the run", med(rss["rtframe"]), "MiB", "rt-app",
+              med(rss["rtapp"]))
+
+        # bad input: caught before running?
+        self.misconfig(s, have_rtapp, calib)
+
+    def misconfig(self, s, have_rtapp, calib):
+        def rtframe_bad(text, name):
+            p = os.path.join(self.work, self.tag(name) + ".yaml")
+            with open(p, "w") as f:
+                f.write(text)
+            r, d = self.rtframe_run(p, name, ["--duration", "1s"])
+            ran = os.path.exists(os.path.join(d, "instances.csv"))
+            msg = r.last_err().replace(self.work + "/", "")
+            verdict = ("rejected before running (exit %d, %.2f s): %s" % (r.rc, r.wall_s, msg)
+                       if r.rc == 2 and not ran else
+                       "NOT rejected (exit %d, ran: %s): %s" % (r.rc, ran, msg))
+            return r.rc == 2 and not ran, verdict
+
+        def rtapp_bad(policy, mutate, name):
+            r = self.rtapp_run(policy, 1, calib, mutate, name=name, timeout=60)
+            jobs = {k: len(v["rows"]) for k, v in r.tasks.items()}
+            prios = {k: v["priority_logged"] for k, v in r.tasks.items()}
+            err = [x.strip() for x in (r.stdout + r.stderr).splitlines()
+                   if "error" in x.lower() or "critical" in x.lower() or "invalid" in x.lower()]
+            err = [x for x in err if "missing calibration" not in x]
+            ran = sum(jobs.values())
+            what = ("ran %s jobs (%s)" % (ran, ", ".join("%s %d at priority %s" % (
+                k, jobs[k], prios[k]) for k in sorted(jobs))) if ran else "no job ran")
+            return "exit %d after %.2f s, %s; %s" % (
+                r.rc, r.wall_s, what, ("says: " + err[0]) if err else "no error printed")
+
+        with open(self.cfg("two-task-fifo.yaml")) as f:
+            fifo = f.read()
+        with open(self.cfg("two-task-edf.yaml")) as f:
+            edf = f.read()
+        # 1. a misspelt key: priorty
+        bad = fifo.replace("    priority: 80\n", "    priorty: 80\n", 1)
+        caught, v = rtframe_bad(bad, "bad-key")
+
+        def misspell(doc):
+            t = doc["tasks"]["load"]
+            t["priorty"] = t.pop("priority")
+        pv = rtapp_bad("SCHED_FIFO", misspell, "rtapp-bad-key") if have_rtapp else None
+        s.row("bad input", "misspelt key 'priorty' (load task)", v, "", "rt-app", pv,
+              "rejected with exit 2", caught, show_ratio=False)
+        # 2. runtime (wcet) > deadline under SCHED_DEADLINE
+        bad = edf.replace("    wcet: 2500us\n", "    wcet: 12ms\n", 1)
+        caught, v = rtframe_bad(bad, "bad-runtime")
+
+        def overrun(doc):
+            doc["tasks"]["load"]["dl-runtime"] = 12000
+
+        pv = rtapp_bad("SCHED_DEADLINE", overrun, "rtapp-bad-runtime") if have_rtapp else None
+        s.row("bad input", "runtime 12 ms > deadline 10 ms (SCHED_DEADLINE)", v, "", "rt-app",
+              pv, "rejected with exit 2", caught, show_ratio=False)
+
+    # ------------------------------------------------------------ 3. tracing cost
+    def bench_trace(self, args, timeout):
+        exe = self.exe("bench_trace")
+        if not exe:
+            return None, "bench_trace not built (needs LTTng and babeltrace2)"
+        env_args = ["--rtframe", self.rtframe] + args + (["--quick"] if self.quick else [])
+        r = run([exe] + env_args, self.work, self.tag("bench_trace"), timeout=timeout)
+        lines = json_lines(r.stdout)
+        if r.rc != 0 or not lines:
+            return None, "bench_trace %s: exit %s%s: %s" % (
+                " ".join(args), r.rc, " (timed out)" if r.timed_out else "", r.last_err())
+        return lines, None
+
+    def step_trace(self):
+        s = self.new_step("trace", 3, "Tracing cost (traced vs --no-trace)")
+        pairs = 1 if self.quick else 3
+        dur = 2 if self.quick else 10
+        s.settings = {"config": "bench/configs/trace-cost.yaml", "duration_s": dur,
+                      "pairs": pairs, "order": "traced, untraced; then untraced, traced; ..."}
+        target = "<= 1000 ns"
+        if not self.root:
+            s.skip("trace-cost", "added time per job", "needs root (real-time policies)")
+        else:
+            runs = {True: [], False: []}
+            err = None
+            for p in range(pairs):
+                order = (True, False) if p % 2 == 0 else (False, True)
+                for traced in order:
+                    r, d = self.rtframe_run(self.cfg("trace-cost.yaml"),
+                                            "trace-%s" % ("on" if traced else "off"),
+                                            ["--duration", "%ds" % dur] +
+                                            ([] if traced else ["--no-trace"]))
+                    if r.rc != 0:
+                        err = "rtframe run exit %d: %s" % (r.rc, r.last_err())
+                        break
+                    recs = self.instances(d)
+                    sm = self.summary(d)
+                    ex = [x["exec_ns"] for x in recs]
+                    rp = [x["end_ns"] - x["arrival_ns"] for x in recs]
+                    runs[traced].append({"jobs": len(recs), "exec_p50": pct(ex, 50),
+                                         "response_p50": pct(rp, 50),
+                                         "response_p99": pct(rp, 99),
+                                         "trace": sm.get("trace")})
+                if err:
+                    break
+            s.raw["runs"] = {"traced": runs[True], "untraced": runs[False]}
+            if err or not runs[True] or not runs[False]:
+                s.skip("trace-cost", "added time per job", err or "no run")
+            else:
+                for key, label in (("exec_p50", "execution time p50"),
+                                   ("response_p50", "response time p50"),
+                                   ("response_p99", "response time p99")):
+                    a = med([x[key] for x in runs[True]])
+                    b = med([x[key] for x in runs[False]])
+                    s.row("traced vs untraced", label, a / 1e3, "us", "--no-trace", b / 1e3)
+                d_exec = med([x["exec_p50"] for x in runs[True]]) - med(
+                    [x["exec_p50"] for x in runs[False]])
+                d_resp = med([x["response_p50"] for x in runs[True]]) - med(
+                    [x["response_p50"] for x in runs[False]])
+                s.row("traced - untraced", "added execution time per job (p50)", d_exec, "ns",
+                      target=target, met=d_exec <= 1000)
+                s.row("traced - untraced", "added response time per job (p50)", d_resp, "ns",
+                      target=target, met=d_resp <= 1000)
+                self._trace_d_resp = d_resp
+        lines, err = self.bench_trace(["--only", "event"], timeout=120)
+        if err:
+            s.skip("one event", "raw cost of rtf_trace_job()", err)
+        else:
+            e = lines[0]
+            s.raw["bench_trace_event"] = e
+            s.row("one event", "raw cost of rtf_trace_job() (CPU time, recording - disabled)",
+                  e.get("added_ns_per_event"), "ns", target=target,
+                  met=(e.get("added_ns_per_event") or 1e9) <= 1000,
+                  note="discarded %s" % e.get("discarded"))
+            d = getattr(self, "_trace_d_resp", None)
+            if d is not None and e.get("added_ns_per_event") is not None:
+                tot = max(d, 0) + e["added_ns_per_event"]
+                s.row("per job", "total: added response p50 (if > 0) + one job event", tot,
+                      "ns", target=target, met=tot <= 1000)
+        s.notes.append("The job event is emitted after a job's end time f is taken, so "
+                       "exec and response show only tracing's indirect cost; the raw "
+                       "per-event figure (bench/bench_trace.c) is the direct one.")
+
+    # ------------------------------------------------------------ 4. plant
+    def step_plant(self):
+        s = self.new_step("plant", 4, "Plant model and fleet (bench_plant)")
+        exe = self.exe("bench_plant")
+        if not exe:
+            s.skip("plant", "all", "bench_plant not built")
+            return
+        args = ["--config", self.cfg("fleet.yaml"), "--threads", "2"]
+        args += ["--reps", "3", "--steps", "200000", "--jobs", "30"] if self.quick else \
+            ["--reps", "7", "--steps", "1000000", "--jobs", "100"]
+        s.settings = {"args": " ".join(args).replace(self.src + "/", ""),
+                      "note": "step: rtf_quad_step() alone; fleet: the quadrotor kind's job"}
+        if (os.cpu_count() or 1) < 2:
+            s.notes.append("one CPU only: the 2-thread fleet cannot speed up")
+        policies = [["--fifo", "50"]] if self.root else [[]]
+        if not self.root:
+            s.notes.append("not root: the fleet runs under SCHED_OTHER only")
+        elif not self.quick:
+            policies.append([])   # also without a real-time policy, to show the difference
+        lines = []
+        for i, pol in enumerate(policies):
+            a = args + pol + (["--only", "fleet"] if i else [])
+            r = run([exe] + a, self.work, self.tag("bench_plant"), timeout=900)
+            got = json_lines(r.stdout)
+            lines += got
+            if r.rc != 0 or not got:
+                s.skip("plant", "all" if not i else "fleet, SCHED_OTHER",
+                       "bench_plant exit %s%s: %s" % (r.rc, " (timed out)" if r.timed_out
+                                                      else "", r.last_err()))
+        s.raw["lines"] = lines
+        for x in lines:
+            if x.get("work") == "step":
+                s.row("%s / %s, %s" % (x["dynamics"], x["integrator"],
+                                       x.get("policy", "SCHED_OTHER")), "time per model step",
+                      x["ns_per_step"], "ns", note="CPU time %.1f ns" % x["ns_per_step_cpu"])
+        for x in lines:
+            if x.get("work") == "fleet":
+                pol = x.get("policy", "SCHED_OTHER")
+                case = "fleet %d, %d thread%s, %s" % (x["fleet"], x["threads"],
+                                                       "s" if x["threads"] > 1 else "", pol)
+                s.row(case, "time per job", x["us_per_job"] / 1e3, "ms",
+                      note="%.1f ns per drone step" % x["ns_per_drone_step"])
+                if x["threads"] > 1:
+                    rt = pol != "SCHED_OTHER" or not self.root
+                    s.row("fleet %d, %s" % (x["fleet"], pol),
+                          "speedup %d threads vs 1" % x["threads"], x["speedup"], "x",
+                          target=">= 1.7" if rt else None,
+                          met=(x["speedup"] >= 1.7) if rt else None)
+        if len(policies) > 1:
+            s.notes.append("Fleet under SCHED_FIFO 50: the task thread is raised after "
+                           "thread_init and its OpenMP helpers adopt the priority on the "
+                           "first job, as in `rtframe run`. The SCHED_OTHER rows show the "
+                           "same job when nothing is real-time: on a shared machine the "
+                           "helper waits for a CPU behind other processes.")
+
+    # ------------------------------------------------------------ 5. trace reading
+    def step_read(self):
+        s = self.new_step("read", 5, "Trace reading vs babeltrace2")
+        n = 100000 if self.quick else 1000000
+        reps = 1 if self.quick else 3
+        s.settings = {"jobs": n, "reps_per_side": reps,
+                      "peer": "babeltrace2 TRACE -c sink.utils.dummy (decoding only)",
+                      "rtframe": "rtframe export RUN --csv - > /dev/null (decode, build "
+                                 "records, sort, write CSV)"}
+        target = "ratio >= 0.9"
+        bt2 = shutil.which("babeltrace2")
+        # (a) the tracing engineer's reader bench: synthetic trace of n job events
+        lines, err = self.bench_trace(["--only", "reader", "--events", str(n)], timeout=600)
+        if err:
+            s.skip("bench_trace reader", "events/s", err)
+        else:
+            e = lines[0]
+            s.raw["bench_trace_reader"] = e
+            rt = s.row("%d events (bench_trace)" % e.get("events", n),
+                       "events/s, rtf_trace_read() vs dummy sink",
+                       e.get("rtframe_events_per_s_p50"), "events/s", "babeltrace2",
+                       e.get("babeltrace2_dummy_events_per_s_p50"), target)
+            s.rows[-1]["met"] = rt >= 0.9 if rt is not None else None
+        # (b) a real traced run of fast tasks, read by the CLI
+        if not self.root:
+            s.skip("traced run", "events/s", "needs root (real-time policies)")
+            return
+        if not bt2:
+            s.skip("traced run", "events/s", "babeltrace2 not installed")
+            return
+        dur = n / 40000.0
+        r, d = self.rtframe_run(self.cfg("trace-read.yaml"), "trace-read",
+                                ["--duration", "%gs" % dur], timeout=dur + 120)
+        if r.rc != 0:
+            s.skip("traced run", "events/s", "rtframe run exit %d: %s" % (r.rc, r.last_err()))
+            return
+        sm = self.summary(d)
+        trace = os.path.join(d, "trace")
+        c = run([bt2, trace, "-c", "sink.utils.counter"], self.work, self.tag("bt2-count"))
+        m = re.findall(r"^\s*(\d+)\s+Event messages", c.stdout, re.M)
+        if c.rc != 0 or not m:
+            s.skip("traced run", "events/s", "babeltrace2 counter: %s" % c.last_err())
+            return
+        events = int(m[-1])
+        ours, theirs = [], []
+        run([self.rtframe, "export", d, "--csv", "/dev/null"], self.work, self.tag("warm"))
+        for i in range(reps):
+            a = run([self.rtframe, "export", d, "--csv", "-"], self.work, self.tag("export"))
+            b = run([bt2, trace, "-c", "sink.utils.dummy"], self.work, self.tag("bt2-dummy"))
+            if a.rc != 0:
+                s.skip("traced run", "events/s", "rtframe export exit %d: %s" % (a.rc, a.last_err()))
+                return
+            ours.append(events / a.wall_s)
+            if b.rc == 0:
+                theirs.append(events / b.wall_s)
+        s.raw["traced_run"] = {"jobs": sm["jobs"], "events": events, "trace": sm.get("trace"),
+                               "rtframe_export_events_per_s": ours,
+                               "babeltrace2_dummy_events_per_s": theirs}
+        rt = s.row("%d jobs, %d events (traced run)" % (sm["jobs"], events),
+                   "events/s, rtframe export (whole command) vs dummy sink",
+                   med(ours), "events/s", "babeltrace2", med(theirs), target)
+        s.rows[-1]["met"] = rt >= 0.9 if rt is not None else None
+        if not sm.get("trace", {}).get("complete", False):
+            s.notes.append("the traced run's trace is incomplete: %s" % sm.get("trace"))
+
+    # ------------------------------------------------------------ 6. sim + analysis
+    def step_sim(self):
+        s = self.new_step("sim", 6, "Simulator and schedulability analysis")
+        sim, ana = self.exe("bench_sim"), self.exe("bench_analysis")
+        sa = ["--reps", "3", "--jobs", "1000000"] if self.quick else ["--reps", "5"]
+        aa = ["--reps", "3", "--sets", "2000"] if self.quick else ["--reps", "5"]
+        s.settings = {"bench_sim": " ".join(sa), "bench_analysis": " ".join(aa),
+                      "peers": "SimSo ~5-6 k jobs/s on this machine (issue 6, not rerun: "
+                               "not packaged for Debian)"}
+        if not sim:
+            s.skip("bench_sim", "jobs/s", "bench_sim not built")
+        else:
+            r = run([sim] + sa, self.work, self.tag("bench_sim"), timeout=120 if self.quick else 600)
+            lines = json_lines(r.stdout)
+            s.raw["bench_sim"] = lines
+            if r.rc != 0 or not lines:
+                s.skip("bench_sim", "jobs/s", "bench_sim exit %s%s: %s" % (
+                    r.rc, " (timed out)" if r.timed_out else "", r.last_err()))
+            for x in lines:
+                tgt = ">= 5 M/s" if x.get("scheduler") in ("rm", "edf") else None
+                s.row("%s, %d tasks, 1 thread" % (x["scheduler"], x["tasks"]),
+                      "simulated jobs/s", x["jobs_per_s"], "jobs/s", target=tgt,
+                      met=(x["jobs_per_s"] >= 5e6) if tgt else None,
+                      note="per CPU-second %.3g" % x.get("jobs_per_cpu_s", 0))
+        if not ana:
+            s.skip("bench_analysis", "sets/s", "bench_analysis not built")
+        else:
+            to = 60 if self.quick else 600
+            r = run([ana] + aa, self.work, self.tag("bench_analysis"), timeout=to)
+            lines = json_lines(r.stdout)
+            s.raw["bench_analysis"] = lines
+            for x in lines:
+                if x.get("work") != "rta+qpa":
+                    continue
+                tgt = ">= 100 k/s" if x["threads"] >= 2 else None
+                s.row("RTA + QPA, %d tasks, %d thread%s" % (x["tasks"], x["threads"],
+                                                           "s" if x["threads"] > 1 else ""),
+                      "analysed task sets/s", x["sets_per_s"], "sets/s", target=tgt,
+                      met=(x["sets_per_s"] >= 1e5) if tgt else None)
+            if r.rc != 0 or not any(x.get("work") == "rta+qpa" for x in lines):
+                s.skip("bench_analysis", "sets/s", "bench_analysis %s%s: %s" % (
+                    "exit %s" % r.rc, " (timed out after %d s)" % to if r.timed_out else "",
+                    r.last_err()))
+
+    # ------------------------------------------------------------ 7. memory
+    def step_memory(self):
+        s = self.new_step("memory", 7, "Peak memory of rtframe run")
+        dur = 2 if self.quick else 5
+        s.settings = {"duration_s": dur, "measure": "ru_maxrss of the rtframe process "
+                      "(wait4), which includes any child it waited for"}
+        if not self.root:
+            s.skip("paper, 100 tasks", "peak RSS", "needs root (real-time policies)")
+            return
+        for name, conf in (("paper (1 task)", os.path.join(self.src, "configs", "paper.yaml")),
+                           ("100 tasks", self.cfg("tasks100.yaml"))):
+            for traced in (True, False):
+                seen = {}
+
+                def look(pid):
+                    seen["top"] = top_mappings(pid)
+                r, d = self.rtframe_run(conf, "mem", ["--duration", "%ds" % dur] +
+                                        ([] if traced else ["--no-trace"]),
+                                        probe=(1.0 + dur / 2.0, look))
+                case = "%s, %s" % (name, "traced" if traced else "--no-trace")
+                if r.rc != 0:
+                    s.skip(case, "peak RSS", "rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                    continue
+                sm = self.summary(d)
+                s.row(case, "peak RSS", r.maxrss_kib / 1024, "MiB",
+                      note="%d jobs, memory locked: %s" % (sm["jobs"], sm.get("memory_locked")))
+                s.raw[case] = {"maxrss_kib": r.maxrss_kib, "jobs": sm["jobs"],
+                               "largest_mappings_kib": seen.get("top")}
+                if seen.get("top"):
+                    s.notes.append("%s: largest resident mappings mid-run: %s" % (
+                        case, ", ".join("%s %.1f MiB" % (k, v / 1024) for k, v in seen["top"])))
+
+    # ------------------------------------------------------------ output
+    def markdown(self, meta):
+        m = meta["machine"]
+        L = ["# rtframe benchmarks (%s run)" % meta["mode"], ""]
+        L.append("Machine: %s, %s cores (%s), Linux %s, virtualization: %s%s; %s; "
+                 "commit %s%s; load average at start %s, at end %s; took %.0f s." % (
+                     m["cpu_model"] or "unknown CPU", m["cores"],
+                     ",".join(str(c) for c in m["cpus_usable"]), m["kernel"].split()[0],
+                     m["virtualization"], ", PREEMPT_RT" if m["preempt_rt"] else "",
+                     m["date_utc"], (m["commit"] or "unknown")[:12],
+                     " (tree modified)" if m["tree_dirty"] else "",
+                     " ".join((m["loadavg_start"] or "").split()[:3]),
+                     " ".join((meta["loadavg_end"] or "").split()[:3]), meta["elapsed_s"]))
+        L.append("Tools: " + ", ".join("%s %s" % (k, v) for k, v in meta["tools"].items()
+                                       if v) + ".")
+        L.append("")
+        L.append("Medians of the per-run figures; ratio = rtframe / peer; both sides run "
+                 "back to back in one invocation. Targets are informative (never asserted).")
+        L.append("")
+        L.append("| # | Case | Metric | rtframe | Peer | Ratio | Target |")
+        L.append("|---|---|---|---|---|---|---|")
+
+        def cell(x):
+            return str(x).replace("|", "\\|").replace("\n", " ")
+        for st in self.steps:
+            for r in st.rows:
+                if r["skipped"]:
+                    L.append("| %d | %s | %s | skipped: %s | | | |" % (
+                        st.number, cell(r["case"]), cell(r["metric"]), cell(r["skipped"])))
+                    continue
+                val = fmt(r["rtframe"], r["unit"])
+                if r.get("note"):
+                    val += " (%s)" % r["note"]
+                peer = ""
+                if r["peer"]:
+                    peer = "%s: %s" % (r["peer"], fmt(r["peer_value"], r["unit"]))
+                rt = "%.2f" % r["ratio"] if r["ratio"] is not None else ""
+                tg = r["target"] or ""
+                if tg and r["met"] is not None:
+                    tg += " (%s)" % ("met" if r["met"] else "not met")
+                L.append("| %d | %s | %s | %s | %s | %s | %s |" % (
+                    st.number, cell(r["case"]), cell(r["metric"]), cell(val), cell(peer), rt,
+                    cell(tg)))
+        notes = [(st, n) for st in self.steps for n in st.notes]
+        if notes:
+            L.append("")
+            L.append("Notes:")
+            for st, n in notes:
+                L.append("- %d. %s" % (st.number, n))
+        L.append("")
+        L.append("Settings of every step and the per-run figures: latest.json. "
+                 "How to run and what each number means: bench/README.md.")
+        return "\n".join(L) + "\n"
+
+    def main(self):
+        meta = {"file_version": 1, "mode": "quick" if self.quick else "full"}
+        meta["machine"] = self.machine()
+        meta["tools"] = self.tools()
+        if not os.access(self.rtframe, os.X_OK):
+            print("bench: %s is missing; build first" % self.rtframe, file=sys.stderr)
+            return 2
+        self.log("mode %s, work dir %s, measured CPU %d" % (meta["mode"], self.work, self.cpu))
+        for sid in STEPS:
+            if not self.wanted(sid):
+                continue
+            fn = getattr(self, "step_" + sid)
+            try:
+                fn()
+            except Exception as e:  # a broken step is reported, the others still run
+                st = self.steps[-1] if self.steps and self.steps[-1].id == sid else \
+                    self.new_step(sid, STEPS.index(sid) + 1, sid)
+                st.skip("-", "step failed", "%s: %s" % (type(e).__name__, e))
+        meta["loadavg_end"] = open("/proc/loadavg").read().strip()
+        meta["elapsed_s"] = round(time.monotonic() - self.t_start, 1)
+        md = self.markdown(meta)
+        doc = dict(meta, steps=[st.as_json() for st in self.steps])
+        os.makedirs(self.out, exist_ok=True)
+        for name, text in (("latest.json", json.dumps(doc, indent=1) + "\n"),
+                           ("latest.md", md)):
+            tmp = os.path.join(self.out, name + ".tmp")
+            with open(tmp, "w") as f:
+                f.write(text)
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, os.path.join(self.out, name))
+        sys.stdout.write(md)
+        print("bench: wrote %s and %s" % (os.path.join(self.out, "latest.json"),
+                                          os.path.join(self.out, "latest.md")), file=sys.stderr)
+        if self.a.keep:
+            print("bench: kept %s" % self.work, file=sys.stderr)
+        else:
+            shutil.rmtree(self.work, ignore_errors=True)
+        empty = [(st.number, r["metric"]) for st in self.steps for r in st.rows
+                 if r["skipped"] is None and r["rtframe"] is None]
+        silent = [st.number for st in self.steps if not st.rows]
+        if empty or silent:
+            print("bench: rows without a number or a reason: %s %s" % (empty, silent),
+                  file=sys.stderr)
+            return 1
+        return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description="rtframe benchmarks against peers "
+                                 "(use bench/run.sh)")
+    ap.add_argument("--source", required=True)
+    ap.add_argument("--build", required=True)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out")
+    ap.add_argument("--keep", action="store_true")
+    ap.add_argument("--only", type=lambda v: v.split(","))
+    a = ap.parse_args()
+    if a.only:
+        bad = [x for x in a.only if x not in STEPS]
+        if bad:
+            ap.error("--only: unknown step %s (steps: %s)" % (",".join(bad), ",".join(STEPS)))
+    return Bench(a).main()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
