@@ -607,8 +607,22 @@ int rtf_trace_begin(const struct rtf_taskset *set, const char *dir,
 				  "session daemon runs: %s", lttng_strerror(alive));
 		goto fail;
 	}
-	if (alive == 0 && (rc = spawn_sessiond(s, diag)) < 0)
-		goto fail;
+	if (alive == 0) {
+		struct rtf_diag sd = { "" };
+		if ((rc = spawn_sessiond(s, &sd)) < 0) {
+			/* another program may have started one at the same moment (two
+			 * rtframe runs at once): wait for it to answer and use it; it is
+			 * not ours to stop */
+			int64_t until = rtf_now_ns() + SESSIOND_TIMEOUT_NS;
+			while (lttng_session_daemon_alive() != 1 && rtf_now_ns() < until)
+				sleep_ms(10);
+			if (lttng_session_daemon_alive() != 1) {
+				rtf_diag_set(diag, rc, NULL, 0, "%s", sd.msg);
+				goto fail;
+			}
+			s->sessiond_pid = 0;
+		}
+	}
 
 	struct lttng_session_descriptor *desc = lttng_session_descriptor_local_create(s->name, s->dir);
 	if (!desc) {

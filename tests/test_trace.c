@@ -481,6 +481,42 @@ RTF_TEST(tracing_again_into_the_same_directory_replaces_the_trace)
 	rtf_recset_free(&rs);
 }
 
+RTF_TEST(two_traced_programs_at_once_keep_their_own_traces)
+{
+	/* each session tracks only its own process: neither trace holds the other's
+	 * events, and both are complete (with or without a daemon to start first) */
+	const char *a = path_in_tmp("conc-a"), *b = path_in_tmp("conc-b");
+	char ca[8400], cb[8400], la[4200], lb[4200];
+	FMT(ca, "exec '%s' '%s' --tasks 2 --jobs 400 --gap-us 2000 --csv '%s.csv'", probe(), a, a);
+	FMT(cb, "exec '%s' '%s' --tasks 3 --jobs 300 --gap-us 2500 --csv '%s.csv'", probe(), b, b);
+	FMT(la, "%s.log", a);
+	FMT(lb, "%s.log", b);
+	pid_t pa = spawn_bg(ca, la), pb = spawn_bg(cb, lb);
+	int ra = wait_status(pa), rb = wait_status(pb);
+	char *sa = slurp(la, NULL), *sb = slurp(lb, NULL);
+	if (ra != 0 || rb != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d / %d: %s / %s", ra, rb, sa, sb);
+	RTF_HAS_STR(sa, "\"complete\":true");
+	RTF_HAS_STR(sb, "\"complete\":true");
+	free(sa);
+	free(sb);
+	const char *dirs[2] = { a, b };
+	for (int i = 0; i < 2; i++) {
+		struct rtf_recset want, got;
+		char csv[4200];
+		FMT(csv, "%s.csv", dirs[i]);
+		load_sorted_csv(csv, &want);
+		rtf_recset_init(&got);
+		struct rtf_diag d = { "" };
+		if (rtf_trace_read(dirs[i], &got, &d) < 0)
+			rtf_test_fail(__FILE__, __LINE__, "%s", d.msg);
+		rtf_recset_sort(&got);
+		assert_same_records(&want, &got);
+		rtf_recset_free(&want);
+		rtf_recset_free(&got);
+	}
+}
+
 /* ---- bad traces ------------------------------------------------------------------ */
 
 static void copy_tree(const char *from, const char *to)
