@@ -1,13 +1,19 @@
 /* trace_reader.c - LTTng (CTF) traces of rtframe runs -> instance records, with
  * libbabeltrace2's C API (see rtf_trace_read.h for what it guarantees).
  *
- * The graph is the one `babeltrace2 DIR` builds: one src.ctf.fs component fed
- * with every CTF trace directory found below DIR (a directory holding a regular
- * `metadata` file; symlinks are not followed), its stream ports into one
- * flt.utils.muxer (time order across streams, CPUs and processes), and a simple
- * sink of ours (bt_graph_add_simple_sink_component) that decodes the rtframe:*
- * events. Components log nothing; errors are taken from libbabeltrace2's error
- * causes and turned into one line naming DIR.
+ * The graph is the one `babeltrace2 DIR` builds: one src.ctf.fs component per CTF
+ * trace found below DIR (a directory holding a regular `metadata` file; symlinks
+ * are not followed), all their stream ports into one flt.utils.muxer (time order
+ * across streams, CPUs and processes), and a simple sink of ours
+ * (bt_graph_add_simple_sink_component) that decodes the rtframe:* events.
+ * Components log nothing; errors are taken from libbabeltrace2's error causes and
+ * turned into one line naming DIR.
+ *
+ * Robustness: the metadata's packet framing is checked before libbabeltrace2 sees
+ * it, and the decoding itself runs in a forked child with a time limit (see
+ * "isolation" below), since libbabeltrace2 2.0 aborts or hangs on some corrupted
+ * traces. Values read from the trace are never used as sizes or indexes before
+ * they are checked (task ids must have been named by an rtframe:task event).
  *
  * Runs: events are attributed to a process by their vpid context (or the trace's
  * `vpid` environment entry for per-pid buffers); each rtframe:run_begin starts a
@@ -15,8 +21,10 @@
  * of their process. A directory holding more than one run with jobs is refused
  * (the records would be ambiguous); export each run's trace separately.
  *
- * Speed: per event one class lookup (cached by pointer) and direct member access
- * by precomputed index, so the decoder in src.ctf.fs is the limit.
+ * Speed: per event one class lookup (cached by pointer), direct member access by
+ * precomputed index, records appended in place into an array sized from the
+ * trace (huge pages where the kernel offers them), and no sorting when each
+ * task's jobs arrive in order (they do: one thread per task).
  */
 #include "rtf_trace_read.h"
 
