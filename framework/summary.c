@@ -235,9 +235,15 @@ void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 		mutil += ts[i].mutil;
 	}
 	unsigned ncpu = cpus_used(set);
+	/* a simulation has no threads at all: say so, not "SCHED_OTHER" as for a
+	 * --best-effort run */
+	bool simulated = meta->mode && strcmp(meta->mode, "simulate") == 0;
 	fprintf(out, "%s %s under %s: %s of %s, %s%s\n", meta->mode ? meta->mode : "run",
 		set->name, meta->scheduler ? meta->scheduler : set->scheduler, el, dur,
-		status_of(meta), meta->real_time ? "" : ", NOT real-time (SCHED_OTHER)");
+		status_of(meta),
+		simulated        ? ", simulated, not measured"
+		: meta->real_time ? ""
+				  : ", NOT real-time (SCHED_OTHER)");
 	fprintf(out, "%" PRIu64 " jobs, %" PRIu64 " misses, %" PRIu64
 		     " skipped; utilization %.3g (measured %.3g) on %u CPU%s%s\n",
 		jobs, misses, skipped, util, mutil, ncpu, ncpu == 1 ? "" : "s",

@@ -109,3 +109,10 @@ test_compare_exe = executable('test_compare', 'test_compare.c',
   dependencies : [test_dep])
 test('compare', test_compare_exe, env : test_env, timeout : 180, suite : 'tcc',
   is_parallel : false, depends : [rtframe_exe])
+
+# --- polish (area: polish): the console summary's real-time line for simulations
+test_polish_exe = executable('test_polish', 'test_polish.c',
+  include_directories : [inc, config_inc],
+  dependencies : [runtime_dep, test_dep])
+test('polish', test_polish_exe, env : test_env, timeout : 60, suite : 'polish',
+  depends : [rtframe_exe])
