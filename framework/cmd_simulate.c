@@ -5,7 +5,8 @@
  * the scheduler plugin assign it, simulates it (schedulers/sim.c) and writes the
  * same run directory as a real run - config.yaml, instances.csv (ordered by task as
  * declared, then job), summary.json (mode "simulate", with per-task preemptions and
- * migrations) - through rtf_rundir.h, so `rtframe tcc`, `compare` and every other
+ * migrations) - through rtf_rundir.h (framework/simrun.c, shared with
+ * `rtframe compare --simulate`), so `rtframe tcc`, `compare` and every other
  * analysis read a simulation exactly like a measurement. Nothing real-time happens:
  * simulate needs no privilege and runs as fast as the machine allows.
  */
@@ -23,6 +24,7 @@
 #include "rtf_rundir.h"
 #include "rtf_sched.h"
 #include "rtf_sim.h"
+#include "rtf_simrun.h"
 #include "rtf_summary.h"
 #include "rtf_time.h"
 
@@ -127,38 +129,6 @@ static int parse_prio_range(const char *s, int *lo, int *hi)
 	return 0;
 }
 
-/* config.yaml through the run directory: the saver writes by path, so it gets the
- * open .tmp file's /proc path (as run.c does). */
-static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
-			struct rtf_diag *diag)
-{
-	FILE *f = rtf_rundir_fopen(rd, "config.yaml", diag);
-	if (!f)
-		return -EIO;
-	char p[64], alt[PATH_MAX + 16];
-	snprintf(p, sizeof(p), "/proc/self/fd/%d", fileno(f));
-	if (access(p, W_OK) != 0) {
-		snprintf(alt, sizeof(alt), "%s/config.yaml.tmp", rd->path);
-		p[0] = 0;
-	}
-	int rc = rtf_config_save(set, p[0] ? p : alt, diag);
-	if (rc < 0) {
-		rtf_rundir_abort(rd, f, "config.yaml");
-		return rc;
-	}
-	if (fseek(f, 0, SEEK_END) != 0)
-		clearerr(f);
-	return rtf_rundir_commit(rd, f, "config.yaml", diag);
-}
-
-static int cmp_rec(const void *a, const void *b)
-{
-	const struct rtf_record *x = a, *y = b;
-	if (x->task != y->task)
-		return x->task < y->task ? -1 : 1;
-	return (x->job > y->job) - (x->job < y->job);
-}
-
 static int open_rundir(struct rtf_rundir *rd, const char *out, bool force,
 		       const struct rtf_taskset *set, struct rtf_diag *diag)
 {
@@ -194,12 +164,10 @@ static int simulate_main(int argc, char **argv)
 	size_t n_ov = 0, n_plugins = 0;
 	struct rtf_diag diag = { "" };
 	struct rtf_taskset *set = NULL;
-	struct rtf_recset rs, trace;
-	struct rtf_sim *sim = NULL;
+	struct rtf_recset trace;
+	struct rtf_simrun sr;
 	struct rtf_rundir rd = { .fd = -1 };
-	uint64_t *skipped = NULL, *dropped = NULL;
-	char **extra = NULL;
-	rtf_recset_init(&rs);
+	rtf_simrun_init(&sr);
 	rtf_recset_init(&trace);
 	if (!ov || !plugins) {
 		rc = rtf_cli_bad_input(NULL, -ENOMEM);
@@ -301,22 +269,8 @@ static int simulate_main(int argc, char **argv)
 	if (duration)
 		set->duration_ns = duration; /* config.yaml records what was simulated */
 
-	const char *arg = NULL;
-	const struct rtf_sched_ops *ops = rtf_sched_resolve(set->scheduler, &arg, &diag);
-	if (!ops) {
-		rc = rtf_cli_bad_input(&diag, -EINVAL);
-		goto out;
-	}
-	if (RTF_SCHED_HAS(ops, configure) && (lrc = ops->configure(arg, &diag)) < 0) {
-		rc = rtf_cli_bad_input(&diag, lrc);
-		goto out;
-	}
-	struct rtf_sched_ctx ctx = { .prio_min = prio_lo, .prio_max = prio_hi, .arg = arg,
-				     .partition = set->partition, .set = set };
-	if ((lrc = rtf_sched_assign(ops, set, &ctx, &diag)) < 0) {
-		if (lrc == RTF_E_NOTSUP && !diag.msg[0])
-			rtf_diag_set(&diag, lrc, set->path, 0,
-				     "scheduler '%s' has no assign op", ops->name);
+	const struct rtf_sched_ops *ops = NULL;
+	if ((lrc = rtf_simrun_assign(set, prio_lo, prio_hi, &ops, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}
@@ -326,114 +280,38 @@ static int simulate_main(int argc, char **argv)
 	}
 	struct rtf_sim_opts so = { .duration_ns = set->duration_ns, .seed = seed, .etm = etm,
 				   .trace = trace_path ? &trace : NULL };
-	struct rtf_sim_result res;
-	if (!(sim = rtf_sim_create())) {
-		rc = rtf_cli_bad_input(NULL, -ENOMEM);
-		goto out;
-	}
-	struct timespec w0, w1;
-	clock_gettime(CLOCK_MONOTONIC, &w0);
-	if ((lrc = rtf_sim_exec(sim, set, ops, &so, &rs, &res, &diag)) < 0) {
+	if ((lrc = rtf_simrun_exec(&sr, set, ops, &so, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}
-	clock_gettime(CLOCK_MONOTONIC, &w1);
-	qsort(rs.rec, rs.n, sizeof(*rs.rec), cmp_rec); /* as instances.csv of a run */
 
 	/* the run directory */
 	if ((lrc = open_rundir(&rd, out, force, set, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}
-	const unsigned n = set->n_tasks;
-	skipped = calloc(n ? n : 1, sizeof(*skipped));
-	dropped = calloc(n ? n : 1, sizeof(*dropped));
-	extra = calloc(n ? n : 1, sizeof(*extra));
-	if (!skipped || !dropped || !extra) {
-		rc = rtf_cli_bad_input(NULL, -ENOMEM);
-		goto out;
-	}
-	for (unsigned i = 0; i < n; i++) {
-		skipped[i] = res.task[i].skipped;
-		dropped[i] = res.task[i].dropped;
-		if (asprintf(&extra[i], ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64,
-			     res.task[i].preemptions, res.task[i].migrations) < 0) {
-			extra[i] = NULL;
-			rc = rtf_cli_bad_input(NULL, -ENOMEM);
-			goto out;
-		}
-	}
-	char top[512];
-	double wall_s = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
-	snprintf(top, sizeof(top),
-		 ",\"simulation\":{\"etm\":\"%s\",\"seed\":%" PRIu64 ",\"events\":%" PRIu64
-		 ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64
-		 ",\"wall_s\":%.6f},\"seed\":%" PRIu64,
-		 rtf_etm_name(etm), seed, res.events, res.preemptions, res.migrations, wall_s,
-		 seed);
-	struct rtf_summary_meta meta = {
-		.mode = "simulate",
-		.scheduler = set->scheduler,
-		.duration_ns = set->duration_ns,
-		.elapsed_ns = res.end_ns,
-		.real_time = false,
-		.skipped = skipped,
-		.dropped = dropped,
-		.extra_json = top,
-		.task_extra_json = (const char *const *)extra,
-	};
-	int wrc = write_config(&rd, set, &diag);
-	FILE *f = NULL;
-	if (wrc == 0) {
-		f = rtf_rundir_fopen(&rd, "instances.csv", &diag);
-		if (!f)
-			wrc = -EIO;
-		else if ((wrc = rtf_recset_write_csv(&rs, f)) < 0) {
-			rtf_rundir_abort(&rd, f, "instances.csv");
-			rtf_diag_set(&diag, wrc, NULL, 0, "%s/instances.csv: cannot write: %s",
-				     rd.path, strerror(-wrc));
-		} else {
-			wrc = rtf_rundir_commit(&rd, f, "instances.csv", &diag);
-		}
-	}
-	if (wrc == 0) {
-		f = rtf_rundir_fopen(&rd, "summary.json", &diag);
-		if (!f)
-			wrc = -EIO;
-		else if ((wrc = rtf_summary_write_json(f, &meta, set, &rs)) < 0) {
-			rtf_rundir_abort(&rd, f, "summary.json");
-			rtf_diag_set(&diag, wrc, NULL, 0, "%s/summary.json: cannot write: %s",
-				     rd.path, rtf_strerror(wrc));
-		} else {
-			wrc = rtf_rundir_commit(&rd, f, "summary.json", &diag);
-		}
-	}
+	int wrc = rtf_simrun_write(&sr, &rd, set, &diag);
 	if (wrc < 0) {
 		fprintf(stderr, "rtframe: %s\n", diag.msg[0] ? diag.msg : rtf_strerror(wrc));
 		rc = RTF_EXIT_FAIL;
 		goto out;
 	}
 	if (!quiet) {
-		rtf_summary_print(stdout, &meta, set, &rs);
+		const struct rtf_sim_result *res = &sr.res;
+		rtf_summary_print(stdout, &sr.meta, set, &sr.rs);
 		char d[32];
-		rtf_duration_human(res.end_ns, d, sizeof(d));
+		rtf_duration_human(res->end_ns, d, sizeof(d));
 		printf("simulated %s: %" PRIu64 " jobs, %" PRIu64 " misses, %" PRIu64
 		       " skipped, %" PRIu64 " preemptions, %" PRIu64 " migrations (%s, %.3f s)\n",
-		       d, res.jobs, res.misses, res.skipped, res.preemptions, res.migrations,
-		       ops->name, wall_s);
+		       d, res->jobs, res->misses, res->skipped, res->preemptions, res->migrations,
+		       ops->name, sr.wall_s);
 	}
 	printf("simulation written to %s\n", rd.path);
 	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
 out:
 	if (rd.fd >= 0)
 		rtf_rundir_close(&rd);
-	for (unsigned i = 0; extra && set && i < set->n_tasks; i++)
-		free(extra[i]);
-	free(extra);
-	free(skipped);
-	free(dropped);
-	rtf_sim_destroy(sim);
-	rtf_recset_free(&rs);
+	rtf_simrun_free(&sr);
 	rtf_recset_free(&trace);
 	rtf_taskset_free(set);
 	free(ov);

@@ -30,5 +30,7 @@ cli_sources = files('main.c', 'cli.c', 'cmd_check.c', 'cmd_plant.c', 'cmd_tcc.c'
   'cmd_compare.c', 'cmd_sweep.c')
 # simulator, taskgen, experiments (area: sim)
 cli_sources += files('cmd_simulate.c', 'cmd_taskgen.c', 'cmd_experiment.c')
+# one simulation as a run directory: simulate and compare --simulate (area: polish)
+cli_sources += files('simrun.c')
 
 plugin_headers = files('rtf_time.h', 'rtf_error.h', 'rtf_taskset.h', 'rtf_plugin.h')

@@ -1,0 +1,175 @@
+/* simrun.c - one simulation written as a run directory (see rtf_simrun.h).
+ *
+ * Moved out of cmd_simulate.c so that `rtframe compare --simulate` writes exactly
+ * what `rtframe simulate` writes. Guarantees: the records are in the order of a
+ * real run's instances.csv (by task as declared, then job); each output file goes
+ * through rtf_rundir (written to .tmp, renamed when complete); nothing is written
+ * by rtf_simrun_exec, so bad input found by the simulator leaves no files.
+ */
+#include "rtf_simrun.h"
+
+#include <errno.h>
+#include <inttypes.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "rtf_config.h"
+
+int rtf_simrun_assign(struct rtf_taskset *set, int prio_lo, int prio_hi,
+		      const struct rtf_sched_ops **ops, struct rtf_diag *diag)
+{
+	const char *arg = NULL;
+	const struct rtf_sched_ops *o = rtf_sched_resolve(set->scheduler, &arg, diag);
+	if (!o)
+		return -EINVAL;
+	int rc;
+	if (RTF_SCHED_HAS(o, configure) && (rc = o->configure(arg, diag)) < 0)
+		return rc;
+	struct rtf_sched_ctx ctx = { .prio_min = prio_lo, .prio_max = prio_hi, .arg = arg,
+				     .partition = set->partition, .set = set };
+	if ((rc = rtf_sched_assign(o, set, &ctx, diag)) < 0) {
+		if (rc == RTF_E_NOTSUP && !diag->msg[0])
+			rtf_diag_set(diag, rc, set->path, 0, "scheduler '%s' has no assign op",
+				     o->name);
+		return rc;
+	}
+	*ops = o;
+	return 0;
+}
+
+void rtf_simrun_init(struct rtf_simrun *sr)
+{
+	memset(sr, 0, sizeof(*sr));
+	rtf_recset_init(&sr->rs);
+}
+
+void rtf_simrun_free(struct rtf_simrun *sr)
+{
+	for (unsigned i = 0; sr->extra && i < sr->n; i++)
+		free(sr->extra[i]);
+	free(sr->extra);
+	free(sr->skipped);
+	free(sr->dropped);
+	rtf_sim_destroy(sr->sim);
+	rtf_recset_free(&sr->rs);
+	rtf_simrun_init(sr);
+}
+
+static int cmp_rec(const void *a, const void *b)
+{
+	const struct rtf_record *x = a, *y = b;
+	if (x->task != y->task)
+		return x->task < y->task ? -1 : 1;
+	return (x->job > y->job) - (x->job < y->job);
+}
+
+int rtf_simrun_exec(struct rtf_simrun *sr, const struct rtf_taskset *set,
+		    const struct rtf_sched_ops *ops, const struct rtf_sim_opts *so,
+		    struct rtf_diag *diag)
+{
+	if (!sr->sim && !(sr->sim = rtf_sim_create()))
+		return -ENOMEM;
+	struct timespec w0, w1;
+	clock_gettime(CLOCK_MONOTONIC, &w0);
+	int rc = rtf_sim_exec(sr->sim, set, ops, so, &sr->rs, &sr->res, diag);
+	if (rc < 0)
+		return rc;
+	clock_gettime(CLOCK_MONOTONIC, &w1);
+	qsort(sr->rs.rec, sr->rs.n, sizeof(*sr->rs.rec), cmp_rec); /* as instances.csv of a run */
+	sr->wall_s = (double)(w1.tv_sec - w0.tv_sec) + (double)(w1.tv_nsec - w0.tv_nsec) * 1e-9;
+
+	const unsigned n = set->n_tasks;
+	sr->n = n;
+	sr->skipped = calloc(n ? n : 1, sizeof(*sr->skipped));
+	sr->dropped = calloc(n ? n : 1, sizeof(*sr->dropped));
+	sr->extra = calloc(n ? n : 1, sizeof(*sr->extra));
+	if (!sr->skipped || !sr->dropped || !sr->extra)
+		return -ENOMEM;
+	for (unsigned i = 0; i < n; i++) {
+		sr->skipped[i] = sr->res.task[i].skipped;
+		sr->dropped[i] = sr->res.task[i].dropped;
+		if (asprintf(&sr->extra[i], ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64,
+			     sr->res.task[i].preemptions, sr->res.task[i].migrations) < 0) {
+			sr->extra[i] = NULL;
+			return -ENOMEM;
+		}
+	}
+	snprintf(sr->top, sizeof(sr->top),
+		 ",\"simulation\":{\"etm\":\"%s\",\"seed\":%" PRIu64 ",\"events\":%" PRIu64
+		 ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64
+		 ",\"wall_s\":%.6f},\"seed\":%" PRIu64,
+		 rtf_etm_name(so->etm), so->seed, sr->res.events, sr->res.preemptions,
+		 sr->res.migrations, sr->wall_s, so->seed);
+	sr->meta = (struct rtf_summary_meta){
+		.mode = "simulate",
+		.scheduler = set->scheduler,
+		.duration_ns = set->duration_ns,
+		.elapsed_ns = sr->res.end_ns,
+		.real_time = false,
+		.skipped = sr->skipped,
+		.dropped = sr->dropped,
+		.extra_json = sr->top,
+		.task_extra_json = (const char *const *)sr->extra,
+	};
+	return 0;
+}
+
+/* config.yaml through the run directory: the saver writes by path, so it gets the
+ * open .tmp file's /proc path (as run.c does). */
+static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
+			struct rtf_diag *diag)
+{
+	FILE *f = rtf_rundir_fopen(rd, "config.yaml", diag);
+	if (!f)
+		return -EIO;
+	char p[64], alt[PATH_MAX + 16];
+	snprintf(p, sizeof(p), "/proc/self/fd/%d", fileno(f));
+	if (access(p, W_OK) != 0) {
+		snprintf(alt, sizeof(alt), "%s/config.yaml.tmp", rd->path);
+		p[0] = 0;
+	}
+	int rc = rtf_config_save(set, p[0] ? p : alt, diag);
+	if (rc < 0) {
+		rtf_rundir_abort(rd, f, "config.yaml");
+		return rc;
+	}
+	if (fseek(f, 0, SEEK_END) != 0)
+		clearerr(f);
+	return rtf_rundir_commit(rd, f, "config.yaml", diag);
+}
+
+int rtf_simrun_write(const struct rtf_simrun *sr, struct rtf_rundir *rd,
+		     const struct rtf_taskset *set, struct rtf_diag *diag)
+{
+	int wrc = write_config(rd, set, diag);
+	FILE *f = NULL;
+	if (wrc == 0) {
+		f = rtf_rundir_fopen(rd, "instances.csv", diag);
+		if (!f)
+			wrc = -EIO;
+		else if ((wrc = rtf_recset_write_csv(&sr->rs, f)) < 0) {
+			rtf_rundir_abort(rd, f, "instances.csv");
+			rtf_diag_set(diag, wrc, NULL, 0, "%s/instances.csv: cannot write: %s",
+				     rd->path, strerror(-wrc));
+		} else {
+			wrc = rtf_rundir_commit(rd, f, "instances.csv", diag);
+		}
+	}
+	if (wrc == 0) {
+		f = rtf_rundir_fopen(rd, "summary.json", diag);
+		if (!f)
+			wrc = -EIO;
+		else if ((wrc = rtf_summary_write_json(f, &sr->meta, set, &sr->rs)) < 0) {
+			rtf_rundir_abort(rd, f, "summary.json");
+			rtf_diag_set(diag, wrc, NULL, 0, "%s/summary.json: cannot write: %s",
+				     rd->path, rtf_strerror(wrc));
+		} else {
+			wrc = rtf_rundir_commit(rd, f, "summary.json", diag);
+		}
+	}
+	return wrc;
+}
