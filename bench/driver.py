@@ -88,16 +88,18 @@ class Result:
         return lines[-1].strip() if lines else "no output"
 
 
-def run(cmd, work, tag, timeout=None, cwd=None, probe=None):
+def run(cmd, work, tag, timeout=None, cwd=None, probe=None, discard_stdout=False):
     """Run cmd to completion with stdout/stderr in files under work; wall time,
     start time (CLOCK_MONOTONIC ns, the clock rtframe and rt-app log in) and the
     child's rusage (peak RSS, CPU time) from wait4. A timeout ends the child by its
     pid (SIGTERM, then SIGKILL). probe = (seconds, fn): fn(pid) is called that long
-    after the start, while the child runs."""
+    after the start, while the child runs. discard_stdout: the child's stdout is the
+    null device (opened, never named on a command line: a tool that writes FILE
+    atomically would rename its temporary file over /dev/null)."""
     r = Result()
     out_p = os.path.join(work, tag + ".out")
     err_p = os.path.join(work, tag + ".err")
-    with open(out_p, "wb") as so, open(err_p, "wb") as se:
+    with open(os.devnull if discard_stdout else out_p, "wb") as so, open(err_p, "wb") as se:
         r.start_ns = time.monotonic_ns()
         try:
             p = subprocess.Popen(cmd, stdout=so, stderr=se, stdin=subprocess.DEVNULL,
@@ -135,8 +137,9 @@ def run(cmd, work, tag, timeout=None, cwd=None, probe=None):
     r.wall_s = (end - r.start_ns) / 1e9
     r.maxrss_kib = ru.ru_maxrss
     r.cpu_s = ru.ru_utime + ru.ru_stime
-    with open(out_p, "r", errors="replace") as f:
-        r.stdout = f.read()
+    if not discard_stdout:
+        with open(out_p, "r", errors="replace") as f:
+            r.stdout = f.read()
     with open(err_p, "r", errors="replace") as f:
         r.stderr = f.read()
     return r
@@ -869,10 +872,15 @@ class Bench:
             return
         events = int(m[-1])
         ours, theirs = [], []
-        run([self.rtframe, "export", d, "--csv", "/dev/null"], self.work, self.tag("warm"))
+        # warm the page cache for both; stdout is opened on the null device (never
+        # `--csv /dev/null`: export renames its temporary file over FILE)
+        run([self.rtframe, "export", d, "--csv", "-"], self.work, self.tag("warm"),
+            discard_stdout=True)
         for i in range(reps):
-            a = run([self.rtframe, "export", d, "--csv", "-"], self.work, self.tag("export"))
-            b = run([bt2, trace, "-c", "sink.utils.dummy"], self.work, self.tag("bt2-dummy"))
+            a = run([self.rtframe, "export", d, "--csv", "-"], self.work, self.tag("export"),
+                    discard_stdout=True)
+            b = run([bt2, trace, "-c", "sink.utils.dummy"], self.work, self.tag("bt2-dummy"),
+                    discard_stdout=True)
             if a.rc != 0:
                 s.skip("traced run", "events/s", "rtframe export exit %d: %s" % (a.rc, a.last_err()))
                 return
