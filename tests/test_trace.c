@@ -154,9 +154,54 @@ static int wait_new_sessiond(pid_t *d, int max)
 	return sessiond_pids(d, max);
 }
 
+/* A session daemon for the cases that only need one: started once by the suite
+ * (when none runs), shared, and stopped by pid before the cases that need none
+ * and at the end. Each traced program would otherwise start and stop its own,
+ * about a second each. */
+static const char *suite_pidfile(void)
+{
+	return path_in_tmp("suite-sessiond.pid");
+}
+
+static void suite_daemon_start(void)
+{
+	if (lttng_session_daemon_alive() == 1)
+		return; /* ours from an earlier case, or someone else's */
+	char cmd[4400];
+	FMT(cmd, "lttng-sessiond --daemonize --no-kernel --pidfile='%s'", suite_pidfile());
+	if (rtf_test_run(cmd, out, sizeof(out)) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "cannot start lttng-sessiond: %s", out);
+}
+
+static void suite_daemon_stop(void)
+{
+	char *s = slurp(suite_pidfile(), NULL);
+	if (!s)
+		return;
+	pid_t pid = atoi(s);
+	free(s);
+	char comm[64] = "", p[64];
+	FMT(p, "/proc/%d/comm", (int)pid);
+	FILE *f = fopen(p, "r");
+	if (f) {
+		if (!fgets(comm, sizeof(comm), f))
+			comm[0] = '\0';
+		fclose(f);
+	}
+	if (pid > 0 && strncmp(comm, "lttng-sessiond", 14) == 0 && pid_alive(pid)) {
+		kill(pid, SIGTERM);
+		for (int i = 0; i < 500 && pid_alive(pid); i++)
+			sleep_ms(10);
+	}
+	unlink(suite_pidfile());
+	for (int i = 0; i < 300 && lttng_session_daemon_alive() == 1; i++)
+		sleep_ms(10);
+}
+
 /* true (and a message) when a session daemon we did not start is alive */
 static bool skip_if_daemon(const char *why)
 {
+	suite_daemon_stop();
 	pid_t p[8];
 	int n = sessiond_pids(p, 8);
 	if (n == 0 && lttng_session_daemon_alive() != 1)
@@ -190,6 +235,7 @@ static int wait_status(pid_t pid)
 /* Run the probe: DIR, extra args; returns its exit status, output in out. */
 static int run_probe(const char *dir, const char *args)
 {
+	suite_daemon_start();
 	char cmd[8192];
 	FMT(cmd, "timeout -k 5 60 '%s' '%s' %s", probe(), dir, args ? args : "");
 	return rtf_test_run(cmd, out, sizeof(out));
@@ -255,11 +301,16 @@ static long csv_rows(const char *path)
 	return n - 1; /* header */
 }
 
-/* A traced probe run (3 tasks x 400 jobs) into tmp/NAME with NAME.csv. */
+/* A traced probe run (3 tasks x 400 jobs) into tmp/NAME with NAME.csv; made once
+ * per suite run (the temporary directory is shared by all cases, see main), since
+ * the cases only read it (those that damage a trace copy it first). */
 static const char *make_trace(const char *name)
 {
 	const char *dir = path_in_tmp(name);
-	char args[4200];
+	char args[4200], csv[4200];
+	FMT(csv, "%s.csv", dir);
+	if (exists(dir) && exists(csv))
+		return dir;
 	FMT(args, "--tasks 3 --jobs 400 --csv '%s.csv'", dir);
 	int rc = run_probe(dir, args);
 	if (rc != 0)
@@ -272,7 +323,7 @@ static const char *make_trace(const char *name)
 
 RTF_TEST(probe_trace_reads_back_equal)
 {
-	const char *dir = make_trace("p1");
+	const char *dir = make_trace("shared");
 	RTF_HAS_STR(out, "\"discarded\":0,\"lost_packets\":0");
 	struct rtf_recset want, got;
 	char csv[4200];
@@ -313,7 +364,7 @@ RTF_TEST(probe_trace_reads_back_equal)
 
 RTF_TEST(babeltrace2_cli_counts_every_job)
 {
-	const char *dir = make_trace("p2");
+	const char *dir = make_trace("shared");
 	RTF_EQ_INT(bt2_count_jobs(dir), 1200);
 	/* and the trace is readable by the CLI with a dummy sink (Trace Compass and
 	 * friends read the same CTF) */
@@ -333,7 +384,7 @@ RTF_TEST(babeltrace2_cli_counts_every_job)
 
 RTF_TEST(export_equals_emitted_records_bytewise)
 {
-	const char *dir = make_trace("p3");
+	const char *dir = make_trace("shared");
 	char csv[4200], cmd[12000];
 	FMT(csv, "%s.csv", dir);
 	const char *exp = path_in_tmp("p3-export.csv");
@@ -373,6 +424,9 @@ RTF_TEST(burst_of_events_is_not_discarded)
 	RTF_EQ_INT(rtf_trace_count(dir, "rtframe:job", &info, &d), 0);
 	RTF_EQ_INT(info.counted, 200000);
 	RTF_EQ_INT(info.discarded_events, 0);
+	char cmd[4300];
+	FMT(cmd, "rm -rf '%s'", dir); /* 20 MB */
+	rtf_test_run(cmd, out, sizeof(out));
 }
 
 RTF_TEST(channel_that_records_nothing_is_an_error)
@@ -401,66 +455,6 @@ RTF_TEST(channel_that_records_nothing_is_an_error)
 
 /* ---- the session daemon -------------------------------------------------------- */
 
-RTF_TEST(no_daemon_one_is_started_and_only_it_stopped)
-{
-	if (skip_if_daemon("starting one"))
-		return;
-	const char *dir = path_in_tmp("nod");
-	char cmd[8400], log[4200];
-	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 200 --hold-ms 1500 --csv '%s.csv'", probe(),
-		 dir, dir);
-	FMT(log, "%s.log", dir);
-	pid_t p = spawn_bg(cmd, log);
-	pid_t d[8];
-	int n = wait_new_sessiond(d, 8);
-	int rc = wait_status(p);
-	char *l = slurp(log, NULL);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
-	RTF_CMP_INT(n, ==, 1); /* the probe started exactly one */
-	RTF_HAS_STR(l, "\"complete\":true");
-	for (int i = 0; i < 500 && pid_alive(d[0]); i++)
-		sleep_ms(10);
-	RTF_ASSERT(!pid_alive(d[0])); /* and stopped it */
-	RTF_EQ_INT(bt2_count_jobs(dir), 400);
-	free(l);
-}
-
-RTF_TEST(daemon_killed_mid_run_warns_and_keeps_records)
-{
-	if (skip_if_daemon("killing the daemon its run started"))
-		return;
-	const char *dir = path_in_tmp("killed");
-	char cmd[8400], log[4200], csv[4200];
-	FMT(csv, "%s.csv", dir);
-	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 1500 --gap-us 1000 --csv '%s'", probe(), dir,
-		 csv);
-	FMT(log, "%s.log", dir);
-	pid_t p = spawn_bg(cmd, log);
-	pid_t d[8];
-	int n = wait_new_sessiond(d, 8);
-	RTF_EQ_INT(n, 1);
-	sleep_ms(1000); /* the probe is emitting jobs by now */
-	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
-	int rc = wait_status(p);
-	char *l = slurp(log, NULL);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
-	RTF_HAS_STR(l, "\"complete\":false");
-	RTF_HAS_STR(l, "session daemon vanished");
-	RTF_EQ_INT(csv_rows(csv), 3000); /* the records the program kept are complete */
-	free(l);
-	/* the killed daemon's consumer daemons follow it (they exit on their own) */
-	int left = 0;
-	for (int i = 0; i < 100; i++) {
-		left = rtf_test_run("pgrep -x lttng-consumerd", out, sizeof(out)) == 0;
-		if (!left)
-			break;
-		sleep_ms(100);
-	}
-	RTF_ASSERT(!left);
-}
-
 RTF_TEST(tracing_again_into_the_same_directory_replaces_the_trace)
 {
 	/* rtframe run --force into an existing run directory: the old trace must not
@@ -485,6 +479,7 @@ RTF_TEST(two_traced_programs_at_once_keep_their_own_traces)
 {
 	/* each session tracks only its own process: neither trace holds the other's
 	 * events, and both are complete (with or without a daemon to start first) */
+	suite_daemon_start();
 	const char *a = path_in_tmp("conc-a"), *b = path_in_tmp("conc-b");
 	char ca[8400], cb[8400], la[4200], lb[4200];
 	FMT(ca, "exec '%s' '%s' --tasks 2 --jobs 400 --gap-us 2000 --csv '%s.csv'", probe(), a, a);
@@ -542,7 +537,7 @@ static void expect_export_fails(const char *dir, const char *what)
 
 RTF_TEST(truncated_or_corrupted_trace_exits_2)
 {
-	const char *good = make_trace("good");
+	const char *good = make_trace("shared");
 	const char *bad = path_in_tmp("bad");
 	char f[4300];
 	/* a stream file cut in the middle of a packet */
@@ -604,7 +599,7 @@ RTF_TEST(truncated_or_corrupted_trace_exits_2)
 
 RTF_TEST(garbage_in_a_stream_never_crashes)
 {
-	const char *good = make_trace("good2");
+	const char *good = make_trace("shared");
 	const char *bad = path_in_tmp("bad2");
 	char f[4300];
 	FMT(f, "%s/ust/uid/0/64-bit/rtframe_1", bad);
@@ -636,7 +631,7 @@ RTF_TEST(garbage_in_a_stream_never_crashes)
 
 RTF_TEST(traces_of_several_runs_are_refused)
 {
-	const char *a = make_trace("runa");
+	const char *a = make_trace("shared");
 	const char *b = make_trace("runb");
 	const char *both = path_in_tmp("both");
 	char cmd[13000];
@@ -680,18 +675,7 @@ static void lttng_cmd(const char *fmt, const char *a, const char *b)
  * rtframe runs on this machine) are not recorded into it. */
 static void external_session(const char *name, const char *buffers)
 {
-	pid_t ours = 0;
-	if (lttng_session_daemon_alive() != 1) {
-		char pidf[4200];
-		FMT(pidf, "%s.pid", path_in_tmp(name));
-		char cmd[4400];
-		FMT(cmd, "lttng-sessiond --daemonize --no-kernel --pidfile='%s'", pidf);
-		RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
-		char *s = slurp(pidf, NULL);
-		RTF_ASSERT(s);
-		ours = atoi(s);
-		free(s);
-	}
+	suite_daemon_start();
 	const char *dir = path_in_tmp(name);
 	char sess[64], cmd[9000], log[4200], pid_s[32];
 	FMT(sess, "rtftest-%d-%s", (int)getpid(), name);
@@ -709,11 +693,6 @@ static void external_session(const char *name, const char *buffers)
 	int rc = wait_status(p);
 	lttng_cmd("lttng stop %s%s", sess, "");
 	lttng_cmd("lttng destroy %s%s", sess, "");
-	if (ours > 0) {
-		kill(ours, SIGTERM);
-		for (int i = 0; i < 500 && pid_alive(ours); i++)
-			sleep_ms(10);
-	}
 	char *l = slurp(log, NULL);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "external probe: exit %d: %s", rc, l);
@@ -761,42 +740,6 @@ static int rtframe_run(const char *dir, const char *dur, const char *extra)
 	return rtf_test_run(cmd, out, sizeof(out));
 }
 
-RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
-{
-	const char *dir = path_in_tmp("run");
-	int rc = rtframe_run(dir, "2s", NULL);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, out);
-	char csv[4200], trace[4200], sum[4200], cmd[13000];
-	FMT(csv, "%s/instances.csv", dir);
-	FMT(trace, "%s/trace", dir);
-	FMT(sum, "%s/summary.json", dir);
-	long jobs = csv_rows(csv);
-	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms */
-	RTF_EQ_INT(bt2_count_jobs(trace), jobs);
-	char *s = slurp(sum, NULL);
-	RTF_ASSERT(s);
-	RTF_HAS_STR(s, "\"traced\":true,\"complete\":true,\"discarded\":0");
-	free(s);
-	/* export (from trace/, not instances.csv) equals instances.csv, sorted */
-	const char *exp = path_in_tmp("run-export.csv");
-	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, exp);
-	rc = rtf_test_run(cmd, out, sizeof(out));
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "export exit %d: %s", rc, out);
-	RTF_HAS_STR(out, "/trace ->");
-	struct rtf_recset want;
-	load_sorted_csv(csv, &want);
-	size_t la, lb;
-	char *a = csv_bytes(&want, "run-want.csv", &la);
-	char *b = slurp(exp, &lb);
-	RTF_EQ_INT(lb, la);
-	RTF_ASSERT(memcmp(a, b, la) == 0);
-	free(a);
-	free(b);
-	rtf_recset_free(&want);
-}
-
 /* policy (field 41 of /proc/PID/task/TID/stat) of each thread of pid */
 static int thread_policies(pid_t pid, char names[][32], int *pol, int max)
 {
@@ -834,16 +777,17 @@ static int thread_policies(pid_t pid, char names[][32], int *pol, int max)
 	return n;
 }
 
-RTF_TEST(lttng_listener_threads_stay_sched_other)
+RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
 {
-	/* LTTng-UST's listener threads exist before main(); the real-time task
-	 * threads get their policy explicitly, so the listeners stay SCHED_OTHER */
-	const char *dir = path_in_tmp("run-threads");
-	char cmd[9000], log[4200];
-	FMT(cmd, "exec '%s' run '%s/configs/paper.yaml' --duration 3s --out '%s' --quiet",
+	suite_daemon_start();
+	const char *dir = path_in_tmp("run");
+	char cmd0[9000], log[4200];
+	FMT(cmd0, "exec '%s' run '%s/configs/paper.yaml' --duration 2s --out '%s'",
 	    rtf_test_rtframe(), rtf_test_srcdir(), dir);
 	FMT(log, "%s.log", dir);
-	pid_t p = spawn_bg(cmd, log);
+	pid_t p = spawn_bg(cmd0, log);
+	/* while it runs: LTTng-UST's listener threads exist before main(); the task
+	 * threads get their policy explicitly, so the listeners stay SCHED_OTHER */
 	char names[64][32];
 	int pol[64], n = 0, ust = 0, plant = -1;
 	for (int i = 0; i < 300 && plant < 0; i++) { /* until the task thread runs */
@@ -859,9 +803,102 @@ RTF_TEST(lttng_listener_threads_stay_sched_other)
 			RTF_EQ_INT(pol[k], 0); /* SCHED_OTHER */
 		}
 	int rc = wait_status(p);
-	RTF_EQ_INT(rc, 0);
-	RTF_EQ_INT(plant, 1); /* SCHED_FIFO under rm: we looked at the right moment */
+	if (rc != 0) {
+		char *l = slurp(log, NULL);
+		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, l);
+	}
+	RTF_EQ_INT(plant, 1); /* SCHED_FIFO under rm: we looked while it ran */
 	RTF_CMP_INT(ust, >=, 1);
+	char csv[4200], trace[4200], sum[4200], cmd[13000];
+	FMT(csv, "%s/instances.csv", dir);
+	FMT(trace, "%s/trace", dir);
+	FMT(sum, "%s/summary.json", dir);
+	long jobs = csv_rows(csv);
+	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms */
+	RTF_EQ_INT(bt2_count_jobs(trace), jobs);
+	char *s = slurp(sum, NULL);
+	RTF_ASSERT(s);
+	RTF_HAS_STR(s, "\"traced\":true,\"complete\":true,\"discarded\":0");
+	free(s);
+	/* export (from trace/, not instances.csv) equals instances.csv, sorted */
+	const char *exp = path_in_tmp("run-export.csv");
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, exp);
+	rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "export exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "/trace ->");
+	struct rtf_recset want;
+	load_sorted_csv(csv, &want);
+	size_t la, lb;
+	char *a = csv_bytes(&want, "run-want.csv", &la);
+	char *b = slurp(exp, &lb);
+	RTF_EQ_INT(lb, la);
+	RTF_ASSERT(memcmp(a, b, la) == 0);
+	free(a);
+	free(b);
+	rtf_recset_free(&want);
+}
+
+/* ---- cases that need no session daemon running (last: they stop the suite's) -- */
+
+RTF_TEST(no_daemon_one_is_started_and_only_it_stopped)
+{
+	if (skip_if_daemon("starting one"))
+		return;
+	const char *dir = path_in_tmp("nod");
+	char cmd[8400], log[4200];
+	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 200 --hold-ms 800 --csv '%s.csv'", probe(),
+		 dir, dir);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	pid_t d[8];
+	int n = wait_new_sessiond(d, 8);
+	int rc = wait_status(p);
+	char *l = slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
+	RTF_CMP_INT(n, ==, 1); /* the probe started exactly one */
+	RTF_HAS_STR(l, "\"complete\":true");
+	for (int i = 0; i < 500 && pid_alive(d[0]); i++)
+		sleep_ms(10);
+	RTF_ASSERT(!pid_alive(d[0])); /* and stopped it */
+	RTF_EQ_INT(bt2_count_jobs(dir), 400);
+	free(l);
+}
+
+RTF_TEST(daemon_killed_mid_run_warns_and_keeps_records)
+{
+	if (skip_if_daemon("killing the daemon its run started"))
+		return;
+	const char *dir = path_in_tmp("killed");
+	char cmd[8400], log[4200], csv[4200];
+	FMT(csv, "%s.csv", dir);
+	FMT(cmd, "timeout -k 5 60 '%s' '%s' --jobs 1000 --gap-us 1000 --csv '%s'", probe(), dir,
+		 csv);
+	FMT(log, "%s.log", dir);
+	pid_t p = spawn_bg(cmd, log);
+	pid_t d[8];
+	int n = wait_new_sessiond(d, 8);
+	RTF_EQ_INT(n, 1);
+	sleep_ms(500); /* the probe is emitting jobs by now */
+	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
+	int rc = wait_status(p);
+	char *l = slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
+	RTF_HAS_STR(l, "\"complete\":false");
+	RTF_HAS_STR(l, "session daemon vanished");
+	RTF_EQ_INT(csv_rows(csv), 2000); /* the records the program kept are complete */
+	free(l);
+	/* the killed daemon's consumer daemons follow it (they exit on their own) */
+	int left = 0;
+	for (int i = 0; i < 100; i++) {
+		left = rtf_test_run("pgrep -x lttng-consumerd", out, sizeof(out)) == 0;
+		if (!left)
+			break;
+		sleep_ms(100);
+	}
+	RTF_ASSERT(!left);
 }
 
 RTF_TEST(rtframe_run_without_daemon_still_traces)
@@ -887,14 +924,14 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 		return;
 	const char *dir = path_in_tmp("run-killed");
 	char cmd[9000], log[4200];
-	FMT(cmd, "timeout -k 5 60 '%s' run '%s/configs/paper.yaml' --duration 3s --out '%s'",
+	FMT(cmd, "timeout -k 5 60 '%s' run '%s/configs/paper.yaml' --duration 2s --out '%s'",
 		 rtf_test_rtframe(), rtf_test_srcdir(), dir);
 	FMT(log, "%s.log", dir);
 	pid_t p = spawn_bg(cmd, log);
 	pid_t d[8];
 	int n = wait_new_sessiond(d, 8);
 	RTF_EQ_INT(n, 1);
-	sleep_ms(1500);
+	sleep_ms(700);
 	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
 	int rc = wait_status(p);
 	char *l = slurp(log, NULL);
@@ -905,8 +942,8 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 	FMT(csv, "%s/instances.csv", dir);
 	FMT(sum, "%s/summary.json", dir);
 	long jobs = csv_rows(csv);
-	RTF_CMP_INT(jobs, >=, 119); /* 3 s / 25 ms, +-1 */
-	RTF_CMP_INT(jobs, <=, 121);
+	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms, +-1 */
+	RTF_CMP_INT(jobs, <=, 81);
 	char *s = slurp(sum, NULL);
 	RTF_ASSERT(s);
 	RTF_HAS_STR(s, "\"complete\":false");
@@ -917,5 +954,17 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 
 int main(int argc, char **argv)
 {
-	return rtf_test_main(argc, argv);
+	/* one temporary directory for every case (created before they fork): traces
+	 * made once are shared, and it is removed when everything passed */
+	const char *tmp = rtf_test_tmpdir();
+	int rc = rtf_test_main(argc, argv);
+	suite_daemon_stop();
+	if (rc == 0) {
+		char cmd[4200];
+		FMT(cmd, "rm -rf '%s'", tmp);
+		rtf_test_run(cmd, out, sizeof(out));
+	} else {
+		printf("traces and logs kept in %s\n", tmp);
+	}
+	return rc;
 }
