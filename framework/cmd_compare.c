@@ -7,6 +7,13 @@
  * instances.csv is analysed with the TCC code and one table is printed and written
  * as compare.csv and compare.json (through rtf_rundir: complete or absent).
  *
+ * Next to each measurement stand the predictions for the same variant: the RTA
+ * bound (rtf_analysis_check_set) and the worst response of a wcet-model simulation
+ * (rtf_sim_exec, count only), both on a second, assigned copy of the set. With
+ * --simulate, each variant is simulated instead of run (rtf_simrun.h, the same run
+ * directory rtframe simulate writes). Under the wcet model and synchronous release
+ * the simulated worst never exceeds the RTA bound (tests/test_compare.c checks it).
+ *
  * The paper's priority experiment (Figures 11-19: nice priorities 19, 9, 0, -9, -19
  * of the one quadrotor task) is reproduced on this machine by
  *
@@ -19,13 +26,16 @@
 #include <errno.h>
 #include <inttypes.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "rtf_analysis.h"
 #include "rtf_cmd.h"
 #include "rtf_multirun.h"
 #include "rtf_sched.h"
+#include "rtf_sim.h"
 #include "rtf_time.h"
 
 /* ---- shared with sweep --------------------------------------------------------- */
@@ -114,12 +124,13 @@ int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
  * the set, so a variant the scheduler plugin rejects (edf without wcet, a bad
  * partition) is bad input before any variant runs, not a failure half-way. */
 static int check_assign(const struct rtf_mr_opts *o, struct rtf_taskset *set,
-			struct rtf_diag *d)
+			const struct rtf_sched_ops **ops_out, struct rtf_diag *d)
 {
 	const char *arg = NULL;
 	const struct rtf_sched_ops *ops = rtf_sched_resolve(set->scheduler, &arg, d);
 	if (!ops)
 		return -EINVAL;
+	*ops_out = ops;
 	if (!RTF_SCHED_HAS(ops, apply))
 		return rtf_diag_set(d, RTF_E_NOTSUP, set->path, rtf_config_line(set, "scheduler"),
 				    "scheduler '%s' is simulation-only; use rtframe simulate",
@@ -131,6 +142,23 @@ static int check_assign(const struct rtf_mr_opts *o, struct rtf_taskset *set,
 	if (RTF_SCHED_HAS(ops, configure) && (rc = ops->configure(arg, d)) < 0)
 		return rc;
 	return rtf_sched_assign(ops, set, &ctx, d);
+}
+
+/* compare --simulate: what rtframe simulate does first, and a simulator model
+ * (sim_key) is required, so nice/other are refused before anything is simulated. */
+static int check_simulate(struct rtf_taskset *set, const struct rtf_sched_ops **ops,
+			  struct rtf_diag *d)
+{
+	int rc = rtf_simrun_assign(set, 10, 89, ops, d);
+	if (rc < 0)
+		return rc;
+	if (!RTF_SCHED_HAS(*ops, sim_key))
+		return rtf_diag_set(d, RTF_E_NOTSUP, NULL, 0,
+				    "scheduler '%s' has no simulator model (no sim_key hook), so "
+				    "compare --simulate cannot simulate it; leave it out of "
+				    "--schedulers or compare real runs (without --simulate)",
+				    (*ops)->name);
+	return 0;
 }
 
 int rtf_mr_load(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n)
@@ -162,8 +190,9 @@ int rtf_mr_load(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n)
 			rc = rtf_config_load(o->config, all, j, &scratch, &d);
 		free(all);
 		if (rc == 0)
-			rc = check_assign(o, scratch, &d);
-		rtf_taskset_free(scratch);
+			rc = o->simulate ? check_simulate(scratch, &v[k].ops, &d)
+					 : check_assign(o, scratch, &v[k].ops, &d);
+		v[k].assigned = scratch; /* freed by rtf_mr_free */
 		if (rc < 0) {
 			fprintf(stderr, "rtframe: %s (in %s variant %s)\n",
 				d.msg[0] ? d.msg : rtf_strerror(rc), o->cmd, v[k].label);
@@ -206,11 +235,54 @@ static int analyse_run(const struct rtf_mr_opts *o, struct rtf_mr_variant *v)
 	return rc;
 }
 
+/* opts.simulate: every variant's simulation, in memory, before anything is written. */
+static int simulate_all(const struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n)
+{
+	for (size_t k = 0; k < n; k++) {
+		struct rtf_diag d = { "" };
+		if (!(v[k].sim = malloc(sizeof(*v[k].sim))))
+			return rtf_cli_bad_input(NULL, -ENOMEM);
+		rtf_simrun_init(v[k].sim);
+		struct rtf_sim_opts so = { .duration_ns = v[k].assigned->duration_ns,
+					   .seed = o->seed, .etm = RTF_ETM_WCET };
+		int rc = rtf_simrun_exec(v[k].sim, v[k].assigned, v[k].ops, &so, &d);
+		if (rc < 0) {
+			fprintf(stderr, "rtframe: %s (in %s variant %s)\n",
+				d.msg[0] ? d.msg : rtf_strerror(rc), o->cmd, v[k].label);
+			return RTF_EXIT_USAGE;
+		}
+	}
+	return RTF_EXIT_OK;
+}
+
+/* opts.simulate: one variant's run directory, as rtframe simulate writes it. */
+static int write_simulation(const struct rtf_mr_opts *o, struct rtf_mr_variant *v,
+			    const char *dir, struct rtf_diag *d)
+{
+	struct rtf_rundir srd = { .fd = -1 };
+	int rc = rtf_rundir_create(&srd, dir, o->force, d);
+	if (rc < 0)
+		return rc;
+	rc = rtf_simrun_write(v->sim, &srd, v->assigned, d);
+	snprintf(v->res.out_dir, sizeof(v->res.out_dir), "%s", srd.path);
+	rtf_rundir_close(&srd);
+	v->res.real_time = false;
+	v->res.jobs = v->sim->res.jobs;
+	v->res.misses = v->sim->res.misses;
+	v->res.skipped = v->sim->res.skipped;
+	return rc;
+}
+
 int rtf_mr_run_all(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n,
 		   struct rtf_rundir *rd)
 {
 	struct rtf_diag d = { "" };
 	char path[PATH_MAX];
+	if (o->simulate) {
+		int src = simulate_all(o, v, n);
+		if (src != RTF_EXIT_OK)
+			return src;
+	}
 	if (o->out) {
 		snprintf(path, sizeof(path), "%s", o->out);
 	} else {
@@ -227,10 +299,28 @@ int rtf_mr_run_all(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n,
 		char sub[PATH_MAX + 300];
 		snprintf(sub, sizeof(sub), "%s/%s", rd->path, v[k].dirname);
 		fprintf(stderr, "rtframe %s: [%zu/%zu] %s -> %s\n", o->cmd, k + 1, n, v[k].label, sub);
+		d.msg[0] = '\0';
+		if (o->simulate) {
+			v[k].rc = write_simulation(o, &v[k], sub, &d);
+			if (v[k].rc < 0) { /* could not write: a failure, the others may work */
+				snprintf(v[k].error, sizeof(v[k].error), "%s",
+					 d.msg[0] ? d.msg : rtf_strerror(v[k].rc));
+				fprintf(stderr, "rtframe %s: %s: %s\n", o->cmd, v[k].label,
+					v[k].error);
+				v[k].res.failed = 1;
+				status = RTF_EXIT_FAIL;
+				continue;
+			}
+			if (analyse_run(o, &v[k]) < 0) {
+				fprintf(stderr, "rtframe %s: %s: %s\n", o->cmd, v[k].label,
+					v[k].error);
+				status = RTF_EXIT_FAIL;
+			}
+			continue;
+		}
 		struct rtf_run_opts ro = { .out_dir = sub, .force = o->force,
 					   .best_effort = o->best_effort, .no_trace = o->no_trace,
 					   .quiet = true, .seed = o->seed };
-		d.msg[0] = '\0';
 		v[k].rc = rtf_run_execute(v[k].set, &ro, &v[k].res, &d);
 		if (v[k].rc < 0) {
 			snprintf(v[k].error, sizeof(v[k].error), "%s",
@@ -269,6 +359,11 @@ void rtf_mr_free(struct rtf_mr_variant *v, size_t n)
 		free(v[k].tasks);
 		free(v[k].ov);
 		rtf_taskset_free(v[k].set);
+		rtf_taskset_free(v[k].assigned);
+		if (v[k].sim) {
+			rtf_simrun_free(v[k].sim);
+			free(v[k].sim);
+		}
 	}
 	free(v);
 }
@@ -282,9 +377,10 @@ static const char compare_help[] =
 	"    rtframe compare - run one task set under several schedulers, side by side\n"
 	"\n"
 	"SYNOPSIS\n"
-	"    rtframe compare CONFIG --schedulers S1,S2,... [--out DIR] [--force]\n"
-	"                    [--duration D] [--set KEY=VALUE]... [--plot] [--best-effort]\n"
-	"                    [--no-trace] [--c C] [--seed N] [--plugin FILE.so]\n"
+	"    rtframe compare CONFIG --schedulers S1,S2,... [--simulate] [--out DIR]\n"
+	"                    [--force] [--duration D] [--set KEY=VALUE]... [--plot]\n"
+	"                    [--best-effort] [--no-trace] [--c C] [--seed N]\n"
+	"                    [--plugin FILE.so]\n"
 	"\n"
 	"DESCRIPTION\n"
 	"    Runs the task set CONFIG once per scheduler (each as `rtframe run` would, with\n"
@@ -295,6 +391,32 @@ static const char compare_help[] =
 	"    (HRTS-TCC / SRTS-TCC / none), c_min (the tightest intrinsic bound constant)\n"
 	"    and e_GCS,G = (c - 1) g(N) (Eq. 72). The same table is written to DIR/compare.csv\n"
 	"    and DIR/compare.json.\n"
+	"\n"
+	"    Predictions next to measurements: a second table gives, per scheduler and\n"
+	"    task, the worst-case response bound of response-time analysis (as rtframe\n"
+	"    check computes it for that scheduler), the worst response of a simulation\n"
+	"    of the same assigned set with every job at its wcet (as rtframe simulate\n"
+	"    computes it; from the set's synchronous release, so it never exceeds the\n"
+	"    bound), the worst measured response, and whether the measured one stayed\n"
+	"    within the bound. \"-\" means there is no value, and a note below the table\n"
+	"    says why: the policy has no response-time analysis (edf: qpa; nice, other:\n"
+	"    none; global groups: gfb), RTA finds no response time within the deadline,\n"
+	"    the policy has no simulator model (nice, other), or a task has no wcet.\n"
+	"    compare.csv adds the columns rta_ns, sim_max_response_ns, max_response_ns\n"
+	"    (empty: no value); compare.json adds per task rta_ns, rta_status (bound |\n"
+	"    exceeds_deadline | not_analysed), sim_max_response_ns, max_response_ns,\n"
+	"    within_rta_bound (null: no value), and per scheduler schedulable,\n"
+	"    rta_note, sim_note; top level mode (run | simulate).\n"
+	"\n"
+	"    With --simulate nothing runs: every variant is simulated (as rtframe simulate\n"
+	"    would, every job at its wcet, --seed as its seed) and written as a\n"
+	"    simulation run directory (config.yaml, instances.csv, summary.json with mode\n"
+	"    \"simulate\") in the same layout, then analysed and tabulated the same way;\n"
+	"    max_response_ns is then null (nothing was measured) and the check is the\n"
+	"    simulated worst against the bound. Every variant is simulated before DIR is\n"
+	"    created. Simulation-only policies (llf) are accepted; policies without a\n"
+	"    simulator model (nice, other) and tasks without wcet are bad input.\n"
+	"    --best-effort and --no-trace have no effect then.\n"
 	"\n"
 	"    Every variant is loaded and validated before the first run starts. A run that\n"
 	"    fails (e.g. SCHED_DEADLINE admission) is reported and the others still run.\n"
@@ -308,6 +430,7 @@ static const char compare_help[] =
 	"OPTIONS\n"
 	"    --schedulers LIST  comma-separated scheduler specs as in `scheduler:` (rm, dm,\n"
 	"                  edf, fifo, nice:N, other, or a plugin's name); required\n"
+	"    --simulate    simulate each variant instead of running it (see above)\n"
 	"    --out DIR     the comparison directory (default runs/NAME-compare-UTCTIME);\n"
 	"                  runs go to DIR/SCHED (':' written as '_', e.g. DIR/nice_19)\n"
 	"    --force       reuse an existing DIR, replacing rtframe's files in it\n"
@@ -318,18 +441,23 @@ static const char compare_help[] =
 	"    --best-effort run under SCHED_OTHER (results flagged as not real-time)\n"
 	"    --no-trace    do not record LTTng traces\n"
 	"    --c C         the TCC constant c of g_D(n) = c g(n) (default 1.5)\n"
-	"    --seed N      seed of the task kinds' random choices (default 1)\n"
+	"    --seed N      seed of the task kinds' random choices and of the simulations\n"
+	"                  (default 1)\n"
 	"    --plugin FILE.so  load a scheduler or task-kind plugin first\n"
 	"\n"
 	"EXIT STATUS\n"
 	"    0  every run completed (misses are results)\n"
 	"    1  a run failed or was interrupted (completed runs are still tabulated)\n"
-	"    2  bad input: CONFIG, a --set, an unknown scheduler, or a usage error\n"
+	"    2  bad input: CONFIG, a --set, an unknown scheduler, or a usage error; with\n"
+	"       --simulate also a scheduler without a simulator model (nice, other) or a\n"
+	"       task without wcet\n"
 	"\n"
 	"EXAMPLES\n"
 	"    rtframe compare configs/mixed-rm.yaml --schedulers rm,edf --duration 5s\n"
 	"    rtframe compare configs/priorities.yaml --schedulers nice:19,nice:0,nice:-19 \\\n"
-	"        --out runs/prio --plot\n";
+	"        --out runs/prio --plot\n"
+	"    rtframe compare configs/mixed-rm.yaml --schedulers rm,dm,edf,llf --simulate \\\n"
+	"        --set cpus=0\n";
 #pragma GCC diagnostic pop
 
 static void label_dir(const char *spec, char *buf, size_t len)
@@ -337,22 +465,251 @@ static void label_dir(const char *spec, char *buf, size_t len)
 	rtf_plot_stem(spec, buf, len); /* "nice:19" -> "nice_19", "nice:-9" -> "nice_-9" */
 }
 
-static void write_csv(FILE *f, const struct rtf_mr_variant *v, size_t n)
+/* What the analysis and the simulator predict for one variant, per task of its set
+ * (set order): the worst-case response bound of response-time analysis and the
+ * worst response of a simulation with every job at its wcet (--simulate: the
+ * simulation itself; otherwise a count-only simulation of the same assigned set). */
+struct prediction {
+	int64_t *rta;                /* R_i, RTF_RESPONSE_NONE (> D) or RTF_RESPONSE_NA */
+	int64_t *sim_max;            /* worst simulated f - l; -1 when none */
+	enum rtf_schedulable schedulable;
+	char rta_note[1400];         /* why some task has no bound; "" when all have one */
+	char sim_note[1200];         /* why nothing was simulated; "" when it was */
+};
+
+static void note_add(char *buf, size_t len, const char *fmt, ...)
+	__attribute__((format(printf, 3, 4)));
+static void note_add(char *buf, size_t len, const char *fmt, ...)
+{
+	size_t used = strlen(buf);
+	if (used + 3 >= len)
+		return;
+	if (used)
+		used += (size_t)snprintf(buf + used, len - used, "; ");
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(buf + used, len - used, fmt, ap);
+	va_end(ap);
+}
+
+/* "a; b" -> "a, b" (a list built with note_add) */
+static void as_list(char *buf)
+{
+	for (char *p = buf; (p = strstr(p, "; ")); p++)
+		*p = ',';
+}
+
+/* Task names of set whose response value is code, comma-separated. */
+static void names_with(const struct rtf_taskset *set, const int64_t *r, int64_t code,
+		       char *buf, size_t len)
+{
+	buf[0] = '\0';
+	for (unsigned i = 0; i < set->n_tasks; i++)
+		if (r[i] == code)
+			note_add(buf, len, "%s", set->tasks[i].name);
+	as_list(buf);
+}
+
+/* RTA for every variant, and in real mode the wcet-model simulation too. */
+static int predict(const struct rtf_mr_opts *o, const struct rtf_mr_variant *v, size_t n,
+		   struct prediction *pr)
+{
+	for (size_t k = 0; k < n; k++) {
+		struct rtf_taskset *set = v[k].assigned;
+		unsigned nt = set->n_tasks;
+		pr[k].rta = malloc((nt ? nt : 1) * sizeof(*pr[k].rta));
+		pr[k].sim_max = malloc((nt ? nt : 1) * sizeof(*pr[k].sim_max));
+		if (!pr[k].rta || !pr[k].sim_max)
+			return -ENOMEM;
+		for (unsigned i = 0; i < nt; i++) {
+			pr[k].rta[i] = RTF_RESPONSE_NA;
+			pr[k].sim_max[i] = -1;
+		}
+		/* the bound, as rtframe check computes it */
+		struct rtf_check_report rep;
+		struct rtf_diag d = { "" };
+		int rc = rtf_analysis_check_set(set, &rep, &d);
+		if (rc == -ENOMEM) {
+			rtf_check_report_free(&rep);
+			return rc;
+		}
+		if (rep.response_ns)
+			for (unsigned i = 0; i < nt && i < rep.n_tasks; i++)
+				pr[k].rta[i] = rep.response_ns[i];
+		pr[k].schedulable = rep.schedulable;
+		char names[1024];
+		if (rep.note[0]) {
+			note_add(pr[k].rta_note, sizeof(pr[k].rta_note), "%s", rep.note);
+		} else {
+			names_with(set, pr[k].rta, RTF_RESPONSE_NA, names, sizeof(names));
+			if (names[0]) {
+				char tests[256] = "";
+				for (unsigned t = 0; t < rep.n_tests; t++)
+					note_add(tests, sizeof(tests), "%s", rep.tests[t].name);
+				as_list(tests);
+				note_add(pr[k].rta_note, sizeof(pr[k].rta_note),
+					 "no response-time analysis for %s (tests that apply: %s)",
+					 names, tests[0] ? tests : "none");
+			}
+		}
+		names_with(set, pr[k].rta, RTF_RESPONSE_NONE, names, sizeof(names));
+		if (names[0])
+			note_add(pr[k].rta_note, sizeof(pr[k].rta_note),
+				 "RTA finds no response time within the deadline for %s", names);
+		rtf_check_report_free(&rep);
+		if (rc < 0) /* cannot happen after rtf_mr_load's assign, but say so if it does */
+			note_add(pr[k].rta_note, sizeof(pr[k].rta_note), "not analysed: %s",
+				 d.msg[0] ? d.msg : rtf_strerror(rc));
+
+		/* the simulation: --simulate fills sim_max from its own runs (fill_sim) */
+		if (o->simulate)
+			continue;
+		if (!RTF_SCHED_HAS(v[k].ops, sim_key)) {
+			snprintf(pr[k].sim_note, sizeof(pr[k].sim_note),
+				 "not simulated: scheduler '%s' has no simulator model (no sim_key "
+				 "hook)", v[k].ops->name);
+			continue;
+		}
+		struct rtf_sim *sim = rtf_sim_create();
+		if (!sim)
+			return -ENOMEM;
+		struct rtf_sim_opts so = { .duration_ns = set->duration_ns, .seed = o->seed,
+					   .etm = RTF_ETM_WCET };
+		struct rtf_sim_result res;
+		d.msg[0] = '\0';
+		rc = rtf_sim_exec(sim, set, v[k].ops, &so, NULL, &res, &d);
+		if (rc == 0)
+			for (unsigned i = 0; i < nt && i < res.n_tasks; i++)
+				pr[k].sim_max[i] = res.task[i].max_response_ns;
+		else
+			snprintf(pr[k].sim_note, sizeof(pr[k].sim_note), "not simulated: %s",
+				 d.msg[0] ? d.msg : rtf_strerror(rc));
+		rtf_sim_destroy(sim);
+		if (rc == -ENOMEM)
+			return rc;
+	}
+	return 0;
+}
+
+/* --simulate: the worst responses of the simulations themselves. */
+static void fill_sim(const struct rtf_mr_variant *v, size_t n, struct prediction *pr)
+{
+	for (size_t k = 0; k < n; k++)
+		for (unsigned i = 0; v[k].sim && i < v[k].sim->res.n_tasks &&
+				     i < v[k].assigned->n_tasks; i++)
+			pr[k].sim_max[i] = v[k].sim->res.task[i].max_response_ns;
+}
+
+static void predictions_free(struct prediction *pr, size_t n)
+{
+	for (size_t k = 0; pr && k < n; k++) {
+		free(pr[k].rta);
+		free(pr[k].sim_max);
+	}
+	free(pr);
+}
+
+static int task_index(const struct rtf_taskset *set, const char *name)
+{
+	for (unsigned i = 0; set && i < set->n_tasks; i++)
+		if (strcmp(set->tasks[i].name, name) == 0)
+			return (int)i;
+	return -1;
+}
+
+/* The three worst responses of task t of variant k: -1 each when there is none. */
+struct worst {
+	int64_t rta, sim, measured;
+};
+
+static struct worst worst_of(const struct rtf_mr_opts *o, const struct rtf_mr_variant *vk,
+			     const struct prediction *pk, const struct rtf_tcc_task *t)
+{
+	struct worst w = { -1, -1, -1 };
+	int i = task_index(vk->assigned, t->name);
+	if (i >= 0) {
+		w.rta = pk->rta[i] >= 0 ? pk->rta[i] : -1;
+		w.sim = pk->sim_max[i];
+	}
+	if (!o->simulate && t->st.jobs > 0)
+		w.measured = t->st.response.max;
+	return w;
+}
+
+/* The worst response checked against the bound: measured (real runs) or simulated
+ * (--simulate). -1: no bound or nothing to check; 1 within; 0 exceeded. */
+static int within(const struct rtf_mr_opts *o, const struct worst *w)
+{
+	int64_t x = o->simulate ? w->sim : w->measured;
+	if (w->rta < 0 || x < 0)
+		return -1;
+	return x <= w->rta;
+}
+
+static const char *rta_status(const struct rtf_mr_variant *vk, const struct prediction *pk,
+			      const char *task)
+{
+	int i = task_index(vk->assigned, task);
+	int64_t r = i >= 0 ? pk->rta[i] : RTF_RESPONSE_NA;
+	return r >= 0 ? "bound" : r == RTF_RESPONSE_NONE ? "exceeds_deadline" : "not_analysed";
+}
+
+static void csv_ns(FILE *f, int64_t ns)
+{
+	if (ns >= 0)
+		fprintf(f, ",%" PRId64, ns);
+	else
+		fputc(',', f); /* empty: no value */
+}
+
+static void json_ns(FILE *f, const char *key, int64_t ns)
+{
+	if (ns >= 0)
+		fprintf(f, ", \"%s\": %" PRId64, key, ns);
+	else
+		fprintf(f, ", \"%s\": null", key);
+}
+
+static void json_note(FILE *f, const char *key, const char *note)
+{
+	fprintf(f, ", \"%s\": ", key);
+	if (note[0])
+		rtf_json_str(f, note);
+	else
+		fputs("null", f);
+}
+
+static const char *ns_cell(int64_t ns, char *buf, size_t len)
+{
+	if (ns < 0)
+		snprintf(buf, len, "-");
+	else
+		rtf_duration_human(ns, buf, len);
+	return buf;
+}
+
+static void write_csv(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr_variant *v,
+		      const struct prediction *pr, size_t n)
 {
 	fputs("scheduler,task,jobs,misses,exec_p50_ns,exec_p99_ns,exec_max_ns,response_p50_ns,"
 	      "response_p99_ns,response_max_ns,latency_p99_ns,rt_class,c_min,e_gcs_g_ns,bound,n0,"
-	      "complexity\n", f);
+	      "complexity,rta_ns,sim_max_response_ns,max_response_ns\n", f);
 	for (size_t k = 0; k < n; k++)
 		for (unsigned i = 0; i < v[k].n_tasks; i++) {
 			const struct rtf_tcc_task *t = &v[k].tasks[i];
 			const struct rtf_task_stats *s = &t->st;
 			fprintf(f, "%s,%s,%zu,%zu,%" PRId64 ",%" PRId64 ",%" PRId64 ",%" PRId64
-				   ",%" PRId64 ",%" PRId64 ",%" PRId64 ",%s,%.9g,%.3f,%s,%zu,%s\n",
+				   ",%" PRId64 ",%" PRId64 ",%" PRId64 ",%s,%.9g,%.3f,%s,%zu,%s",
 				v[k].label, t->name, s->jobs, s->misses, s->exec.p50, s->exec.p99,
 				s->exec.max, s->response.p50, s->response.p99, s->response.max,
 				s->latency.p99, rtf_rt_class_name(t->rt_class), t->tcc.c_min,
 				t->tcc.e_gcs_g_ns, rtf_tcc_bound_name(t->tcc.bound), t->tcc.n0,
 				rtf_cx_name(t->tcc.cx.cls));
+			struct worst w = worst_of(o, &v[k], &pr[k], t);
+			csv_ns(f, w.rta);
+			csv_ns(f, w.sim);
+			csv_ns(f, w.measured);
+			fputc('\n', f);
 		}
 }
 
@@ -364,11 +721,12 @@ static void json_dist(FILE *f, const char *key, const struct rtf_dist *d)
 }
 
 static void write_json(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr_variant *v,
-		       size_t n)
+		       const struct prediction *pr, size_t n)
 {
 	fputs("{\"file_version\": 1, \"config\": ", f);
 	rtf_json_str(f, o->config);
-	fputs(", \"c\": ", f);
+	fprintf(f, ", \"mode\": \"%s\", \"sim_etm\": \"%s\", \"c\": ",
+		o->simulate ? "simulate" : "run", rtf_etm_name(RTF_ETM_WCET));
 	rtf_json_num(f, o->tcc.c);
 	fputs(", \"schedulers\": [", f);
 	for (size_t k = 0; k < n; k++) {
@@ -387,6 +745,9 @@ static void write_json(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr
 			rtf_json_str(f, v[k].error);
 		else
 			fputs("null", f);
+		fprintf(f, ", \"schedulable\": \"%s\"", rtf_schedulable_name(pr[k].schedulable));
+		json_note(f, "rta_note", pr[k].rta_note);
+		json_note(f, "sim_note", pr[k].sim_note);
 		fputs(", \"tasks\": [", f);
 		for (unsigned i = 0; i < v[k].n_tasks; i++) {
 			const struct rtf_tcc_task *t = &v[k].tasks[i];
@@ -406,10 +767,18 @@ static void write_json(FILE *f, const struct rtf_mr_opts *o, const struct rtf_mr
 				rtf_rt_class_name(t->rt_class));
 			rtf_json_num(f, t->tcc.c_min);
 			fprintf(f, ", \"e_gcs_g_ns\": %.3f, \"min_deadline_ns\": %.3f, \"bound\": \"%s\""
-				   ", \"n0\": %zu, \"complexity\": \"%s\", \"notation\": \"%s\"}",
+				   ", \"n0\": %zu, \"complexity\": \"%s\", \"notation\": \"%s\"",
 				t->tcc.e_gcs_g_ns, t->tcc.min_deadline_ns,
 				rtf_tcc_bound_name(t->tcc.bound), t->tcc.n0, rtf_cx_name(t->tcc.cx.cls),
 				rtf_tcc_notation_name(&t->tcc.notation));
+			struct worst w = worst_of(o, &v[k], &pr[k], t);
+			json_ns(f, "rta_ns", w.rta);
+			fprintf(f, ", \"rta_status\": \"%s\"", rta_status(&v[k], &pr[k], t->name));
+			json_ns(f, "sim_max_response_ns", w.sim);
+			json_ns(f, "max_response_ns", w.measured);
+			int in = within(o, &w);
+			fprintf(f, ", \"within_rta_bound\": %s}",
+				in < 0 ? "null" : in ? "true" : "false");
 		}
 		fputs("]}", f);
 	}
@@ -453,17 +822,62 @@ static void print_table(FILE *out, const struct rtf_mr_variant *v, size_t n)
 	}
 }
 
+/* Predictions next to the outcome: per scheduler and task the RTA bound, the worst
+ * simulated response and (real runs) the worst measured one; then the notes saying
+ * why a cell is "-". */
+static void print_worst(FILE *out, const struct rtf_mr_opts *o, const struct rtf_mr_variant *v,
+			const struct prediction *pr, size_t n)
+{
+	size_t ws = 9, wt = 4;
+	for (size_t k = 0; k < n; k++) {
+		ws = strlen(v[k].label) > ws ? strlen(v[k].label) : ws;
+		for (unsigned i = 0; i < v[k].n_tasks; i++)
+			wt = strlen(v[k].tasks[i].name) > wt ? strlen(v[k].tasks[i].name) : wt;
+	}
+	fprintf(out, "\nworst-case response time: RTA bound, simulated (every job at its wcet)%s\n",
+		o->simulate ? "" : ", measured");
+	fprintf(out, "%-*s  %-*s  %9s  %9s", (int)ws, "scheduler", (int)wt, "task", "RTA bound",
+		"sim max");
+	if (!o->simulate)
+		fprintf(out, "  %9s", "measured");
+	fprintf(out, "  %s\n", o->simulate ? "sim <= RTA" : "measured <= RTA");
+	for (size_t k = 0; k < n; k++)
+		for (unsigned i = 0; i < v[k].n_tasks; i++) {
+			const struct rtf_tcc_task *t = &v[k].tasks[i];
+			struct worst w = worst_of(o, &v[k], &pr[k], t);
+			char b[3][32];
+			fprintf(out, "%-*s  %-*s  %9s  %9s", (int)ws, i == 0 ? v[k].label : "",
+				(int)wt, t->name, ns_cell(w.rta, b[0], 32), ns_cell(w.sim, b[1], 32));
+			if (!o->simulate)
+				fprintf(out, "  %9s", ns_cell(w.measured, b[2], 32));
+			int in = within(o, &w);
+			fprintf(out, "  %s\n", in < 0 ? "-" : in ? "yes" : "NO");
+		}
+	bool header = false;
+	for (size_t k = 0; k < n; k++) {
+		if (v[k].n_tasks == 0 || (!pr[k].rta_note[0] && !pr[k].sim_note[0]))
+			continue;
+		if (!header)
+			fputs("notes:\n", out);
+		header = true;
+		if (pr[k].rta_note[0])
+			fprintf(out, "  %s: RTA: %s\n", v[k].label, pr[k].rta_note);
+		if (pr[k].sim_note[0])
+			fprintf(out, "  %s: %s\n", v[k].label, pr[k].sim_note);
+	}
+}
+
 static int write_outputs(struct rtf_rundir *rd, const struct rtf_mr_opts *o,
-			 const struct rtf_mr_variant *v, size_t n)
+			 const struct rtf_mr_variant *v, const struct prediction *pr, size_t n)
 {
 	struct rtf_diag d = { "" };
 	FILE *f = rtf_rundir_fopen(rd, "compare.csv", &d);
-	if (!f || (write_csv(f, v, n), rtf_rundir_commit(rd, f, "compare.csv", &d) < 0)) {
+	if (!f || (write_csv(f, o, v, pr, n), rtf_rundir_commit(rd, f, "compare.csv", &d) < 0)) {
 		fprintf(stderr, "rtframe compare: %s\n", d.msg);
 		return RTF_EXIT_FAIL;
 	}
 	f = rtf_rundir_fopen(rd, "compare.json", &d);
-	if (!f || (write_json(f, o, v, n), rtf_rundir_commit(rd, f, "compare.json", &d) < 0)) {
+	if (!f || (write_json(f, o, v, pr, n), rtf_rundir_commit(rd, f, "compare.json", &d) < 0)) {
 		fprintf(stderr, "rtframe compare: %s\n", d.msg);
 		return RTF_EXIT_FAIL;
 	}
@@ -524,6 +938,7 @@ static int compare_main(int argc, char **argv)
 	o.plugins = calloc((size_t)argc + 1, sizeof(*o.plugins));
 	char *list = NULL;
 	struct rtf_mr_variant *v = NULL;
+	struct prediction *pr = NULL;
 	size_t n = 0;
 	int rc = RTF_EXIT_USAGE;
 	if (!o.ov || !o.plugins) {
@@ -541,6 +956,10 @@ static int compare_main(int argc, char **argv)
 		if (missing) {
 			rc = rtf_cli_usage("compare", "--schedulers needs a list (e.g. rm,edf)");
 			goto out;
+		}
+		if (!strcmp(argv[i], "--simulate")) {
+			o.simulate = true;
+			continue;
 		}
 		int p = rtf_mr_parse_opt(&o, argc, argv, &i);
 		if (p < 0) {
@@ -605,24 +1024,33 @@ static int compare_main(int argc, char **argv)
 	}
 	if ((rc = rtf_mr_load(&o, v, n)) != RTF_EXIT_OK)
 		goto out;
+	if (!(pr = calloc(n, sizeof(*pr))) || predict(&o, v, n, pr) < 0) {
+		rc = rtf_cli_bad_input(NULL, -ENOMEM);
+		goto out;
+	}
 	struct rtf_rundir rd = { .fd = -1 };
 	int run_rc = rtf_mr_run_all(&o, v, n, &rd);
 	if (rd.fd < 0) { /* the comparison directory could not be created */
 		rc = run_rc;
 		goto out;
 	}
-	printf("rtframe compare: %s under %zu scheduler%s (c = %.3g)\n\n", o.config, n,
-	       n == 1 ? "" : "s", o.tcc.c);
+	if (o.simulate)
+		fill_sim(v, n, pr);
+	printf("rtframe compare: %s under %zu scheduler%s (c = %.3g)%s\n\n", o.config, n,
+	       n == 1 ? "" : "s", o.tcc.c,
+	       o.simulate ? ", simulated (every job at its wcet), not measured" : "");
 	print_table(stdout, v, n);
-	int w = write_outputs(&rd, &o, v, n);
+	print_worst(stdout, &o, v, pr, n);
+	int w = write_outputs(&rd, &o, v, pr, n);
 	int p = o.plot ? plot_overlays(&rd, v, n) : RTF_EXIT_OK;
-	printf("\nresults: %s (compare.csv, compare.json, one run directory per scheduler)\n",
-	       rd.path);
+	printf("\nresults: %s (compare.csv, compare.json, one %s directory per scheduler)\n",
+	       rd.path, o.simulate ? "simulation" : "run");
 	rtf_rundir_close(&rd);
 	rc = run_rc != RTF_EXIT_OK ? run_rc : w != RTF_EXIT_OK ? w : p;
 	if (fflush(stdout) != 0 && rc == RTF_EXIT_OK)
 		rc = RTF_EXIT_FAIL;
 out:
+	predictions_free(pr, n);
 	if (v)
 		rtf_mr_free(v, n);
 	free(list);

@@ -1,9 +1,13 @@
-/* test_compare.c - `rtframe compare` and `rtframe sweep` on short real runs (0.5 s).
+/* test_compare.c - `rtframe compare` and `rtframe sweep` on short real runs (0.5 s),
+ * and `rtframe compare --simulate`.
  *
  * Structural checks only: the table and files hold one row per scheduler/variant
  * and task, the JSON parses with the documented keys, runs land in their own
  * directories, bad input is refused before anything runs (exit 2, no output
- * directory), and a fleet of N quadrotors per job comes out linear in N.
+ * directory), and a fleet of N quadrotors per job comes out linear in N. The
+ * predictions (RTA bound, wcet-model simulation) stand next to the measured worst
+ * response, with null and a note where a policy has no analysis or no simulator
+ * model; for rm on one CPU the RTA bound is at least the simulated worst.
  * Needs root for SCHED_FIFO / SCHED_DEADLINE; otherwise runs with --best-effort.
  */
 #include <sys/stat.h>
@@ -118,6 +122,212 @@ RTF_TEST(compare_rm_edf_table_csv_json)
 			RTF_NEAR(jobs, plant ? 50 : 25, 1);
 		}
 	}
+}
+
+/* A number member, or fail naming it. */
+static double num_of(struct jm *obj, const char *key, const char *what)
+{
+	struct jm *m = jm_get(obj, key);
+	if (!m || m->t != JM_NUM)
+		rtf_test_fail(__FILE__, __LINE__, "%s: %s is not a number", what, key);
+	return m->num;
+}
+
+static bool is_null(struct jm *obj, const char *key)
+{
+	struct jm *m = jm_get(obj, key);
+	return m && m->t == JM_NULL;
+}
+
+/* The last n comma-separated fields of the CSV line that starts with prefix. */
+static void csv_tail(const char *csv, const char *prefix, int n, char *buf, size_t len)
+{
+	char want[256];
+	snprintf(want, sizeof(want), "\n%s", prefix);
+	const char *p = strstr(csv, want);
+	if (!p)
+		rtf_test_fail(__FILE__, __LINE__, "no CSV row starting %s", prefix);
+	p++;
+	const char *e = strchr(p, '\n');
+	const char *q = e;
+	for (int k = 0; k < n && q > p; k++)
+		do
+			q--;
+		while (q > p && *q != ',');
+	snprintf(buf, len, "%.*s", (int)(e - q - 1), q + 1);
+}
+
+RTF_TEST(compare_predictions_next_to_measurements)
+{
+	char dir[1024], args[4096], p[1200], tail[256];
+	snprintf(dir, sizeof(dir), "%s/cmp-pred", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm,nice:0 --duration 300ms "
+		 "--no-trace --out '%s'", dir);
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "worst-case response time: RTA bound, simulated");
+	RTF_HAS_STR(out, "RTA bound");
+	RTF_HAS_STR(out, "measured <= RTA");
+	/* nice has neither analysis nor simulator model: "-" and notes, not an error */
+	RTF_HAS_STR(out, "nice:0: not simulated: scheduler 'nice' has no simulator model");
+	RTF_HAS_STR(out, "nice:0: RTA: ");
+
+	snprintf(p, sizeof(p), "%s/compare.csv", dir);
+	const char *csv = slurp(p);
+	RTF_EQ_INT(count_lines(csv), 5);
+	RTF_HAS_STR(csv, ",complexity,rta_ns,sim_max_response_ns,max_response_ns\n");
+	csv_tail(csv, "nice:0,plant,", 3, tail, sizeof(tail));
+	RTF_ASSERT(strncmp(tail, ",,", 2) == 0 && tail[2] >= '1' && tail[2] <= '9');
+	csv_tail(csv, "rm,load,", 3, tail, sizeof(tail));
+	long long a, b, c;
+	RTF_EQ_INT(sscanf(tail, "%lld,%lld,%lld", &a, &b, &c), 3);
+
+	snprintf(p, sizeof(p), "%s/compare.json", dir);
+	struct jm o;
+	if (!jm_parse(slurp(p), &o))
+		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	RTF_EQ_STR(jm_get(&o, "mode")->str, "run");
+	struct jm *s = jm_get(&o, "schedulers");
+	RTF_EQ_INT(s->n, 2);
+	/* rm: bound, simulated and measured worst side by side */
+	struct jm *rm = &s->items[0];
+	RTF_EQ_STR(jm_get(rm, "scheduler")->str, "rm");
+	RTF_ASSERT(jm_get(rm, "schedulable")->t == JM_STR);
+	RTF_ASSERT(is_null(rm, "sim_note"));
+	struct jm *tasks = jm_get(rm, "tasks");
+	RTF_EQ_INT(tasks->n, 2);
+	for (size_t k = 0; k < tasks->n; k++) {
+		struct jm *t = &tasks->items[k];
+		const char *name = jm_get(t, "task")->str;
+		double rta = num_of(t, "rta_ns", name), sim = num_of(t, "sim_max_response_ns", name);
+		double meas = num_of(t, "max_response_ns", name);
+		RTF_EQ_STR(jm_get(t, "rta_status")->str, "bound");
+		RTF_CMP_INT(rta, >=, sim);
+		RTF_CMP_INT(sim, >, 0);
+		/* the measured worst is the run's own response maximum */
+		RTF_EQ_INT(meas, num_of(jm_get(t, "response"), "max", name));
+		RTF_ASSERT(jm_get(t, "within_rta_bound")->t == JM_BOOL);
+		RTF_EQ_INT(jm_get(t, "within_rta_bound")->b, meas <= rta);
+	}
+	/* nice:0: null predictions with notes, the measurement still there */
+	struct jm *nice = &s->items[1];
+	RTF_EQ_STR(jm_get(nice, "status")->str, "complete");
+	RTF_HAS_STR(jm_get(nice, "sim_note")->str, "'nice'");
+	RTF_ASSERT(jm_get(nice, "rta_note")->t == JM_STR);
+	tasks = jm_get(nice, "tasks");
+	RTF_EQ_INT(tasks->n, 2);
+	for (size_t k = 0; k < tasks->n; k++) {
+		struct jm *t = &tasks->items[k];
+		RTF_ASSERT(is_null(t, "rta_ns"));
+		RTF_ASSERT(is_null(t, "sim_max_response_ns"));
+		RTF_ASSERT(is_null(t, "within_rta_bound"));
+		RTF_EQ_STR(jm_get(t, "rta_status")->str, "not_analysed");
+		RTF_CMP_INT(num_of(t, "max_response_ns", "nice"), >, 0);
+	}
+}
+
+RTF_TEST(compare_simulate_rm_bound_holds)
+{
+	char dir[1024], args[4096], p[1200], tail[256];
+	snprintf(dir, sizeof(dir), "%s/cmp-sim", rtf_test_tmpdir());
+	/* one CPU, so RTA is the exact uniprocessor analysis and tasks interfere */
+	snprintf(args, sizeof(args),
+		 "compare configs/mixed-rm.yaml --schedulers rm,edf --simulate --set cpus=0 "
+		 "--duration 2s --out '%s'", dir);
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "simulated (every job at its wcet), not measured");
+	RTF_HAS_STR(out, "sim <= RTA");
+	/* the layout of a real comparison, with simulation run directories */
+	static const char *const files[] = { "config.yaml", "instances.csv", "summary.json" };
+	for (int i = 0; i < 3; i++) {
+		snprintf(p, sizeof(p), "%s/rm/%s", dir, files[i]);
+		if (!exists(p))
+			rtf_test_fail(__FILE__, __LINE__, "%s missing", p);
+	}
+	snprintf(p, sizeof(p), "%s/edf/summary.json", dir);
+	struct jm sum;
+	if (!jm_parse(slurp(p), &sum))
+		rtf_test_fail(__FILE__, __LINE__, "edf/summary.json is not JSON");
+	RTF_EQ_STR(jm_get(&sum, "mode")->str, "simulate");
+	RTF_ASSERT(jm_get(&sum, "simulation") != NULL);
+
+	snprintf(p, sizeof(p), "%s/compare.csv", dir);
+	const char *csv = slurp(p);
+	RTF_EQ_INT(count_lines(csv), 9); /* header + 2 schedulers x 4 tasks */
+	csv_tail(csv, "rm,logger,", 3, tail, sizeof(tail));
+	long long a, b;
+	char rest[8] = "";
+	RTF_EQ_INT(sscanf(tail, "%lld,%lld,%7s", &a, &b, rest), 2); /* nothing measured */
+	RTF_CMP_INT(a, >=, b);
+
+	snprintf(p, sizeof(p), "%s/compare.json", dir);
+	struct jm o;
+	if (!jm_parse(slurp(p), &o))
+		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	RTF_EQ_STR(jm_get(&o, "mode")->str, "simulate");
+	struct jm *s = jm_get(&o, "schedulers");
+	RTF_EQ_INT(s->n, 2);
+	struct jm *rm = &s->items[0], *edf = &s->items[1];
+	RTF_EQ_STR(jm_get(rm, "status")->str, "complete");
+	RTF_ASSERT(jm_get(rm, "real_time")->t == JM_BOOL && !jm_get(rm, "real_time")->b);
+	struct jm *tasks = jm_get(rm, "tasks");
+	RTF_EQ_INT(tasks->n, 4);
+	int interfered = 0;
+	for (size_t k = 0; k < tasks->n; k++) {
+		struct jm *t = &tasks->items[k];
+		const char *name = jm_get(t, "task")->str;
+		double rta = num_of(t, "rta_ns", name), sim = num_of(t, "sim_max_response_ns", name);
+		/* RTA is an upper bound of every response under the wcet model from a
+		 * synchronous release */
+		if (!(rta >= sim))
+			rtf_test_fail(__FILE__, __LINE__, "%s: RTA %.0f < simulated %.0f", name, rta,
+				      sim);
+		/* the simulated worst is the simulation's own response maximum */
+		RTF_EQ_INT(sim, num_of(jm_get(t, "response"), "max", name));
+		RTF_ASSERT(is_null(t, "max_response_ns"));
+		RTF_ASSERT(jm_get(t, "within_rta_bound")->b);
+		/* each job runs its wcet at least; some task is preempted on one CPU */
+		double wcet = num_of(jm_get(t, "exec"), "max", name);
+		RTF_CMP_INT(sim, >=, wcet);
+		interfered += sim > wcet;
+	}
+	RTF_CMP_INT(interfered, >=, 1);
+	/* edf: no RTA bound (its exact test is QPA), the simulation still there */
+	RTF_ASSERT(jm_get(edf, "rta_note")->t == JM_STR);
+	tasks = jm_get(edf, "tasks");
+	for (size_t k = 0; k < tasks->n; k++) {
+		RTF_ASSERT(is_null(&tasks->items[k], "rta_ns"));
+		RTF_CMP_INT(num_of(&tasks->items[k], "sim_max_response_ns", "edf"), >, 0);
+	}
+}
+
+RTF_TEST(compare_simulate_refuses_policies_without_a_model)
+{
+	char dir[1024], args[4096];
+	snprintf(dir, sizeof(dir), "%s/cmp-sim-bad", rtf_test_tmpdir());
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers rm,nice:0 --simulate --out '%s'",
+		 dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "scheduler 'nice' has no simulator model");
+	RTF_HAS_STR(out, "(in compare variant nice:0)");
+	RTF_ASSERT(!exists(dir));
+	snprintf(args, sizeof(args),
+		 "compare tests/data/tcc/compare.yaml --schedulers other --simulate --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "scheduler 'other' has no simulator model");
+	RTF_ASSERT(!exists(dir));
+	/* the simulator's own bad input (a task without wcet) also leaves nothing */
+	snprintf(args, sizeof(args),
+		 "compare configs/paper.yaml --schedulers rm --simulate --out '%s'", dir);
+	RTF_EQ_INT(rtframe(args), 2);
+	RTF_HAS_STR(out, "wcet");
+	RTF_HAS_STR(out, "(in compare variant rm)");
+	RTF_ASSERT(!exists(dir));
 }
 
 RTF_TEST(compare_bad_input_runs_nothing)
