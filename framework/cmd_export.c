@@ -50,8 +50,11 @@ static const char export_help[] =
 	"    Task names come from the rtframe:task events. A trace holding the jobs of\n"
 	"    more than one run (several rtframe processes, or one process run twice\n"
 	"    under a user's own session) is refused, since its records would mix; point\n"
-	"    INPUT at one run's trace instead. Events LTTng reported as discarded are\n"
-	"    counted and printed as a warning: the CSV then lacks those jobs.\n"
+	"    INPUT at one run's trace instead. A user's session that records several\n"
+	"    rtframe processes needs the vpid context (lttng add-context -u -t vpid) so\n"
+	"    their events can be told apart, or must track one process only. Events\n"
+	"    LTTng reported as discarded are counted and printed as a warning: the CSV\n"
+	"    then lacks those jobs.\n"
 	"\n"
 	"    The CSV is written to a temporary file in FILE's directory and renamed to\n"
 	"    FILE when complete, so FILE is either the whole export or untouched.\n"
@@ -71,7 +74,8 @@ static const char export_help[] =
 	"    rtframe export runs/p --csv p-trace.csv\n"
 	"    (head -1 runs/p/instances.csv; tail -n +2 runs/p/instances.csv |\n"
 	"        LC_ALL=C sort -t, -k1,1 -k2,2n) | cmp - p-trace.csv\n"
-	"    lttng create s --output=/tmp/s && lttng enable-event -u 'rtframe:*' && lttng start\n"
+	"    lttng create s --output=/tmp/s && lttng enable-event -u 'rtframe:*' &&\n"
+	"        lttng add-context -u -t vpid && lttng start\n"
 	"    rtframe run configs/paper.yaml --trace-external --out runs/q; lttng destroy s\n"
 	"    rtframe export /tmp/s --csv q.csv\n";
 

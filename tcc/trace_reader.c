@@ -381,7 +381,7 @@ static struct ev_cls *classify(struct reader *r, const bt_event_class *ec)
 }
 
 /* vpid of an event: its vpid context, else its trace's vpid (per-pid buffers),
- * else 0 (one unknown process). */
+ * else -1 (unknown: all such events are taken for one process). */
 static int64_t event_vpid(struct reader *r, const bt_event *ev)
 {
 	const bt_stream *s = bt_event_borrow_stream_const(ev);
@@ -404,7 +404,7 @@ static int64_t event_vpid(struct reader *r, const bt_event *ev)
 		}
 		r->last_scls = found;
 		r->last_stream = s;
-		r->last_stream_env_vpid = 0;
+		r->last_stream_env_vpid = -1; /* unknown */
 		const bt_value *v = bt_trace_borrow_environment_entry_value_by_name_const(
 			bt_stream_borrow_trace_const(s), "vpid");
 		if (v && bt_value_get_type(v) == BT_VALUE_TYPE_SIGNED_INTEGER)
@@ -740,26 +740,38 @@ static int cmp_task_job(const void *a, const void *b)
 static int build_recset(struct reader *r, struct rtf_recset *rs)
 {
 	struct run *one = NULL;
-	unsigned with_jobs = 0;
+	unsigned with_jobs = 0, unknown_begins = 0;
 	char list[600] = "";
 	for (unsigned i = 0; i < r->n_runs; i++) {
 		struct run *run = &r->runs[i];
+		unknown_begins += run->vpid < 0 && run->has_begin;
 		if (run->n == 0)
 			continue;
 		with_jobs++;
 		one = run;
 		size_t used = strlen(list);
+		char pid[32] = "?";
+		if (run->vpid >= 0)
+			snprintf(pid, sizeof(pid), "%" PRId64, run->vpid);
 		if (used < sizeof(list) - 80)
-			snprintf(list + used, sizeof(list) - used, "%s pid %" PRId64 " '%s'",
-				 with_jobs > 1 ? "," : "", run->vpid,
+			snprintf(list + used, sizeof(list) - used, "%s pid %s '%s'",
+				 with_jobs > 1 ? "," : "", pid,
 				 run->has_begin ? run->set_name : "(no run_begin)");
 	}
+	/* without a process id, events of two runs (two rtframe processes recorded by
+	 * one user session into shared per-uid buffers) cannot be told apart at all */
+	if (unknown_begins > 1)
+		return fail(r, RTF_E_TRACE, "trace holds %u runs whose events carry no process id, "
+			    "so their jobs cannot be told apart; record with the vpid context "
+			    "(lttng add-context -u -t vpid) or one process only (lttng track -u "
+			    "--vpid PID)", unknown_begins);
 	if (with_jobs == 0)
 		return fail(r, RTF_E_TRACE, "no rtframe:job events in %u CTF trace(s) (was the "
 			    "rtframe:* tracepoint enabled?)", r->info.n_traces);
 	if (with_jobs > 1)
 		return fail(r, RTF_E_TRACE, "trace holds %u runs with jobs (%s); records would be "
-			    "ambiguous: read each run's own trace directory", with_jobs, list);
+			    "ambiguous: read each run's own trace directory, or record one process "
+			    "only (lttng track -u --vpid PID)", with_jobs, list);
 	/* task id -> index in the record set: ids in increasing order; every job's
 	 * task id must have been named by a task event (checked below, before any
 	 * id is used as an index: a corrupted id must not size anything) */

@@ -730,6 +730,36 @@ RTF_TEST(external_session_per_pid_buffers)
 	RTF_HAS_STR(out, "trace_probe-");
 }
 
+RTF_TEST(external_session_without_process_ids_refuses_two_runs)
+{
+	/* a user session without the vpid context, recording two rtframe processes
+	 * into shared per-uid buffers: their jobs cannot be told apart, so the reader
+	 * refuses (instead of mixing them) and says how to record */
+	suite_daemon_start();
+	const char *dir = path_in_tmp("ext-novpid");
+	char sess[64], ca[8400], cb[8400], la[4200], lb[4200];
+	FMT(sess, "rtftest-%d-novpid", (int)getpid());
+	FMT(la, "%s-a.log", dir);
+	FMT(lb, "%s-b.log", dir);
+	lttng_cmd("lttng create %s --output='%s'", sess, dir);
+	lttng_cmd("lttng enable-event -u -s %s 'rtframe:*'%s", sess, "");
+	lttng_cmd("lttng start %s%s", sess, "");
+	FMT(ca, "exec '%s' '%s.a' --external --tasks 1 --jobs 200 --gap-us 2000", probe(), dir);
+	FMT(cb, "exec '%s' '%s.b' --external --tasks 2 --jobs 150 --gap-us 2000", probe(), dir);
+	pid_t pa = spawn_bg(ca, la), pb = spawn_bg(cb, lb);
+	int ra = wait_status(pa), rb = wait_status(pb);
+	lttng_cmd("lttng stop %s%s", sess, "");
+	lttng_cmd("lttng destroy %s%s", sess, "");
+	RTF_EQ_INT(ra, 0);
+	RTF_EQ_INT(rb, 0);
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_trace_read(dir, &rs, &d), RTF_E_TRACE);
+	RTF_HAS_STR(d.msg, "cannot be told apart");
+	RTF_HAS_STR(d.msg, "add-context -u -t vpid");
+}
+
 /* ---- rtframe run ---------------------------------------------------------------- */
 
 static int rtframe_run(const char *dir, const char *dur, const char *extra)
