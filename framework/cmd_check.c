@@ -3,16 +3,27 @@
  * Steps, in this order:
  *   1. load plugins (--plugin), then the task set with overrides (--set,
  *      --scheduler); bad input is one line on stderr and exit status 2
+ *   1b. every task's kind block as a run would check it: each kind's init with the
+ *      task env the runtime builds (rtf_task_env_init, a channel registry, the
+ *      run's default seed 1), then each link, then fini - so an error in a block
+ *      (a fleet of 0 drones, a load exec that is not a duration, a controller
+ *      whose plant does not exist) is the same FILE:LINE line, exit 2, as at run
  *   2. print the resolved set (table, or JSON with --json)
  *   3. schedulability analysis (added by the analysis code, see below)
- * Nothing runs and nothing is written: check is safe on any machine.
+ * Nothing runs and nothing is written: check is safe on any machine. Kinds' init
+ * and link only validate and allocate (rtf_task.h: threads are made in thread_init,
+ * which check never calls); the built-in kinds touch no file and start no thread.
+ * A load block's `memory:` buffer is allocated and pre-faulted by init, so check
+ * briefly uses that much memory, as the run would.
  */
 #include <errno.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "rtf_analysis.h"
+#include "rtf_chan_registry.h"
 #include "rtf_cmd.h"
 #include "rtf_config.h"
 #include "rtf_task.h"
@@ -47,7 +58,11 @@ static const char help[] =
 	"    unknown scheduler or kind, duplicate task names, D > T, wcet > D,\n"
 	"    bcet > wcet, a parameter block that does not match the task's kind, and\n"
 	"    durations without a unit ('25' instead of '25ms') are errors, reported as\n"
-	"    one line FILE:LINE: KEY: message.\n"
+	"    one line FILE:LINE: KEY: message. Then each task's kind checks its block\n"
+	"    as it does when the set runs (values and cross-checks: a fleet of at least\n"
+	"    one drone, a load exec that is a duration in range, a controller's plant\n"
+	"    that names a quadrotor task, ...): the kinds are initialised, connected and\n"
+	"    released again, without starting any thread.\n"
 	"\n"
 	"    Top-level keys: name, duration, scheduler, cpus (optional list of CPU ids;\n"
 	"    default: all online CPUs), partition (optional: first-fit | worst-fit),\n"
@@ -146,6 +161,52 @@ static void json_end(FILE *out)
 	fputs("}\n", out);
 }
 
+/* Step 1b: init every task's kind (as run.c does, same env and fallback message),
+ * then link them, then fini whatever was initialised. 0, or the first error with
+ * diag (the kind's own FILE:LINE message when it set one). */
+static int check_kinds(const struct rtf_taskset *set, struct rtf_diag *diag)
+{
+	const unsigned n = set->n_tasks;
+	void **state = calloc(n ? n : 1, sizeof(*state));
+	bool *inited = calloc(n ? n : 1, sizeof(*inited));
+	struct rtf_chan_registry *reg = rtf_chan_registry_new(set);
+	int rc = 0;
+	if (!state || !inited || !reg) {
+		rc = -ENOMEM;
+		goto out;
+	}
+	for (unsigned i = 0; i < n && rc == 0; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		struct rtf_task_env env;
+		rtf_task_env_init(&env, set, i, 1, reg);
+		rc = t->kind->init(t, &env, &state[i], diag);
+		if (rc < 0)
+			rtf_diag_set(diag, rc, set->path, t->line,
+				     "task '%s': kind '%s' init failed: %s", t->name, t->kind->name,
+				     rtf_strerror(rc));
+		else
+			inited[i] = true;
+	}
+	for (unsigned i = 0; i < n && rc == 0; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		struct rtf_task_env env;
+		rtf_task_env_init(&env, set, i, 1, reg);
+		rc = rtf_kind_link(t->kind, state[i], &env, diag);
+		if (rc < 0)
+			rtf_diag_set(diag, rc, set->path, t->line,
+				     "task '%s': kind '%s' link failed: %s", t->name, t->kind->name,
+				     rtf_strerror(rc));
+	}
+out:
+	for (unsigned i = 0; inited && i < n; i++)
+		if (inited[i])
+			rtf_kind_fini(set->tasks[i].kind, state[i]);
+	rtf_chan_registry_free(reg);
+	free(inited);
+	free(state);
+	return rc;
+}
+
 /* "--opt VALUE" or "--opt=VALUE"; advances *i past a separate value. */
 static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
 {
@@ -226,6 +287,11 @@ static int check_main(int argc, char **argv)
 	/* 1. load and validate */
 	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
 	if (lrc < 0) {
+		rc = rtf_cli_bad_input(&diag, lrc);
+		goto out;
+	}
+	/* 1b. the kinds' blocks, as a run checks them */
+	if ((lrc = check_kinds(set, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}

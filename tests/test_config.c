@@ -989,6 +989,107 @@ RTF_TEST(cli_bad_files_exit_2_one_line)
 	cli_bad("no-such-file.yaml", "no-such-file.yaml: cannot read task set");
 }
 
+/* A task set written to the test's tmpdir; its path in path. */
+static void write_set(const char *name, const char *text, char *path, size_t len)
+{
+	snprintf(path, len, "%s/%s", rtf_test_tmpdir(), name);
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f != NULL);
+	fputs(text, f);
+	RTF_EQ_INT(fclose(f), 0);
+}
+
+/* rtframe check on path: exit 2 and exactly the line "rtframe: PATH:want". */
+static void cli_bad_kind(const char *path, const char *want)
+{
+	char out[8192], full[8192];
+	int rc = check_cli(path, out, sizeof(out));
+	if (rc != 2)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe check %s: exit %d, expected 2; output: %s",
+			      path, rc, out);
+	snprintf(full, sizeof(full), "rtframe: %s:%s", path, want);
+	if (strncmp(out, full, strlen(full)) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "rtframe check said\n  %s\nexpected it to start with\n  %s",
+			      out, full);
+	char *nl = strchr(out, '\n');
+	RTF_ASSERT(nl != NULL && nl[1] == '\0'); /* one line, nothing printed before it */
+}
+
+/* Errors only a kind's init (or link) sees are check's errors too, not only run's. */
+RTF_TEST(cli_kind_blocks_are_checked_like_a_run)
+{
+	char path[4096];
+	write_set("kind-bad-fleet.yaml",
+		  "name: k\n"
+		  "duration: 1s\n"
+		  "scheduler: rm\n"
+		  "tasks:\n"
+		  "  - name: plant\n"
+		  "    kind: quadrotor\n"
+		  "    period: 10ms\n"
+		  "    quadrotor:\n"
+		  "      fleet: 0\n",
+		  path, sizeof(path));
+	cli_bad_kind(path, "9: tasks.plant.quadrotor.fleet: must be between 1 and");
+	write_set("kind-bad-exec.yaml",
+		  "name: k\n"
+		  "duration: 1s\n"
+		  "scheduler: rm\n"
+		  "tasks:\n"
+		  "  - name: burn\n"
+		  "    kind: load\n"
+		  "    period: 10ms\n"
+		  "    load:\n"
+		  "      exec: 3 ms please\n",
+		  path, sizeof(path));
+	cli_bad_kind(path, "9: tasks.burn.load.exec: '3 ms please' is not a duration");
+	write_set("kind-bad-exec-range.yaml",
+		  "name: k\n"
+		  "duration: 1s\n"
+		  "scheduler: rm\n"
+		  "tasks:\n"
+		  "  - name: burn\n"
+		  "    kind: load\n"
+		  "    period: 10ms\n"
+		  "    load: {exec: 0us}\n",
+		  path, sizeof(path));
+	cli_bad_kind(path, "8: tasks.burn.load.exec: 0us is outside");
+	/* link: a controller whose plant is not a quadrotor task */
+	write_set("kind-bad-link.yaml",
+		  "name: k\n"
+		  "duration: 1s\n"
+		  "scheduler: rm\n"
+		  "tasks:\n"
+		  "  - name: burn\n"
+		  "    kind: load\n"
+		  "    period: 10ms\n"
+		  "    load: {exec: 1ms}\n"
+		  "  - name: ctl\n"
+		  "    kind: controller\n"
+		  "    period: 10ms\n"
+		  "    controller:\n"
+		  "      plant: burn\n",
+		  path, sizeof(path));
+	cli_bad_kind(path, "13: tasks.ctl.controller.plant: task 'burn' is a load task");
+	/* the same values through --set are named as well */
+	char out[8192], args[4096 + 64];
+	write_set("kind-good.yaml",
+		  "name: k\n"
+		  "duration: 1s\n"
+		  "scheduler: rm\n"
+		  "tasks:\n"
+		  "  - name: plant\n"
+		  "    kind: quadrotor\n"
+		  "    period: 10ms\n"
+		  "    quadrotor:\n"
+		  "      fleet: 3\n",
+		  path, sizeof(path));
+	RTF_EQ_INT(check_cli(path, out, sizeof(out)), 0);
+	snprintf(args, sizeof(args), "%s --set tasks.plant.quadrotor.fleet=0", path);
+	RTF_EQ_INT(check_cli(args, out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "tasks.plant.quadrotor.fleet: must be between 1 and");
+}
+
 RTF_TEST(cli_overrides)
 {
 	char out[8192];
