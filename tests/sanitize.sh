@@ -33,6 +33,7 @@ if [ $# -gt 0 ] && [ "$1" != "--" ]; then
 fi
 [ $# -gt 0 ] && [ "$1" = "--" ] && shift
 
+# shellcheck disable=SC2054  # the comma is meson's list separator
 opts=(-Db_sanitize=address,undefined -Db_lundef=false)
 if [ -f "$build/build.ninja" ]; then
 	meson configure "$build" "${opts[@]}" >/dev/null
@@ -56,11 +57,17 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$logs/ubsan:lo
 export LSAN_OPTIONS="${LSAN_OPTIONS:-}"
 
 rc=0
+rm -f "$build"/meson-logs/testlog*.json "$build"/meson-logs/testlog*.txt # this run only
 meson test -C "$build" --no-rebuild --print-errorlogs --timeout-multiplier 3 \
 	--no-suite slow --no-suite fuzz "$@" || rc=$?
 
-json="$build/meson-logs/testlog.json"
-count() { [ -f "$json" ] && grep -c "\"result\": \"$1\"" "$json" || true; }
+# testlog.json, or testlog-WRAPPER.json under `meson test --wrapper`
+json=$(find "$build/meson-logs" -maxdepth 1 -name "testlog*.json" | head -1)
+count() { # number of tests with result $1 (0 when meson wrote no log)
+	local n=0
+	[ -n "$json" ] && n=$(grep -c "\"result\": \"$1\"" "$json" || true)
+	echo "${n:-0}"
+}
 passed=$(count OK)
 skipped=$(count SKIP)
 failed=0
@@ -69,8 +76,8 @@ for r in FAIL TIMEOUT ERROR UNEXPECTEDPASS; do
 done
 reports=0
 # reports printed to a test's own output (e.g. a runtime without log_path)
-txt="$build/meson-logs/testlog.txt"
-if [ -f "$txt" ]; then
+txt=$(find "$build/meson-logs" -maxdepth 1 -name "testlog*.txt" | head -1)
+if [ -n "$txt" ]; then
 	inline=$(grep -c -E 'runtime error:|ERROR: (AddressSanitizer|LeakSanitizer)' "$txt" || true)
 	if [ "${inline:-0}" -gt 0 ]; then
 		reports=$((reports + inline))

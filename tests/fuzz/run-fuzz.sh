@@ -56,10 +56,15 @@ fi
 fz="$build/tests/fuzz"
 if [ "$suite" -eq 1 ]; then
 	rc=0
-	meson test -C "$build" --suite fuzz --print-errorlogs || rc=$?
 	json="$build/meson-logs/testlog.json"
-	ok=$(grep -c '"result": "OK"' "$json" || true)
-	bad=$(grep -c -E '"result": "(FAIL|TIMEOUT|ERROR)"' "$json" || true)
+	rm -f "$json"
+	meson test -C "$build" --suite fuzz --print-errorlogs || rc=$?
+	ok=0
+	bad=0
+	if [ -f "$json" ]; then
+		ok=$(grep -c '"result": "OK"' "$json" || true)
+		bad=$(grep -c -E '"result": "(FAIL|TIMEOUT|ERROR)"' "$json" || true)
+	fi
 	[ "$rc" -ne 0 ] && [ "${bad:-0}" -eq 0 ] && bad=1
 	echo "${ok:-0} passed, ${bad:-0} failed"
 	exit $((bad > 0 ? 1 : 0))
