@@ -23,6 +23,8 @@
 #include <string.h>
 
 #include "rtf_analysis.h"
+#include "rtf_run.h"        /* rtf_sched_policy_name */
+#include "rtf_sched_os.h"   /* SCHED_DEADLINE */
 #include "rtf_chan_registry.h"
 #include "rtf_cmd.h"
 #include "rtf_config.h"
@@ -224,6 +226,29 @@ static const char *opt_value(int argc, char **argv, int *i, const char *name, in
 	return argv[++*i];
 }
 
+/* What the policy's assign op chose for each task: what `run` will ask the kernel for. */
+static void print_assignment(FILE *out, const struct rtf_taskset *set)
+{
+	fprintf(out, "assignment (scheduler %s)\n", set->scheduler);
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_assign *a = &set->tasks[i].as;
+		char cpu[16] = "any", extra[96] = "";
+		if (a->cpu >= 0)
+			snprintf(cpu, sizeof(cpu), "%d", a->cpu);
+		if (a->policy == SCHED_DEADLINE)
+			snprintf(extra, sizeof(extra), "runtime %.3fms deadline %.3fms period %.3fms",
+				 (double)a->dl_runtime_ns / 1e6, (double)a->dl_deadline_ns / 1e6,
+				 (double)a->dl_period_ns / 1e6);
+		else if (a->policy == SCHED_FIFO || a->policy == SCHED_RR)
+			snprintf(extra, sizeof(extra), "priority %d", a->priority);
+		else
+			snprintf(extra, sizeof(extra), "nice %d", a->nice);
+		fprintf(out, "  %-16s %-14s %-40s cpu %s\n", set->tasks[i].name,
+			rtf_sched_policy_name(a->policy), extra, cpu);
+	}
+	fputc('\n', out);
+}
+
 static int check_main(int argc, char **argv)
 {
 	const char *config = NULL, *scheduler = NULL;
@@ -311,6 +336,7 @@ static int check_main(int argc, char **argv)
 		rtf_check_report_write_members(stdout, &rep, set);
 	else if (arc == 0) {
 		fputc('\n', stdout);
+		print_assignment(stdout, set);
 		rtf_check_report_print(stdout, &rep, set);
 	}
 	rtf_check_report_free(&rep);
