@@ -36,6 +36,10 @@ if have_lttng and have_bt2
     dependencies : [core_dep, tcc_dep, lttng_ctl_dep, test_dep])
   test('trace', test_trace_exe, env : test_env, timeout : 240, suite : 'trace',
     is_parallel : false, depends : [trace_probe_exe, rtframe_exe])
+  # a burst of 3 million events into a channel sized too small (~10 s, 240 MB)
+  test('trace-losses', test_trace_exe, args : ['own_session_losses_are_detected'],
+    env : test_env, timeout : 300, suite : 'slow', is_parallel : false,
+    depends : [trace_probe_exe, rtframe_exe])
 endif
 
 # --- TCC analysis (area: tcc): instance records, the TCC math and Table 2 fitter, and

@@ -241,6 +241,15 @@ static int run_probe(const char *dir, const char *args)
 	return rtf_test_run(cmd, out, sizeof(out));
 }
 
+static void lttng_cmd(const char *fmt, const char *a, const char *b)
+{
+	char cmd[9000];
+	FMT(cmd, fmt, a, b);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s: exit %d: %s", cmd, rc, out);
+}
+
 static void load_sorted_csv(const char *path, struct rtf_recset *rs)
 {
 	struct rtf_diag d = { "" };
@@ -426,6 +435,86 @@ RTF_TEST(burst_of_events_is_not_discarded)
 	RTF_EQ_INT(info.discarded_events, 0);
 	char cmd[4300];
 	FMT(cmd, "rm -rf '%s'", dir); /* 20 MB */
+	rtf_test_run(cmd, out, sizeof(out));
+}
+
+RTF_TEST(discarded_events_are_counted_and_reported)
+{
+	/* a user's session with the smallest channel LTTng allows (2 x 4 KiB per CPU)
+	 * and a burst far beyond it: LTTng discards events; the reader counts the
+	 * discarded-events messages and export says the CSV lacks jobs */
+	suite_daemon_start();
+	const char *dir = path_in_tmp("ext-small");
+	char sess[64], cmd[9000], log[4200], pid_s[32];
+	FMT(sess, "rtftest-%d-small", (int)getpid());
+	FMT(log, "%s.log", dir);
+	lttng_cmd("lttng create %s --output='%s'", sess, dir);
+	lttng_cmd("lttng enable-channel -u -s %s --subbuf-size 4096 --num-subbuf 2 %s", sess, "c");
+	lttng_cmd("lttng untrack -u -s %s --vpid --all%s", sess, "");
+	lttng_cmd("lttng enable-event -u -s %s -c c 'rtframe:*'%s", sess, "");
+	lttng_cmd("lttng start %s%s", sess, "");
+	FMT(cmd, "exec '%s' '%s.unused' --external --hold-ms 1000 --tasks 1 --jobs 100000", probe(),
+	    dir);
+	pid_t p = spawn_bg(cmd, log);
+	FMT(pid_s, "%d", (int)p);
+	lttng_cmd("lttng track -u -s %s --vpid %s", sess, pid_s);
+	RTF_EQ_INT(wait_status(p), 0);
+	lttng_cmd("lttng stop %s%s", sess, "");
+	lttng_cmd("lttng destroy %s%s", sess, "");
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_trace_info info;
+	struct rtf_diag d = { "" };
+	if (rtf_trace_read_ex(dir, &rs, &info, &d) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "%s", d.msg);
+	RTF_CMP_INT(info.discarded_events, >, 0);
+	RTF_EQ_INT(rs.discarded, info.discarded_events + info.discarded_packets);
+	/* the jobs and what was lost add up (run_end, right after the burst, may be
+	 * among the lost) */
+	RTF_CMP_INT((long long)rs.n + (long long)info.discarded_events, >=, 100000);
+	RTF_CMP_INT((long long)rs.n + (long long)info.discarded_events, <=, 100001);
+	rtf_recset_free(&rs);
+	const char *csv = path_in_tmp("ext-small.csv");
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir, csv);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	RTF_HAS_STR(out, "warning");
+	RTF_HAS_STR(out, "discarded");
+}
+
+/* Slow cases run only when asked for by name (meson test --suite slow). */
+static const char *g_requested;
+
+static bool skip_unless_requested(const char *name)
+{
+	if (g_requested && strcmp(g_requested, name) == 0)
+		return false;
+	printf("SKIP: %s is a slow case (meson test --suite slow runs it)\n", name);
+	return true;
+}
+
+RTF_TEST(own_session_losses_are_detected)
+{
+	/* a channel sized for a false, tiny rate and a burst of 3 million events:
+	 * the end of the session must report the loss (stats.complete = false and
+	 * a warning), and the reader must count exactly what LTTng discarded */
+	if (skip_unless_requested("own_session_losses_are_detected"))
+		return;
+	const char *dir = path_in_tmp("loss");
+	int rc = run_probe(dir, "--tasks 1 --jobs 3000000 --rate 0");
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "trace_probe exit %d: %s", rc, out);
+	RTF_HAS_STR(out, "\"complete\":false");
+	RTF_HAS_STR(out, "LTTng discarded");
+	long long discarded = atoll(strstr(out, "\"discarded\":") + 12);
+	RTF_CMP_INT(discarded, >, 0);
+	struct rtf_trace_info info;
+	struct rtf_diag d = { "" };
+	RTF_EQ_INT(rtf_trace_count(dir, "rtframe:job", &info, &d), 0);
+	RTF_EQ_INT(info.discarded_events, discarded);
+	RTF_CMP_INT((long long)info.counted + discarded, >=, 3000000); /* + run_end */
+	RTF_CMP_INT((long long)info.counted + discarded, <=, 3000001);
+	char cmd[4300];
+	FMT(cmd, "rm -rf '%s'", dir); /* 240 MB */
 	rtf_test_run(cmd, out, sizeof(out));
 }
 
@@ -661,14 +750,6 @@ RTF_TEST(traces_of_several_runs_are_refused)
 
 /* ---- a user's own session (--trace-external): per-uid and per-pid buffers ----- */
 
-static void lttng_cmd(const char *fmt, const char *a, const char *b)
-{
-	char cmd[9000];
-	FMT(cmd, fmt, a, b);
-	int rc = rtf_test_run(cmd, out, sizeof(out));
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "%s: exit %d: %s", cmd, rc, out);
-}
 
 /* A user's own session records the probe (--trace-external). The session tracks
  * only the probe's pid, so other programs emitting rtframe events meanwhile (other
@@ -987,6 +1068,7 @@ int main(int argc, char **argv)
 	/* one temporary directory for every case (created before they fork): traces
 	 * made once are shared, and it is removed when everything passed */
 	const char *tmp = rtf_test_tmpdir();
+	g_requested = argc > 1 ? argv[1] : NULL;
 	int rc = rtf_test_main(argc, argv);
 	suite_daemon_stop();
 	if (rc == 0) {

@@ -2,14 +2,15 @@
  * (rtf_trace.h) the way the runtime does, without threads or a real task set.
  *
  *   trace_probe TRACE_DIR [--tasks K] [--jobs N] [--csv FILE] [--contexts LIST]
- *               [--external] [--hold-ms MS] [--gap-us US]
+ *               [--external] [--hold-ms MS] [--gap-us US] [--rate R]
  *
  * Begins a session on TRACE_DIR for a synthetic set of K tasks ("t0".."tK-1"),
  * emits run_begin, K task events and N jobs per task (deterministic l, s, f, c, d,
  * cpu; interleaved across tasks), run_end, then ends the session. --csv writes the
  * records it emitted as an instance CSV (what the trace must read back to).
  * --hold-ms sleeps after begin and before the first job (a window to kill the
- * session daemon in); --gap-us sleeps between jobs. Prints one JSON line with the
+ * session daemon in); --gap-us sleeps between jobs; --rate gives the tracer a
+ * (false) event rate to size its channel from. Prints one JSON line with the
  * trace stats on stdout. Exit: 0 done, 1 rtf_trace_begin failed (diag on stderr),
  * 2 usage. It is a separate program because LTTng-UST registers a process at
  * start-up, which a forked test case (no exec) would not redo.
@@ -38,6 +39,7 @@ int main(int argc, char **argv)
 	const char *dir = NULL, *csv = NULL, *contexts = NULL;
 	unsigned n_tasks = 2;
 	long jobs = 100, hold_ms = 0, gap_us = 0;
+	double rate = -1;
 	bool external = false;
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
@@ -53,6 +55,8 @@ int main(int argc, char **argv)
 			hold_ms = atol(v), i++;
 		else if (strcmp(a, "--gap-us") == 0 && v)
 			gap_us = atol(v), i++;
+		else if (strcmp(a, "--rate") == 0 && v)
+			rate = atof(v), i++;
 		else if (strcmp(a, "--external") == 0)
 			external = true;
 		else if (a[0] != '-' && !dir)
@@ -64,7 +68,7 @@ int main(int argc, char **argv)
 	}
 	if (!dir || n_tasks == 0 || n_tasks > 64 || jobs < 0) {
 		fprintf(stderr, "usage: trace_probe TRACE_DIR [--tasks K] [--jobs N] [--csv FILE] "
-				"[--contexts LIST] [--external] [--hold-ms MS] [--gap-us US]\n");
+				"[--contexts LIST] [--external] [--hold-ms MS] [--gap-us US] [--rate R]\n");
 		return 2;
 	}
 
@@ -84,7 +88,7 @@ int main(int argc, char **argv)
 	struct rtf_taskset set = { .name = "probe", .duration_ns = RTF_NS_PER_S,
 				   .scheduler = "rm", .tasks = tasks, .n_tasks = n_tasks };
 	struct rtf_trace_opts opts = { .external = external,
-				       .events_per_sec = (double)jobs * n_tasks,
+				       .events_per_sec = rate >= 0 ? rate : (double)jobs * n_tasks,
 				       .duration_ns = RTF_NS_PER_S, .extra_contexts = contexts };
 	struct rtf_trace_session *sess = NULL;
 	struct rtf_diag diag = { "" };
