@@ -57,7 +57,9 @@ static const char export_help[] =
 	"    then lacks those jobs.\n"
 	"\n"
 	"    The CSV is written to a temporary file in FILE's directory and renamed to\n"
-	"    FILE when complete, so FILE is either the whole export or untouched.\n"
+	"    FILE when complete, so FILE is either the whole export or untouched. An\n"
+	"    existing FILE that is a device or FIFO (/dev/null, a pipe) is written in\n"
+	"    place instead.\n"
 	"\n"
 	"OPTIONS\n"
 	"    --csv FILE    output file (required); '-' writes to standard output\n"
@@ -91,13 +93,35 @@ static bool is_file(const char *p)
 	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
 }
 
-/* Write rs to path atomically (tmp in the same directory, then rename). */
+/* Write rs to path atomically (tmp in the same directory, then rename); a device
+ * or FIFO is written in place. */
 static int write_atomic(const struct rtf_recset *rs, const char *path)
 {
 	if (strcmp(path, "-") == 0) {
 		int rc = rtf_recset_write_csv(rs, stdout);
 		if (rc < 0)
 			fprintf(stderr, "rtframe export: writing standard output: %s\n", strerror(-rc));
+		return rc;
+	}
+	/* An existing FILE that is not a regular file (a device such as /dev/null, a
+	 * FIFO) is written in place: renaming over it would replace the device node. */
+	struct stat st;
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		if (S_ISDIR(st.st_mode)) {
+			fprintf(stderr, "rtframe export: %s is a directory\n", path);
+			return -EISDIR;
+		}
+		FILE *f = fopen(path, "w");
+		if (!f) {
+			int e = errno;
+			fprintf(stderr, "rtframe export: cannot write %s: %s\n", path, strerror(e));
+			return -e;
+		}
+		int rc = rtf_recset_write_csv(rs, f);
+		if (fclose(f) != 0 && rc == 0)
+			rc = -(errno ? errno : EIO);
+		if (rc < 0)
+			fprintf(stderr, "rtframe export: cannot write %s: %s\n", path, strerror(-rc));
 		return rc;
 	}
 	char tmp[PATH_MAX];
@@ -160,6 +184,9 @@ static int export_main(int argc, char **argv)
 				     "or an instance CSV)");
 	if (!out || !*out)
 		return rtf_cli_usage("export", "missing --csv FILE");
+	struct stat ost;
+	if (stat(out, &ost) == 0 && S_ISDIR(ost.st_mode))
+		return rtf_cli_usage("export", "--csv %s is a directory (give a file name)", out);
 
 	struct rtf_recset rs;
 	struct rtf_diag diag = { "" };

@@ -409,6 +409,17 @@ RTF_TEST(export_equals_emitted_records_bytewise)
 	RTF_ASSERT(b);
 	RTF_EQ_INT(lb, la);
 	RTF_ASSERT(memcmp(a, b, la) == 0);
+	/* a device is written in place, never replaced (the rename would swap the
+	 * node for a regular file); a directory is bad usage */
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv /dev/null", rtf_test_rtframe(), dir);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	struct stat st;
+	RTF_EQ_INT(stat("/dev/null", &st), 0);
+	RTF_ASSERT(S_ISCHR(st.st_mode));
+	FMT(cmd, "timeout -k 5 60 '%s' export '%s' --csv '%s'", rtf_test_rtframe(), dir,
+	    rtf_test_tmpdir());
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "is a directory");
 	/* no temporary file left next to it */
 	DIR *d = opendir(rtf_test_tmpdir());
 	struct dirent *e;
