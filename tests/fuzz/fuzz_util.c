@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -28,12 +29,9 @@ void rtf_fuzz_fail(const char *file, int line, const char *fmt, ...)
 static char tmpdir[PATH_MAX];
 static pid_t tmpdir_owner;
 
-static void tmpdir_remove(void)
+static void remove_tree(const char *dir)
 {
-	/* forked children (none today) must not remove their parent's directory */
-	if (!tmpdir[0] || getpid() != tmpdir_owner)
-		return;
-	DIR *d = opendir(tmpdir);
+	DIR *d = opendir(dir);
 	if (d) {
 		struct dirent *e;
 		while ((e = readdir(d)) != NULL) {
@@ -43,8 +41,38 @@ static void tmpdir_remove(void)
 		}
 		closedir(d);
 	}
-	rmdir(tmpdir);
+	rmdir(dir);
+}
+
+static void tmpdir_remove(void)
+{
+	/* forked children (none today) must not remove their parent's directory */
+	if (!tmpdir[0] || getpid() != tmpdir_owner)
+		return;
+	remove_tree(tmpdir);
 	tmpdir[0] = '\0';
+}
+
+/* libFuzzer ends fork-mode jobs and crashing runs without atexit handlers, so
+ * directories of processes that no longer exist are removed here. */
+static void sweep_stale(const char *base)
+{
+	DIR *d = opendir(base);
+	if (!d)
+		return;
+	struct dirent *e;
+	while ((e = readdir(d)) != NULL) {
+		char *end;
+		if (strncmp(e->d_name, "rtf-fuzz-", 9) != 0)
+			continue;
+		long pid = strtol(e->d_name + 9, &end, 10);
+		if (*end || pid <= 0 || kill((pid_t)pid, 0) == 0 || errno != ESRCH)
+			continue; /* not ours, or its process is alive */
+		char p[PATH_MAX];
+		snprintf(p, sizeof(p), "%s/%s", base, e->d_name);
+		remove_tree(p);
+	}
+	closedir(d);
 }
 
 const char *rtf_fuzz_tmpdir(void)
@@ -58,10 +86,11 @@ const char *rtf_fuzz_tmpdir(void)
 		if (!base || !*base)
 			base = "/tmp";
 	}
-	snprintf(tmpdir, sizeof(tmpdir), "%s/rtf-fuzz-XXXXXX", base);
-	if (!mkdtemp(tmpdir)) {
-		fprintf(stderr, "fuzz: cannot create a directory under %s: %s\n", base,
-			strerror(errno));
+	sweep_stale(base);
+	snprintf(tmpdir, sizeof(tmpdir), "%s/rtf-fuzz-%ld", base, (long)getpid());
+	remove_tree(tmpdir); /* left by an earlier process with this pid */
+	if (mkdir(tmpdir, 0700) != 0) {
+		fprintf(stderr, "fuzz: cannot create %s: %s\n", tmpdir, strerror(errno));
 		abort();
 	}
 	tmpdir_owner = getpid();

@@ -30,7 +30,9 @@ void rtf_fuzz_fail(const char *file, int line, const char *fmt, ...)
 			rtf_fuzz_fail(__FILE__, __LINE__, __VA_ARGS__);        \
 	} while (0)
 
-/* The per-process temporary directory (created on first use, removed at exit). */
+/* The per-process temporary directory BASE/rtf-fuzz-PID, BASE = /dev/shm when
+ * writable, else $TMPDIR or /tmp (created on first use, removed at exit; those of
+ * processes that died without exiting are removed by the next harness). */
 const char *rtf_fuzz_tmpdir(void);
 
 /* Write data to NAME in the temporary directory; its path into path[len].
