@@ -42,6 +42,8 @@ tasks:
   - name: plant
     kind: quadrotor
     period: 25ms            # deadline = period (Eq. 57)
+    wcet: 2ms               # budget for `rtframe check` (RTA, utilization); the paper's
+                            # TCC bound on a Raspberry Pi was 1.7 ms; one step here takes µs
     quadrotor:
       mass: 1.4             # Table 1 (kg)
       arm_length: 1.0       # Table 1 (m)
