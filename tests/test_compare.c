@@ -323,7 +323,7 @@ RTF_TEST(compare_simulate_refuses_policies_without_a_model)
 	RTF_ASSERT(!exists(dir));
 	/* the simulator's own bad input (a task without wcet) also leaves nothing */
 	snprintf(args, sizeof(args),
-		 "compare configs/paper.yaml --schedulers rm --simulate --out '%s'", dir);
+		 "compare tests/data/tcc/fleet.yaml --schedulers rm --simulate --out '%s'", dir);
 	RTF_EQ_INT(rtframe(args), 2);
 	RTF_HAS_STR(out, "wcet");
 	RTF_HAS_STR(out, "(in compare variant rm)");
@@ -342,7 +342,8 @@ RTF_TEST(compare_bad_input_runs_nothing)
 	RTF_ASSERT(!exists(dir));
 	/* edf needs wcet: refused at validation, before rm runs */
 	snprintf(args, sizeof(args),
-		 "compare configs/paper.yaml --schedulers rm,edf --duration 500ms --out '%s'", dir);
+		 "compare tests/data/tcc/fleet.yaml --schedulers rm,edf --duration 500ms --out '%s'",
+		 dir);
 	RTF_EQ_INT(rtframe(args), 2);
 	RTF_HAS_STR(out, "wcet");
 	RTF_HAS_STR(out, "(in compare variant edf)");
