@@ -41,10 +41,17 @@ STEPS = ["release", "rtapp", "trace", "plant", "read", "sim", "memory"]
 
 # The two-task set of step 2, as rt-app needs it (us). bench/configs/two-task-*.yaml
 # holds the same set for rtframe; check_two_task() compares them before running.
+# Work per job in rt-app: the plant's 5 us as "run" (calibrated loops; rt-app's
+# "runtime" spins in chunks of 32 us, far above 5 us), the load's 2 ms as "runtime"
+# (a wall-clock spin: rtframe's `exec: 2ms` spins on the thread CPU clock; "run"
+# loops would take longer than the SCHED_DEADLINE budget whenever the calibration is
+# off, and then measure rt-app's calibration instead of its scheduling).
 TWO_TASK = [
-    # name, period, work per job ("run", calibrated loops), FIFO priority, DL runtime
-    {"name": "plant", "period_us": 25000, "run_us": 5, "prio": 79, "wcet_us": 500},
-    {"name": "load", "period_us": 10000, "run_us": 2000, "prio": 80, "wcet_us": 2500},
+    # name, period, rt-app work event and its us, FIFO priority, DL runtime (= wcet)
+    {"name": "plant", "period_us": 25000, "work": "run", "work_us": 5, "prio": 79,
+     "wcet_us": 500},
+    {"name": "load", "period_us": 10000, "work": "runtime", "work_us": 2000, "prio": 80,
+     "wcet_us": 2500},
 ]
 
 
@@ -351,20 +358,21 @@ class Bench:
         def pkg(name):
             v = sh(["dpkg-query", "-W", "-f=${Version}", name]) if shutil.which("dpkg-query") else ""
             return v or None
-        t = {"rtframe": sh([self.rtframe, "--version"]) or None,
+        def version(text):
+            m = re.search(r"(\d+\.\d+(\.\d+)?)", text or "")
+            return m.group(1) if m else None
+        t = {"rtframe": version(sh([self.rtframe, "--version"])),
              "cyclictest": None, "rt-app": None, "babeltrace2": None, "lttng": None}
         if shutil.which("cyclictest"):
-            m = re.search(r"V\s*([\d.]+)", sh(["cyclictest", "--help"]) +
-                          subprocess.run(["cyclictest", "--help"], capture_output=True,
-                                         text=True).stderr)
+            p = subprocess.run(["cyclictest", "--help"], capture_output=True, text=True)
+            m = re.search(r"V\s*([\d.]+)", p.stdout + p.stderr)
             t["cyclictest"] = m.group(1) if m else pkg("rt-tests")
         if shutil.which("rt-app"):
             t["rt-app"] = pkg("rt-app") or "present"
         if shutil.which("babeltrace2"):
-            t["babeltrace2"] = sh(["babeltrace2", "--version"]).splitlines()[0:1]
-            t["babeltrace2"] = t["babeltrace2"][0] if t["babeltrace2"] else "present"
+            t["babeltrace2"] = version(sh(["babeltrace2", "--version"])) or "present"
         if shutil.which("lttng"):
-            t["lttng"] = (sh(["lttng", "--version"]).splitlines() or ["present"])[0]
+            t["lttng"] = version(sh(["lttng", "--version"])) or "present"
         return t
 
     # ------------------------------------------------------------ 1. release precision
@@ -426,6 +434,12 @@ class Bench:
                 s.row(case, "release latency %s" % q, a, "us", "cyclictest", b,
                       target if q == "p99" else None,
                       (rt <= 1.10) if (q == "p99" and rt is not None) else None)
+            if len(A) > 1:
+                def rng(runs):
+                    v = [x["p99"] / 1e3 for x in runs]
+                    return "%.0f..%.0f us" % (min(v), max(v)) if v else None
+                s.row(case, "p99 of each run (min..max)", rng(A), "", "cyclictest", rng(B),
+                      show_ratio=False)
             if not B:
                 s.skip(case, "cyclictest side",
                        errs[-1] if errs else "cyclictest not installed (rt-tests)")
@@ -469,7 +483,7 @@ class Bench:
                 o["dl-runtime"] = t["wcet_us"]
                 o["dl-period"] = t["period_us"]
                 o["dl-deadline"] = t["period_us"]
-            o["run"] = t["run_us"]
+            o[t["work"]] = t["work_us"]
             o["timer"] = {"ref": "unique", "period": t["period_us"], "mode": "absolute"}
             tasks[t["name"]] = o
         doc = {"global": g, "tasks": tasks}
@@ -704,10 +718,11 @@ class Bench:
 
     def step_trace(self):
         s = self.new_step("trace", 3, "Tracing cost (traced vs --no-trace)")
-        pairs = 1 if self.quick else 3
-        dur = 2 if self.quick else 10
+        pairs = 1 if self.quick else 6
+        dur = 2 if self.quick else 5
         s.settings = {"config": "bench/configs/trace-cost.yaml", "duration_s": dur,
-                      "pairs": pairs, "order": "traced, untraced; then untraced, traced; ..."}
+                      "pairs": pairs, "order": "traced, untraced; then untraced, traced; ...",
+                      "added": "median over pairs of (traced - untraced) per-run p50"}
         target = "<= 1000 ns"
         if not self.root:
             s.skip("trace-cost", "added time per job", "needs root (real-time policies)")
@@ -735,7 +750,8 @@ class Bench:
                 if err:
                     break
             s.raw["runs"] = {"traced": runs[True], "untraced": runs[False]}
-            if err or not runs[True] or not runs[False]:
+            n = min(len(runs[True]), len(runs[False]))
+            if err or n == 0:
                 s.skip("trace-cost", "added time per job", err or "no run")
             else:
                 for key, label in (("exec_p50", "execution time p50"),
@@ -744,15 +760,21 @@ class Bench:
                     a = med([x[key] for x in runs[True]])
                     b = med([x[key] for x in runs[False]])
                     s.row("traced vs untraced", label, a / 1e3, "us", "--no-trace", b / 1e3)
-                d_exec = med([x["exec_p50"] for x in runs[True]]) - med(
-                    [x["exec_p50"] for x in runs[False]])
-                d_resp = med([x["response_p50"] for x in runs[True]]) - med(
-                    [x["response_p50"] for x in runs[False]])
-                s.row("traced - untraced", "added execution time per job (p50)", d_exec, "ns",
-                      target=target, met=d_exec <= 1000)
-                s.row("traced - untraced", "added response time per job (p50)", d_resp, "ns",
-                      target=target, met=d_resp <= 1000)
-                self._trace_d_resp = d_resp
+                for key, label in (("exec_p50", "added execution time per job (p50)"),
+                                   ("response_p50", "added response time per job (p50)")):
+                    diffs = [runs[True][i][key] - runs[False][i][key] for i in range(n)]
+                    un = [x[key] for x in runs[False]]
+                    d = med(diffs)
+                    note = "%d pair%s" % (n, "s" if n > 1 else "")
+                    if n > 1:
+                        note += ", differences %d..%d ns, untraced runs alone spread %d ns" % (
+                            min(diffs), max(diffs), max(un) - min(un))
+                        if min(diffs) < 0 < max(diffs):
+                            note += ": within run-to-run noise"
+                    s.row("traced - untraced", label, d, "ns", target=target, met=d <= 1000,
+                          note=note)
+                    if key == "response_p50":
+                        self._trace_d_resp = d
         lines, err = self.bench_trace(["--only", "event"], timeout=120)
         if err:
             s.skip("one event", "raw cost of rtf_trace_job()", err)

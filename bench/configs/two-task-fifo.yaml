@@ -6,7 +6,8 @@
 #   plant  the paper's quadrotor model (Eq. 50, explicit Euler, Table 1), one 25 ms
 #          step per job; about 5 us of CPU time here. rt-app: "run": 5 (us of
 #          calibrated loops), timer period 25000 us, absolute mode
-#   load   synthetic load, 2 ms of CPU time every 10 ms. rt-app: "run": 2000
+#   load   synthetic load, 2 ms of CPU time every 10 ms. rt-app: "runtime": 2000
+#          (a 2 ms spin on the clock; rtframe's exec spins on the thread CPU clock)
 # Priorities in rate-monotonic order (shorter period, higher priority), both tasks
 # pinned to the same CPU so that they interfere (bench/run.sh sets `cpu` to the last
 # online CPU): utilization by wcet 0.02 + 0.25, by the time actually spent about
