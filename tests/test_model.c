@@ -541,6 +541,15 @@ static void fixture_init(struct fixture *fx, const char *yaml)
 	fx->env.chan_get = fake_chan_get;
 }
 
+/* Free what fixture_init allocated (the block, as libcyaml loaded it). */
+static void fixture_fini(struct fixture *fx)
+{
+	if (fx->task.block)
+		cyaml_free(&ycfg, rtf_kind_quadrotor.block_schema, (void *)(uintptr_t)fx->task.block,
+			   0);
+	fx->task.block = NULL;
+}
+
 /* init must fail with exactly this diag. */
 static void expect_bad(const char *yaml, const char *msg)
 {
@@ -551,6 +560,7 @@ static void expect_bad(const char *yaml, const char *msg)
 	if (rc >= 0)
 		rtf_test_fail(__FILE__, __LINE__, "accepted: %s", yaml);
 	RTF_EQ_STR(fx.diag.msg, msg);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_block_errors_name_file_line_key)
@@ -617,6 +627,7 @@ RTF_TEST(kind_line_falls_back_to_task_line)
 	void *st = NULL;
 	RTF_ASSERT(rtf_kind_quadrotor.init(&fx.task, &fx.env, &st, &fx.diag) < 0);
 	RTF_EQ_STR(fx.diag.msg, "test.yaml:7: tasks.plant.quadrotor.mass: must be > 0 (got 0)");
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_schema_enforces_list_lengths_and_keys)
@@ -627,7 +638,9 @@ RTF_TEST(kind_schema_enforces_list_lengths_and_keys)
 	RTF_ASSERT(load_block("masss: 1") == NULL);
 	RTF_ASSERT(load_block("initial: {pos: [1, 2, 3]}") == NULL);
 	RTF_ASSERT(load_block("schedule: [{at: 1s, forces: [1, 2, 3]}]") == NULL);
-	RTF_ASSERT(load_block("forces: [1, 2, 3, 4]") != NULL);
+	void *b = load_block("forces: [1, 2, 3, 4]");
+	RTF_ASSERT(b != NULL);
+	cyaml_free(&ycfg, rtf_kind_quadrotor.block_schema, b, 0);
 }
 
 RTF_TEST(kind_defaults_and_values)
@@ -654,6 +667,7 @@ RTF_TEST(kind_defaults_and_values)
 	RTF_NEAR(c.initial.dq[4], 0.5, 0);
 	RTF_EQ_INT(c.fleet, 3);
 	rtf_quadrotor_cfg_fini(&c);
+	fixture_fini(&fx);
 
 	fixture_init(&fx, NULL); /* no block at all: Table 1, euler, dt = period */
 	RTF_EQ_INT(rtf_quadrotor_cfg_init(&c, &fx.task, &fx.env, &fx.diag), 0);
@@ -664,6 +678,7 @@ RTF_TEST(kind_defaults_and_values)
 	RTF_EQ_INT(c.fleet, 1);
 	RTF_EQ_INT(c.n_schedule, 0);
 	rtf_quadrotor_cfg_fini(&c);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_speeds_use_eq21)
@@ -677,6 +692,7 @@ RTF_TEST(kind_speeds_use_eq21)
 	RTF_NEAR(c.forces[3], 6.4, 1e-15);
 	RTF_NEAR(c.schedule[0].f[2], 3e-3, 1e-17);
 	rtf_quadrotor_cfg_fini(&c);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(schedule_selection_rule)
@@ -701,12 +717,14 @@ RTF_TEST(schedule_selection_rule)
 		cur = c2;
 	}
 	rtf_quadrotor_cfg_fini(&c);
+	fixture_fini(&fx);
 
 	fixture_init(&fx, "forces: [1, 1, 1, 1]\nschedule: [{at: 0s, forces: [9, 9, 9, 9]}]");
 	RTF_EQ_INT(rtf_quadrotor_cfg_init(&c, &fx.task, &fx.env, &fx.diag), 0);
 	cur = 0;
 	RTF_NEAR(rtf_quadrotor_forces_at(&c, 0, &cur)[0], 9, 0); /* at 0s applies at k = 0 */
 	rtf_quadrotor_cfg_fini(&c);
+	fixture_fini(&fx);
 }
 
 static void run_jobs(void *st, long n)
@@ -763,6 +781,7 @@ RTF_TEST(kind_jobs_step_and_publish_state)
 	snprintf(want, sizeof(want), "\"q\":[%.17g,", s.q[0]);
 	RTF_HAS_STR(r, want);
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_controller_command_overrides_forces)
@@ -787,6 +806,7 @@ RTF_TEST(kind_controller_command_overrides_forces)
 	RTF_NEAR(m.dq[2], vz, 1e-12); /* hover thrust: the fall stops accelerating */
 	RTF_HAS_STR(report_of(st), "\"commands_used\":10");
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_channel_size_mismatch_is_an_error)
@@ -800,6 +820,7 @@ RTF_TEST(kind_channel_size_mismatch_is_an_error)
 	RTF_EQ_STR(fx.diag.msg,
 		   "test.yaml:7: tasks.plant: channel 'plant/cmd' is used with another message size");
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_blow_up_stops_the_task)
@@ -819,6 +840,7 @@ RTF_TEST(kind_blow_up_stops_the_task)
 	RTF_EQ_INT(k, 1);
 	RTF_HAS_STR(report_of(st), "\"plant_error\":\"step 0: state is no longer finite\"");
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 
 static void fleet_report(const char *yaml, char *out, size_t cap)
@@ -831,6 +853,7 @@ static void fleet_report(const char *yaml, char *out, size_t cap)
 	run_jobs(st, 80);
 	snprintf(out, cap, "%s", strstr(report_of(st), "\"final_state\""));
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 
 RTF_TEST(kind_fleet_drone0_is_nominal)
@@ -879,6 +902,7 @@ RTF_TEST(kind_thread_init_creates_the_openmp_team)
 	run_jobs(st, 5);
 	RTF_EQ_INT(thread_count(), before + 2); /* jobs reuse the team */
 	rtf_kind_quadrotor.fini(st);
+	fixture_fini(&fx);
 }
 #endif
 
