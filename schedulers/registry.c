@@ -5,9 +5,7 @@
 #include <errno.h>
 #include <string.h>
 
-/* Built-ins are declared weak while the tree is being assembled, so a policy that is
- * not built yet is simply absent from the registry. */
-#define RTF_BUILTIN(sym) extern const struct rtf_sched_ops sym __attribute__((weak));
+#define RTF_BUILTIN(sym) extern const struct rtf_sched_ops sym;
 RTF_BUILTIN(rtf_sched_rm)
 RTF_BUILTIN(rtf_sched_dm)
 RTF_BUILTIN(rtf_sched_edf)
@@ -33,8 +31,7 @@ static void add_builtins(void)
 		&rtf_sched_nice, &rtf_sched_other, &rtf_sched_llf,
 	};
 	for (unsigned i = 0; i < sizeof(b) / sizeof(b[0]); i++)
-		if (b[i])
-			table[n_table++] = b[i];
+		table[n_table++] = b[i];
 }
 
 static const struct rtf_sched_ops *find_n(const char *name, size_t len)

@@ -5,7 +5,7 @@
 #include <errno.h>
 #include <string.h>
 
-#define RTF_BUILTIN(sym) extern const struct rtf_task_kind sym __attribute__((weak));
+#define RTF_BUILTIN(sym) extern const struct rtf_task_kind sym;
 RTF_BUILTIN(rtf_kind_quadrotor)
 RTF_BUILTIN(rtf_kind_controller)
 RTF_BUILTIN(rtf_kind_load)
@@ -26,8 +26,7 @@ static void add_builtins(void)
 		&rtf_kind_quadrotor, &rtf_kind_controller, &rtf_kind_load,
 	};
 	for (unsigned i = 0; i < sizeof(b) / sizeof(b[0]); i++)
-		if (b[i])
-			table[n_table++] = b[i];
+		table[n_table++] = b[i];
 }
 
 const struct rtf_task_kind *rtf_kind_find(const char *name)
