@@ -28,8 +28,6 @@
 #include "rtf_summary.h"
 #include "rtf_time.h"
 
-#pragma weak rtf_cli_plugin
-
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Woverlength-strings"
 static const char help[] =
@@ -252,11 +250,8 @@ static int simulate_main(int argc, char **argv)
 	if (scheduler) /* last, so it wins over any --set scheduler= */
 		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
 	for (size_t i = 0; i < n_plugins; i++) {
-		int prc = rtf_cli_plugin ? rtf_cli_plugin(plugins[i], &diag) : RTF_E_PLUGIN;
+		int prc = rtf_cli_plugin(plugins[i], &diag);
 		if (prc < 0) {
-			if (!rtf_cli_plugin)
-				rtf_diag_set(&diag, prc, plugins[i], 0,
-					     "this rtframe was built without plugin support");
 			rc = rtf_cli_bad_input(&diag, prc);
 			goto out;
 		}
