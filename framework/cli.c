@@ -1,4 +1,9 @@
-/* cli.c - helpers shared by the subcommands (see rtf_cmd.h). */
+/* cli.c - helpers shared by the subcommands (see rtf_cmd.h).
+ *
+ * One implementation of the command-line plumbing every cmd_*.c needs: usage and
+ * bad-input messages, "--opt VALUE" / "--opt=VALUE" options. Nothing here exits; each
+ * helper returns, and the command decides its exit status.
+ */
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -34,4 +39,20 @@ int rtf_cli_wants_help(int argc, char **argv)
 			return 1;
 	}
 	return 0;
+}
+
+const char *rtf_cli_opt_value(int argc, char **argv, int *i, const char *name, int *missing)
+{
+	size_t n = strlen(name);
+	if (strncmp(argv[*i], name, n) != 0)
+		return NULL;
+	if (argv[*i][n] == '=')
+		return argv[*i] + n + 1;
+	if (argv[*i][n] != '\0')
+		return NULL;
+	if (*i + 1 >= argc) {
+		*missing = 1;
+		return NULL;
+	}
+	return argv[++*i];
 }

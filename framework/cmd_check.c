@@ -209,23 +209,6 @@ out:
 	return rc;
 }
 
-/* "--opt VALUE" or "--opt=VALUE"; advances *i past a separate value. */
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*bad = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 /* What the policy's assign op chose for each task: what `run` will ask the kernel for. */
 static void print_assignment(FILE *out, const struct rtf_taskset *set)
 {
@@ -268,15 +251,15 @@ static int check_main(int argc, char **argv)
 		const char *v;
 		if (!strcmp(argv[i], "--json")) {
 			json = 1;
-		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
 			scheduler = v;
-		} else if ((v = opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
 			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
 				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
 				goto out;
 			}
 			n_ov++;
-		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
 			plugins[n_plugins++] = v;
 		} else if (bad) {
 			rc = rtf_cli_usage("check", "option %s needs a value", argv[i]);

@@ -46,22 +46,6 @@ const char *rtf_mr_human(double ns, char *buf, size_t len)
 	return buf;
 }
 
-static const char *opt_val(int argc, char **argv, int *i, const char *name, int *missing)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*missing = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
 {
 	const char *a = argv[*i], *v;
@@ -74,33 +58,33 @@ int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
 		o->no_trace = true;
 	} else if (!strcmp(a, "--plot")) {
 		o->plot = true;
-	} else if ((v = opt_val(argc, argv, i, "--out", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--out", &missing))) {
 		if (!*v)
 			return -rtf_cli_usage(o->cmd, "--out needs a directory name");
 		o->out = v;
-	} else if ((v = opt_val(argc, argv, i, "--duration", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--duration", &missing))) {
 		int64_t ns;
 		if (rtf_duration_parse(v, &ns) < 0 || ns <= 0)
 			return -rtf_cli_usage(o->cmd, "--duration '%s': expected a positive duration "
 						      "with a unit (e.g. 500ms, 2s)", v);
 		o->duration = v;
-	} else if ((v = opt_val(argc, argv, i, "--c", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--c", &missing))) {
 		char *end;
 		errno = 0;
 		double c = strtod(v, &end);
 		if (!*v || *end || errno || !isfinite(c) || !(c > 0))
 			return -rtf_cli_usage(o->cmd, "--c: '%s' is not a number > 0", v);
 		o->tcc.c = c;
-	} else if ((v = opt_val(argc, argv, i, "--seed", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--seed", &missing))) {
 		char *end;
 		errno = 0;
 		unsigned long long s = strtoull(v, &end, 10);
 		if (!*v || *end || errno || v[0] == '-')
 			return -rtf_cli_usage(o->cmd, "--seed '%s': expected a non-negative integer", v);
 		o->seed = s;
-	} else if ((v = opt_val(argc, argv, i, "--plugin", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--plugin", &missing))) {
 		o->plugins[o->n_plugins++] = v;
-	} else if ((v = opt_val(argc, argv, i, "--set", &missing))) {
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--set", &missing))) {
 		/* sweep takes lists; compare (and single values in sweep) are plain overrides */
 		const char *eq = strchr(v, '=');
 		bool list = o->multi && eq && (strchr(eq, ',') || strchr(eq, ';'));
@@ -948,7 +932,7 @@ static int compare_main(int argc, char **argv)
 	const char *scheds = NULL;
 	for (int i = 1; i < argc; i++) {
 		int missing = 0;
-		const char *val = opt_val(argc, argv, &i, "--schedulers", &missing);
+		const char *val = rtf_cli_opt_value(argc, argv, &i, "--schedulers", &missing);
 		if (val) {
 			scheds = val;
 			continue;

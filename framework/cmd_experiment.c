@@ -162,22 +162,6 @@ struct exp {
 
 /* ---- parsing ------------------------------------------------------------------ */
 
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*bad = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 static int parse_ulong(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
 {
 	if (!s || !*s || *s == '-' || *s == '+')
@@ -861,9 +845,9 @@ static int merge_main(int argc, char **argv)
 		return rtf_cli_bad_input(NULL, -ENOMEM);
 	for (int i = 1; i < argc; i++) {
 		const char *v;
-		if ((v = opt_value(argc, argv, &i, "--out", &bad)))
+		if ((v = rtf_cli_opt_value(argc, argv, &i, "--out", &bad)))
 			out = v;
-		else if ((v = opt_value(argc, argv, &i, "--plot", &bad)))
+		else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plot", &bad)))
 			svg = v;
 		else if (bad) {
 			rc = rtf_cli_usage("experiment merge", "option %s needs a value", argv[i]);
@@ -986,38 +970,38 @@ static int experiment_main(int argc, char **argv)
 		const char *v;
 		if (!strcmp(argv[i], "--quiet")) {
 			quiet = true;
-		} else if ((v = opt_value(argc, argv, &i, "--util", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--util", &bad))) {
 			snprintf(e->util_spec, sizeof(e->util_spec), "%s", v);
-		} else if ((v = opt_value(argc, argv, &i, "--sets", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--sets", &bad))) {
 			if (parse_ulong(v, 1, 100000000, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--sets '%s': expected 1..1e8", v);
 				goto out;
 			}
 			e->sets = (unsigned)v_ul;
-		} else if ((v = opt_value(argc, argv, &i, "--tasks", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tasks", &bad))) {
 			if (parse_ulong(v, 1, RTF_TASKGEN_MAX_TASKS, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--tasks '%s': expected 1..%d", v,
 						   RTF_TASKGEN_MAX_TASKS);
 				goto out;
 			}
 			e->n = (unsigned)v_ul;
-		} else if ((v = opt_value(argc, argv, &i, "--tests", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tests", &bad))) {
 			snprintf(e->tests_spec, sizeof(e->tests_spec), "%s", v);
-		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
 			if (parse_ulong(v, 0, ~0ul, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--seed '%s': expected an integer >= 0",
 						   v);
 				goto out;
 			}
 			e->seed = v_ul;
-		} else if ((v = opt_value(argc, argv, &i, "--periods", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--periods", &bad))) {
 			snprintf(e->periods, sizeof(e->periods), "%s", v);
-		} else if ((v = opt_value(argc, argv, &i, "--method", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--method", &bad))) {
 			if (rtf_util_method_parse(v, &e->go.method, &d) < 0) {
 				rc = rtf_cli_usage("experiment", "%s", d.msg);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--granularity", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--granularity", &bad))) {
 			if (rtf_duration_parse(v, &e->go.granularity_ns) < 0 ||
 			    e->go.granularity_ns <= 0) {
 				rc = rtf_cli_usage("experiment",
@@ -1026,14 +1010,14 @@ static int experiment_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--deadlines", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--deadlines", &bad))) {
 			if (strcmp(v, "implicit") && strcmp(v, "constrained")) {
 				rc = rtf_cli_usage("experiment",
 						   "--deadlines '%s': implicit or constrained", v);
 				goto out;
 			}
 			e->go.constrained = !strcmp(v, "constrained");
-		} else if ((v = opt_value(argc, argv, &i, "--sim-horizon", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--sim-horizon", &bad))) {
 			if (parse_num(v, &e->horizon_k) < 0 || !(e->horizon_k >= 1) ||
 			    e->horizon_k > 1e6) {
 				rc = rtf_cli_usage("experiment",
@@ -1042,7 +1026,7 @@ static int experiment_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--shard", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--shard", &bad))) {
 			unsigned si, sn;
 			int nn = 0;
 			if (sscanf(v, "%u/%u%n", &si, &sn, &nn) != 2 || v[nn] || sn == 0 || si >= sn) {
@@ -1053,15 +1037,15 @@ static int experiment_main(int argc, char **argv)
 			e->shard_i = si;
 			e->shard_n = sn;
 			e->sharded = true;
-		} else if ((v = opt_value(argc, argv, &i, "--threads", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--threads", &bad))) {
 			if (parse_ulong(v, 1, 4096, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--threads '%s': expected 1..4096", v);
 				goto out;
 			}
 			threads = (int)v_ul;
-		} else if ((v = opt_value(argc, argv, &i, "--out", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--out", &bad))) {
 			out = v;
-		} else if ((v = opt_value(argc, argv, &i, "--plot", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plot", &bad))) {
 			svg = v;
 		} else if (bad) {
 			rc = rtf_cli_usage("experiment", "option %s needs a value", argv[i]);

@@ -150,23 +150,6 @@ static const char help[] =
 	"    rtframe run configs/paper.yaml --best-effort --set tasks.plant.period=10ms\n";
 #pragma GCC diagnostic pop
 
-/* "--opt VALUE" or "--opt=VALUE"; advances *i past a separate value. */
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*bad = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 static int parse_int_strict(const char *s, long lo, long hi, long *out)
 {
 	if (!s || !*s)
@@ -227,17 +210,17 @@ static int run_main(int argc, char **argv)
 			opts.trace_external = true;
 		} else if (!strcmp(argv[i], "--quiet")) {
 			opts.quiet = true;
-		} else if ((v = opt_value(argc, argv, &i, "--out", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--out", &bad)) != NULL) {
 			if (!*v) {
 				rc = rtf_cli_usage("run", "--out needs a directory name");
 				goto out;
 			}
 			opts.out_dir = v;
-		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--duration", &bad)) != NULL) {
 			duration = v;
-		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
 			scheduler = v;
-		} else if ((v = opt_value(argc, argv, &i, "--prio-range", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--prio-range", &bad)) != NULL) {
 			if (parse_prio_range(v, &opts.sched.prio_min, &opts.sched.prio_max) < 0) {
 				rc = rtf_cli_usage("run",
 						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
@@ -245,15 +228,15 @@ static int run_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
 			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
 				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
 				goto out;
 			}
 			n_ov++;
-		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
 			plugins[n_plugins++] = v;
-		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad)) != NULL) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad)) != NULL) {
 			char *end;
 			errno = 0;
 			unsigned long long s = strtoull(v, &end, 10);

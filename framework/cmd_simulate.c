@@ -101,22 +101,6 @@ static const char help[] =
 	"    rtframe simulate configs/mixed-rm.yaml --scheduler edf --etm trace:runs/real\n";
 #pragma GCC diagnostic pop
 
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*bad = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 static int parse_prio_range(const char *s, int *lo, int *hi)
 {
 	int a, b, n = 0;
@@ -177,9 +161,9 @@ static int simulate_main(int argc, char **argv)
 			force = true;
 		} else if (!strcmp(argv[i], "--quiet")) {
 			quiet = true;
-		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad))) {
 			scheduler = v;
-		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--duration", &bad))) {
 			if (rtf_duration_parse(v, &duration) < 0 || duration <= 0) {
 				rc = rtf_cli_usage("simulate",
 						   "--duration '%s': expected a duration > 0 with a "
@@ -187,9 +171,9 @@ static int simulate_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--etm", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--etm", &bad))) {
 			etm_spec = v;
-		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
 			char *end;
 			errno = 0;
 			unsigned long long s = strtoull(v, &end, 10);
@@ -199,13 +183,13 @@ static int simulate_main(int argc, char **argv)
 				goto out;
 			}
 			seed = s;
-		} else if ((v = opt_value(argc, argv, &i, "--out", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--out", &bad))) {
 			if (!*v) {
 				rc = rtf_cli_usage("simulate", "--out needs a directory name");
 				goto out;
 			}
 			out = v;
-		} else if ((v = opt_value(argc, argv, &i, "--prio-range", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--prio-range", &bad))) {
 			if (parse_prio_range(v, &prio_lo, &prio_hi) < 0) {
 				rc = rtf_cli_usage("simulate",
 						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
@@ -213,13 +197,13 @@ static int simulate_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = opt_value(argc, argv, &i, "--set", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad))) {
 			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
 				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
 				goto out;
 			}
 			n_ov++;
-		} else if ((v = opt_value(argc, argv, &i, "--plugin", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad))) {
 			plugins[n_plugins++] = v;
 		} else if (bad) {
 			rc = rtf_cli_usage("simulate", "option %s needs a value", argv[i]);

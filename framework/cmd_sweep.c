@@ -481,15 +481,9 @@ static int sweep_main(int argc, char **argv)
 	}
 	for (int i = 1; i < argc; i++) {
 		int missing = 0;
-		size_t l = strlen("--scheduler");
-		if (strncmp(argv[i], "--scheduler", l) == 0 &&
-		    (argv[i][l] == '\0' || argv[i][l] == '=')) {
-			if (argv[i][l] == '=')
-				o.scheduler = argv[i] + l + 1;
-			else if (i + 1 < argc)
-				o.scheduler = argv[++i];
-			else
-				missing = 1;
+		const char *sv = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &missing);
+		if (sv || missing) {
+			o.scheduler = sv;
 			if (missing || !*o.scheduler) {
 				rc = rtf_cli_usage("sweep", "--scheduler needs a name");
 				goto out;

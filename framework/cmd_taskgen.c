@@ -104,22 +104,6 @@ static const char help[] =
 	"        --scheduler edf --periods loguniform:1ms-100ms --output mp.yaml\n";
 #pragma GCC diagnostic pop
 
-static const char *opt_value(int argc, char **argv, int *i, const char *name, int *bad)
-{
-	size_t n = strlen(name);
-	if (strncmp(argv[*i], name, n) != 0)
-		return NULL;
-	if (argv[*i][n] == '=')
-		return argv[*i] + n + 1;
-	if (argv[*i][n] != '\0')
-		return NULL;
-	if (*i + 1 >= argc) {
-		*bad = 1;
-		return NULL;
-	}
-	return argv[++*i];
-}
-
 static int parse_uint(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
 {
 	if (!s || !*s || *s == '-' || *s == '+')
@@ -168,22 +152,22 @@ static int taskgen_main(int argc, char **argv)
 		const char *v;
 		if (!strcmp(argv[i], "--force")) {
 			force = 1;
-		} else if ((v = opt_value(argc, argv, &i, "--tasks", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tasks", &bad))) {
 			if (parse_uint(v, 1, RTF_TASKGEN_MAX_TASKS, &n) < 0)
 				return rtf_cli_usage("taskgen", "--tasks '%s': expected 1..%d", v,
 						     RTF_TASKGEN_MAX_TASKS);
-		} else if ((v = opt_value(argc, argv, &i, "--util", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--util", &bad))) {
 			if (parse_double(v, &util) < 0 || !(util > 0))
 				return rtf_cli_usage("taskgen", "--util '%s': expected a number > 0", v);
-		} else if ((v = opt_value(argc, argv, &i, "--periods", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--periods", &bad))) {
 			periods = v;
-		} else if ((v = opt_value(argc, argv, &i, "--method", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--method", &bad))) {
 			if (rtf_util_method_parse(v, &o.method, &diag) < 0)
 				return rtf_cli_usage("taskgen", "%s", diag.msg);
-		} else if ((v = opt_value(argc, argv, &i, "--seed", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
 			if (parse_uint(v, 0, ~0ul, &seed) < 0)
 				return rtf_cli_usage("taskgen", "--seed '%s': expected an integer >= 0", v);
-		} else if ((v = opt_value(argc, argv, &i, "--index", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--index", &bad))) {
 			const char *comma = strchr(v, ',');
 			char a[32];
 			if (!comma || (size_t)(comma - v) >= sizeof(a))
@@ -192,16 +176,16 @@ static int taskgen_main(int argc, char **argv)
 			a[comma - v] = 0;
 			if (parse_uint(a, 0, ~0ul, &k_idx) < 0 || parse_uint(comma + 1, 0, ~0ul, &j_idx) < 0)
 				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
-		} else if ((v = opt_value(argc, argv, &i, "--cpus", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--cpus", &bad))) {
 			if (parse_uint(v, 1, 4096, &cpus) < 0)
 				return rtf_cli_usage("taskgen", "--cpus '%s': expected 1..4096", v);
-		} else if ((v = opt_value(argc, argv, &i, "--granularity", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--granularity", &bad))) {
 			if (rtf_duration_parse(v, &o.granularity_ns) < 0 || o.granularity_ns <= 0)
 				return rtf_cli_usage("taskgen",
 						     "--granularity '%s': expected a duration > 0 "
 						     "with a unit (1us)",
 						     v);
-		} else if ((v = opt_value(argc, argv, &i, "--deadlines", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--deadlines", &bad))) {
 			if (!strcmp(v, "implicit"))
 				o.constrained = false;
 			else if (!strcmp(v, "constrained"))
@@ -209,26 +193,26 @@ static int taskgen_main(int argc, char **argv)
 			else
 				return rtf_cli_usage("taskgen",
 						     "--deadlines '%s': implicit or constrained", v);
-		} else if ((v = opt_value(argc, argv, &i, "--bcet-ratio", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--bcet-ratio", &bad))) {
 			if (parse_double(v, &bcet_ratio) < 0 || !(bcet_ratio > 0 && bcet_ratio <= 1))
 				return rtf_cli_usage("taskgen", "--bcet-ratio '%s': expected 0 < R <= 1",
 						     v);
-		} else if ((v = opt_value(argc, argv, &i, "--scheduler", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad))) {
 			sched = v;
-		} else if ((v = opt_value(argc, argv, &i, "--partition", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--partition", &bad))) {
 			if (strcmp(v, "first-fit") && strcmp(v, "worst-fit"))
 				return rtf_cli_usage("taskgen",
 						     "--partition '%s': first-fit or worst-fit", v);
 			partition = v;
-		} else if ((v = opt_value(argc, argv, &i, "--duration", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--duration", &bad))) {
 			if (rtf_duration_parse(v, &duration) < 0 || duration <= 0)
 				return rtf_cli_usage("taskgen",
 						     "--duration '%s': expected a duration > 0 with "
 						     "a unit (10s)",
 						     v);
-		} else if ((v = opt_value(argc, argv, &i, "--name", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--name", &bad))) {
 			name = v;
-		} else if ((v = opt_value(argc, argv, &i, "--output", &bad))) {
+		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--output", &bad))) {
 			output = v;
 		} else if (bad) {
 			return rtf_cli_usage("taskgen", "option %s needs a value", argv[i]);

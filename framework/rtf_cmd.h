@@ -26,6 +26,11 @@ int rtf_cli_usage(const char *cmd, const char *fmt, ...) __attribute__((format(p
 int rtf_cli_bad_input(const struct rtf_diag *diag, int code);
 /* True when argv holds -h or --help before a "--". */
 int rtf_cli_wants_help(int argc, char **argv);
+/* argv[*i] is NAME: "NAME VALUE" (advances *i past VALUE) or "NAME=VALUE"; returns
+ * VALUE. NULL when argv[*i] is another option (a longer name with the same prefix
+ * too), or when NAME is last with no VALUE: then *missing = 1 (so the caller can
+ * say "option NAME needs a value"). */
+const char *rtf_cli_opt_value(int argc, char **argv, int *i, const char *name, int *missing);
 /* Load a plugin given with --plugin FILE.so (registers its policies and kinds). */
 int rtf_cli_plugin(const char *path, struct rtf_diag *diag);
 
