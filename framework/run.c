@@ -20,7 +20,10 @@
  *   8. join, stop tracing, write instances.csv then summary.json (last: its presence
  *      means every other file is complete), print the console summary.
  * A thread the watchdog abandoned (runaway job) is never joined and its kind state,
- * records and channels are deliberately leaked: it may still touch them.
+ * records and channels are deliberately leaked: it may still touch them. Under
+ * AddressSanitizer the two roots of what is kept (the run, and through it the task
+ * table, states and records; the channel registry and its channels) are marked for
+ * LeakSanitizer, so its reports stay about real leaks.
  */
 #include "rtf_run.h"
 
@@ -42,6 +45,18 @@
 #include "rtf_summary.h"
 #include "rtf_trace.h"
 #include "run_priv.h"
+
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define RTF_RUN_LSAN 1
+#endif
+#endif
+#if defined(__SANITIZE_ADDRESS__) && !defined(RTF_RUN_LSAN)
+#define RTF_RUN_LSAN 1
+#endif
+#ifdef RTF_RUN_LSAN
+#include <sanitizer/lsan_interface.h>
+#endif
 
 #ifndef SCHED_BATCH
 #define SCHED_BATCH 3
@@ -903,6 +918,15 @@ out_fini_kept:
 		free(r->t);
 		free(r);
 	}
+#ifdef RTF_RUN_LSAN
+	else {
+		/* kept on purpose for a thread that may still use it (see the file header):
+		 * not a leak to report, while that thread runs or after it has ended */
+		__lsan_ignore_object(r);
+		if (reg)
+			__lsan_ignore_object(reg);
+	}
+#endif
 	return rc;
 
 out_bad:
