@@ -9,14 +9,22 @@
  *
  * Under AddressSanitizer the child ends with _exit(0), which skips LeakSanitizer's
  * exit-time check, so the runner runs the leak check itself at the end of a passing
- * case: a leak reported there fails the case.
+ * case: a leak reported there fails the case. The child is forked from a process
+ * that may have threads of its own (LTTng-UST starts two listener threads in its
+ * constructor); ASan's thread registry still lists them in the child, where they do
+ * not exist, and the check would say "Running thread N was not suspended" for each.
+ * That line, and only for a thread that is not in this process, is dropped; every
+ * other word of the report goes where the sanitizer options say (log_path or stderr).
  */
 #include "rtf_test.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdbool.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -29,6 +37,7 @@
 #define RTF_TEST_LSAN 1
 #endif
 #ifdef RTF_TEST_LSAN
+#include <sanitizer/common_interface_defs.h>
 #include <sanitizer/lsan_interface.h>
 #endif
 
@@ -79,14 +88,99 @@ static void on_runner_alarm(int sig)
 	runner_alarm = 1;
 }
 
+#ifdef RTF_TEST_LSAN
+static void write_all(int fd, const char *p, size_t n)
+{
+	while (n > 0) {
+		ssize_t w = write(fd, p, n);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0)
+			return;
+		p += w;
+		n -= (size_t)w;
+	}
+}
+
+/* True for "==...==Running thread N was not suspended..." naming a thread that is
+ * not in this process (one the parent had when it forked this case). */
+static bool stale_thread_line(const char *line)
+{
+	const char *p = strstr(line, "Running thread ");
+	unsigned long long tid;
+	if (!p || !strstr(p, " was not suspended") ||
+	    sscanf(p, "Running thread %llu was not suspended", &tid) != 1)
+		return false;
+	char task[64];
+	snprintf(task, sizeof(task), "/proc/self/task/%llu", tid);
+	struct stat st;
+	return stat(task, &st) < 0 && errno == ENOENT;
+}
+
+/* LeakSanitizer's check of this case; non-zero when it found leaks (0 as well when
+ * leak detection is off, detect_leaks=0). The report is captured, stale-thread
+ * lines dropped (see the file header), and the rest written to the report file the
+ * sanitizer options name, or to stderr. */
+static int child_leak_check(void)
+{
+	/* the configured report file of this process (opened, so created, now), or
+	 * none for stderr; removed again below if nothing is written to it */
+	const char *path = __sanitizer_get_report_path();
+	char logfile[4096] = "";
+	if (path && *path)
+		snprintf(logfile, sizeof(logfile), "%s", path);
+	int cap = memfd_create("rtf-test-lsan", 0);
+	if (cap < 0)
+		return __lsan_do_recoverable_leak_check(); /* uncaptured, unfiltered */
+	__sanitizer_set_report_fd((void *)(uintptr_t)cap);
+	int leaked = __lsan_do_recoverable_leak_check();
+	off_t len = lseek(cap, 0, SEEK_END);
+	char *text = len > 0 ? malloc((size_t)len + 1) : NULL;
+	size_t got = 0;
+	if (text && lseek(cap, 0, SEEK_SET) == 0) {
+		ssize_t r;
+		while (got < (size_t)len && (r = read(cap, text + got, (size_t)len - got)) > 0)
+			got += (size_t)r;
+	}
+	int out = STDERR_FILENO;
+	if (logfile[0]) {
+		int lf = open(logfile, O_WRONLY | O_APPEND | O_CLOEXEC);
+		if (lf >= 0)
+			out = lf;
+	}
+	size_t kept = 0;
+	if (text) {
+		text[got] = '\0';
+		for (char *line = text; *line;) {
+			char *nl = strchr(line, '\n');
+			size_t n = nl ? (size_t)(nl - line) + 1 : strlen(line);
+			char save = line[n];
+			line[n] = '\0';
+			if (!stale_thread_line(line)) {
+				write_all(out, line, n);
+				kept += n;
+			}
+			line[n] = save;
+			line += n;
+		}
+	}
+	free(text);
+	close(cap);
+	struct stat st;
+	if (logfile[0] && kept == 0 && stat(logfile, &st) == 0 && st.st_size == 0)
+		unlink(logfile); /* nothing to report: leave no empty report file */
+	if (out != STDERR_FILENO)
+		close(out);
+	return leaked;
+}
+#endif
+
 /* The end of a passing case in the child: the leak check (under ASan), then exit. */
 static __attribute__((noreturn)) void child_exit_ok(void)
 {
 	fflush(stdout);
 #ifdef RTF_TEST_LSAN
-	/* non-zero when leaks were found (the report goes to stderr or log_path);
-	 * 0 as well when leak detection is off (detect_leaks=0) */
-	if (__lsan_do_recoverable_leak_check() != 0) {
+	if (child_leak_check() != 0) {
 		fprintf(stderr, "  LeakSanitizer: this case leaked memory (report above or "
 				"in the sanitizer log)\n");
 		fflush(stderr);
