@@ -79,6 +79,58 @@ def ratio(a, b):
 
 # ---------------------------------------------------------------- processes
 
+CHILD = {"pid": None}   # the child run() waits for: its threads are ours, not foreign
+
+
+class RtMonitor(threading.Thread):
+    """Samples every 0.2 s the user-space threads of other processes that run under
+    SCHED_FIFO, SCHED_RR or SCHED_DEADLINE (kernel threads, which have no command
+    line, are left out). On a shared machine they preempt or delay what is measured;
+    each step reports what was seen while it ran, so disturbed figures are marked."""
+    POLICIES = {1: "SCHED_FIFO", 2: "SCHED_RR", 6: "SCHED_DEADLINE"}
+
+    def __init__(self):
+        super().__init__(daemon=True)
+        self.seen = {}          # (command, policy, priority) -> samples
+        self.samples = 0
+        self.busy = 0           # samples in which any such thread was seen
+        self.lock = threading.Lock()
+        self.stop = threading.Event()
+
+    def sample(self):
+        me, child = os.getpid(), CHILD["pid"]
+        found = set()
+        for pid in os.listdir("/proc"):
+            if not pid.isdigit() or int(pid) in (me, child):
+                continue
+            try:
+                with open("/proc/%s/cmdline" % pid, "rb") as f:
+                    cmd = f.read().replace(b"\0", b" ").decode(errors="replace").strip()
+                if not cmd:
+                    continue
+                for tid in os.listdir("/proc/%s/task" % pid):
+                    with open("/proc/%s/task/%s/stat" % (pid, tid)) as f:
+                        st = f.read()
+                    fields = st[st.rindex(")") + 2:].split()
+                    policy, prio = int(fields[38]), int(fields[37])
+                    if policy in self.POLICIES:
+                        found.add((" ".join(cmd.split()[:3])[:80], self.POLICIES[policy], prio))
+            except (OSError, ValueError, IndexError):
+                continue
+        with self.lock:
+            self.samples += 1
+            self.busy += 1 if found else 0
+            for k in found:
+                self.seen[k] = self.seen.get(k, 0) + 1
+
+    def run(self):
+        while not self.stop.wait(0.2):
+            self.sample()
+
+    def snapshot(self):
+        with self.lock:
+            return self.samples, self.busy, dict(self.seen)
+
 class Result:
     def __init__(self):
         self.rc = None
@@ -115,6 +167,7 @@ def run(cmd, work, tag, timeout=None, cwd=None, probe=None, discard_stdout=False
             r.rc = 127
             r.stderr = "%s: %s" % (cmd[0], e)
             return r
+        CHILD["pid"] = p.pid
         timer = None
         if timeout:
             def stop():
@@ -134,6 +187,7 @@ def run(cmd, work, tag, timeout=None, cwd=None, probe=None, discard_stdout=False
             ptimer.daemon = True
             ptimer.start()
         _, status, ru = os.wait4(p.pid, 0)
+        CHILD["pid"] = None
         if ptimer:
             ptimer.cancel()
         end = time.monotonic_ns()
@@ -262,6 +316,7 @@ class Bench:
         self.other_cpu = cpus[0] if len(cpus) > 1 else None
         self.t_start = time.monotonic()
         self.n = 0
+        self.monitor = RtMonitor()
 
     # -- helpers
     def cfg(self, name):
@@ -995,6 +1050,23 @@ class Bench:
                     s.notes.append("%s: largest resident mappings mid-run: %s" % (
                         case, ", ".join("%s %.1f MiB" % (k, v / 1024) for k, v in seen["top"])))
 
+    def foreign(self, st, snap0):
+        """Record the other processes' real-time threads seen while step st ran."""
+        n0, b0, seen0 = snap0
+        n1, b1, seen1 = self.monitor.snapshot()
+        during = {k: v - seen0.get(k, 0) for k, v in seen1.items() if v > seen0.get(k, 0)}
+        samples, busy = n1 - n0, b1 - b0
+        st.raw["foreign_rt"] = {"samples": samples, "busy_samples": busy, "threads": [
+            {"command": k[0], "policy": k[1], "priority": k[2], "samples": v}
+            for k, v in sorted(during.items(), key=lambda kv: -kv[1])]}
+        if during:
+            top = sorted(during.items(), key=lambda kv: (-kv[0][2], -kv[1]))[:2]
+            st.notes.append(
+                "other processes ran real-time threads during this step (seen in %d of %d "
+                "samples, e.g. %s): figures of real-time runs may be disturbed" % (
+                    busy, samples, "; ".join("'%s' %s %d" % (k[0], k[1], k[2])
+                                             for k, _ in top)))
+
     # ------------------------------------------------------------ output
     def markdown(self, meta):
         m = meta["machine"]
@@ -1057,16 +1129,20 @@ class Bench:
             print("bench: %s is missing; build first" % self.rtframe, file=sys.stderr)
             return 2
         self.log("mode %s, work dir %s, measured CPU %d" % (meta["mode"], self.work, self.cpu))
+        self.monitor.start()
         for sid in STEPS:
             if not self.wanted(sid):
                 continue
             fn = getattr(self, "step_" + sid)
+            snap0 = self.monitor.snapshot()
             try:
                 fn()
             except Exception as e:  # a broken step is reported, the others still run
                 st = self.steps[-1] if self.steps and self.steps[-1].id == sid else \
                     self.new_step(sid, STEPS.index(sid) + 1, sid)
                 st.skip("-", "step failed", "%s: %s" % (type(e).__name__, e))
+            self.foreign(self.steps[-1], snap0)
+        self.monitor.stop.set()
         meta["loadavg_end"] = open("/proc/loadavg").read().strip()
         meta["elapsed_s"] = round(time.monotonic() - self.t_start, 1)
         md = self.markdown(meta)

@@ -7,6 +7,11 @@
 #   cyclictest -m -p 80 -i <period us> -D <duration> -a <cpu>
 # Release latency is start_ns - arrival_ns of every job (instances.csv), the same
 # quantity cyclictest reports (wake-up time minus the programmed expiry).
+# on_overrun: skip, because cyclictest skips the periods it missed (after a wake-up
+# more than a period late it sleeps to the next expiry still ahead, one sample for
+# the stall); under `continue` rtframe would run every missed release back to back,
+# each a sample with a latency of up to the stall, and a single stall would weigh
+# hundreds of times in the percentiles.
 #
 #   rtframe run bench/configs/release.yaml --duration 2s
 name: release
@@ -18,4 +23,5 @@ tasks:
     period: 1ms
     priority: 80
     cpu: 1
+    on_overrun: skip
     load: {exec: 10us}
