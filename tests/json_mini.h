@@ -2,8 +2,10 @@
  *
  * Parses a whole document (RFC 8259 subset: no \u escapes beyond ASCII) into a tree,
  * so tests can check that output is well-formed JSON and look keys up with their
- * types. Not for production use: it allocates freely and never frees on error paths
- * (each test runs in its own process).
+ * types. Not for production use (an allocation failure aborts the test). A tree
+ * from jm_parse is released with jm_free; a failed parse frees what it built and
+ * leaves an empty value, so a case leaks nothing either way (LeakSanitizer checks
+ * each case).
  */
 #ifndef JSON_MINI_H
 #define JSON_MINI_H
@@ -28,6 +30,30 @@ struct jm {
 
 static const char *jm_value(const char *p, struct jm *v);
 
+/* Free a parsed tree (not v itself) and leave v an empty JM_NULL. */
+static void jm_free(struct jm *v)
+{
+	if (!v)
+		return;
+	for (size_t i = 0; i < v->n; i++) {
+		jm_free(&v->items[i]);
+		if (v->keys)
+			free(v->keys[i]);
+	}
+	free(v->items);
+	free(v->keys);
+	free(v->str);
+	memset(v, 0, sizeof(*v));
+}
+
+static void *jm_realloc(void *p, size_t size)
+{
+	void *q = realloc(p, size);
+	if (!q)
+		abort();
+	return q;
+}
+
 static const char *jm_ws(const char *p)
 {
 	while (*p == ' ' || *p == '\t' || *p == '\n' || *p == '\r')
@@ -41,11 +67,11 @@ static const char *jm_string(const char *p, char **out)
 		return NULL;
 	p++;
 	size_t cap = 16, n = 0;
-	char *s = malloc(cap);
+	char *s = jm_realloc(NULL, cap);
 	while (*p && *p != '"') {
 		char c = *p++;
 		if ((unsigned char)c < 0x20)
-			return NULL;
+			goto bad;
 		if (c == '\\') {
 			char e = *p++;
 			switch (e) {
@@ -61,7 +87,7 @@ static const char *jm_string(const char *p, char **out)
 				unsigned x = 0;
 				for (int i = 0; i < 4; i++) {
 					if (!isxdigit((unsigned char)p[i]))
-						return NULL;
+						goto bad;
 					x = x * 16 + (unsigned)(isdigit((unsigned char)p[i])
 									? p[i] - '0'
 									: (tolower((unsigned char)p[i]) - 'a' + 10));
@@ -71,18 +97,21 @@ static const char *jm_string(const char *p, char **out)
 				break;
 			}
 			default:
-				return NULL;
+				goto bad;
 			}
 		}
 		if (n + 2 > cap)
-			s = realloc(s, cap *= 2);
+			s = jm_realloc(s, cap *= 2);
 		s[n++] = c;
 	}
 	if (*p != '"')
-		return NULL;
+		goto bad;
 	s[n] = '\0';
 	*out = s;
 	return p + 1;
+bad:
+	free(s);
+	return NULL;
 }
 
 static const char *jm_number(const char *p, struct jm *v)
@@ -133,19 +162,21 @@ static const char *jm_value(const char *p, struct jm *v)
 		if (*p == close)
 			return p + 1;
 		for (;;) {
-			v->items = realloc(v->items, (v->n + 1) * sizeof(*v->items));
+			v->items = jm_realloc(v->items, (v->n + 1) * sizeof(*v->items));
+			memset(&v->items[v->n], 0, sizeof(*v->items));
 			if (obj) {
-				v->keys = realloc(v->keys, (v->n + 1) * sizeof(*v->keys));
+				v->keys = jm_realloc(v->keys, (v->n + 1) * sizeof(*v->keys));
+				v->keys[v->n] = NULL;
 				p = jm_string(jm_ws(p), &v->keys[v->n]);
 				if (!p)
-					return NULL;
+					goto bad;
 				p = jm_ws(p);
 				if (*p++ != ':')
-					return NULL;
+					goto bad;
 			}
-			p = jm_value(p, &v->items[v->n]);
+			p = jm_value(p, &v->items[v->n]); /* frees its own part on failure */
 			if (!p)
-				return NULL;
+				goto bad;
 			v->n++;
 			p = jm_ws(p);
 			if (*p == ',') {
@@ -154,8 +185,14 @@ static const char *jm_value(const char *p, struct jm *v)
 			}
 			if (*p == close)
 				return p + 1;
+			jm_free(v);
 			return NULL;
 		}
+bad:
+		if (obj)
+			free(v->keys[v->n]); /* a key whose value did not parse (NULL if none) */
+		jm_free(v);
+		return NULL;
 	}
 	if (*p == '"') {
 		v->t = JM_STR;
@@ -177,11 +214,15 @@ static const char *jm_value(const char *p, struct jm *v)
 	return jm_number(p, v);
 }
 
-/* Parse a whole document; false when it is not exactly one JSON value. */
+/* Parse a whole document; false when it is not exactly one JSON value (and then v
+ * holds nothing to free). */
 static bool jm_parse(const char *text, struct jm *v)
 {
 	const char *p = jm_value(text, v);
-	return p && *jm_ws(p) == '\0';
+	if (p && *jm_ws(p) == '\0')
+		return true;
+	jm_free(v);
+	return false;
 }
 
 static struct jm *jm_get(struct jm *obj, const char *key)

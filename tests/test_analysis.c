@@ -510,6 +510,7 @@ RTF_TEST(check_plugin_op_and_json)
 	struct jm *rt = jm_get(&doc, "response_time_ns");
 	RTF_EQ_INT(jm_get(rt, "t1")->num, 1 * MS);
 	RTF_EQ_INT(jm_get(rt, "t2")->num, 3 * MS);
+	jm_free(&doc);
 	rtf_check_report_free(&rep);
 	free(buf);
 }
@@ -531,6 +532,8 @@ RTF_TEST(json_null_response)
 	struct jm *rt = jm_get(&doc, "response_time_ns");
 	RTF_EQ_INT(jm_get(rt, "t2")->t, JM_NULL);
 	RTF_EQ_INT(jm_get(rt, "t1")->num, 2 * MS);
+	jm_free(&doc);
+	free(buf);
 	/* the text report names the test and the verdict */
 	m = open_memstream(&buf, &len);
 	rtf_check_report_print(m, &rep, &f.set);
@@ -538,6 +541,7 @@ RTF_TEST(json_null_response)
 	RTF_HAS_STR(buf, "rta");
 	RTF_HAS_STR(buf, "schedulable: no");
 	RTF_HAS_STR(buf, "none within the deadline");
+	free(buf);
 	rtf_check_report_free(&rep);
 }
 
@@ -610,6 +614,7 @@ RTF_TEST(cli_check_reports_the_analysis)
 	RTF_EQ_INT(jm_get(rt, "b")->num, 6 * MS);
 	RTF_EQ_INT(jm_get(rt, "c")->num, 20 * MS);
 	RTF_EQ_INT(jm_get(&doc, "tasks")->n, 3); /* the loader's members are kept */
+	jm_free(&doc);
 	/* text */
 	snprintf(cmd, sizeof(cmd), "%s check %s --scheduler edf", rtf_test_rtframe(), path);
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
@@ -622,6 +627,7 @@ RTF_TEST(cli_check_reports_the_analysis)
 	RTF_ASSERT(jm_parse(out, &doc));
 	RTF_EQ_STR(jm_get(&doc, "schedulable")->str, "unknown");
 	RTF_HAS_STR(jm_get(&doc, "note")->str, "wcet");
+	jm_free(&doc);
 }
 
 int main(int argc, char **argv)

@@ -122,6 +122,7 @@ RTF_TEST(compare_rm_edf_table_csv_json)
 			RTF_NEAR(jobs, plant ? 50 : 25, 1);
 		}
 	}
+	jm_free(&o);
 }
 
 /* A number member, or fail naming it. */
@@ -226,6 +227,7 @@ RTF_TEST(compare_predictions_next_to_measurements)
 		RTF_EQ_STR(jm_get(t, "rta_status")->str, "not_analysed");
 		RTF_CMP_INT(num_of(t, "max_response_ns", "nice"), >, 0);
 	}
+	jm_free(&o);
 }
 
 RTF_TEST(compare_simulate_rm_bound_holds)
@@ -254,6 +256,7 @@ RTF_TEST(compare_simulate_rm_bound_holds)
 		rtf_test_fail(__FILE__, __LINE__, "edf/summary.json is not JSON");
 	RTF_EQ_STR(jm_get(&sum, "mode")->str, "simulate");
 	RTF_ASSERT(jm_get(&sum, "simulation") != NULL);
+	jm_free(&sum);
 
 	snprintf(p, sizeof(p), "%s/compare.csv", dir);
 	const char *csv = slurp(p);
@@ -303,6 +306,7 @@ RTF_TEST(compare_simulate_rm_bound_holds)
 		RTF_ASSERT(is_null(&tasks->items[k], "rta_ns"));
 		RTF_CMP_INT(num_of(&tasks->items[k], "sim_max_response_ns", "edf"), >, 0);
 	}
+	jm_free(&o);
 }
 
 RTF_TEST(compare_simulate_refuses_policies_without_a_model)
@@ -425,6 +429,7 @@ RTF_TEST(sweep_fleet_is_linear)
 	RTF_NEAR(pts->items[3].items[0].num, 200, 0);
 	/* the slope is positive: more drones, more time per job */
 	RTF_CMP_INT(jm_get(&fits->items[0], "b")->num, >, 0);
+	jm_free(&o);
 }
 
 RTF_TEST(sweep_bad_input_names_the_path)

@@ -1133,6 +1133,7 @@ RTF_TEST(cli_json)
 	RTF_EQ_INT(jm_get(bg, "period_ns")->num, 40000000);
 	RTF_EQ_INT(jm_get(bg, "deadline_ns")->num, 30000000);
 	RTF_NEAR(jm_get(bg, "utilization")->num, 0.1, 1e-15);
+	jm_free(&root);
 }
 
 RTF_TEST(cli_usage_and_help)

@@ -630,6 +630,7 @@ RTF_TEST(cli_simulate_writes_a_run_directory)
 	for (char *c = csv; *c; c++)
 		rows += *c == '\n';
 	RTF_EQ_INT(jm_get(&doc, "jobs")->num, rows - 1);
+	jm_free(&doc);
 	/* the analyses read it like a run */
 	RTF_EQ_INT(sh("%s tcc %s/s1 --json", rf, tmp), 0);
 	/* config.yaml is the resolved set, loadable again, with the simulated duration */

@@ -235,6 +235,7 @@ RTF_TEST(cli_taskgen_file_loads)
 	RTF_EQ_STR(jm_get(&tasks->items[0], "kind")->str, "load");
 	struct jm *cpus = jm_get(&doc, "cpus");
 	RTF_EQ_INT(cpus->n, 1);
+	jm_free(&doc);
 	/* the same options give the same file (but for the command line in its first
 	 * line); another index gives another set */
 	RTF_EQ_INT(sh("%s taskgen --tasks 8 --util 0.85 --seed 11 --output %s/b.yaml 2>&1 && "
@@ -274,6 +275,7 @@ RTF_TEST(cli_taskgen_multiprocessor_and_options)
 		RTF_EQ_INT(fmod(T, 1e6), 0);
 		RTF_ASSERT(D <= T);
 	}
+	jm_free(&doc);
 	/* bad input: exit 2 with a message naming the option */
 	RTF_EQ_INT(sh("%s taskgen --tasks 4 --util 5", rf), 2);
 	RTF_HAS_STR(out, "--util");

@@ -596,6 +596,7 @@ RTF_TEST(json_keys_and_types)
 	RTF_EQ_STR(jm_get(&o, "bound")->str, rtf_tcc_bound_name(t.tcc.bound));
 	RTF_NEAR(jm_get(&o, "c_min")->num, t.tcc.c_min, 0); /* %.17g round-trips */
 	RTF_EQ_INT(jm_get(&o, "max_exec_ns")->num, 4000000);
+	jm_free(&o);
 	free(js);
 	rtf_tcc_task_free(&t);
 	free(e);
@@ -671,6 +672,7 @@ RTF_TEST(cli_json_parses)
 	RTF_EQ_INT(jm_get(load, "max_exec_ns")->num, 2000000);
 	RTF_NEAR(jm_get(load, "c_min")->num, 1.0, 0);
 	RTF_EQ_STR(jm_get(load, "rt_class")->str, "HRTS-TCC");
+	jm_free(&o);
 }
 
 RTF_TEST(cli_task_filter)
@@ -681,6 +683,7 @@ RTF_TEST(cli_task_filter)
 	struct jm o;
 	RTF_ASSERT(jm_parse(out, &o));
 	RTF_EQ_INT(jm_get(&o, "tasks")->n, 1);
+	jm_free(&o);
 	snprintf(args, sizeof(args), "'%s' --task nosuch", data("good.csv"));
 	RTF_EQ_INT(cli(args), 2);
 	RTF_HAS_STR(out, "good.csv: --task: no task named 'nosuch' (tasks: plant, load)");
@@ -789,6 +792,7 @@ RTF_TEST(skipped_releases_in_a_run_directory_are_misses)
 	struct jm *load = &jm_get(&o, "tasks")->items[1];
 	RTF_EQ_INT(jm_get(load, "misses")->num, 0);
 	RTF_ASSERT(jm_get(load, "hrts")->b);
+	jm_free(&o);
 	snprintf(args, sizeof(args), "'%s' --task plant", dir);
 	RTF_EQ_INT(cli(args), 0);
 	RTF_HAS_STR(out, "3 misses (3 skipped releases): HRTS (Definition 1) no");
