@@ -213,9 +213,17 @@ static struct jm *read_summary(const char *dir)
 	if (!text)
 		rtf_test_fail(__FILE__, __LINE__, "%s missing", p);
 	struct jm *v = calloc(1, sizeof(*v));
-	if (!jm_parse(text, v))
+	if (!v || !jm_parse(text, v))
 		rtf_test_fail(__FILE__, __LINE__, "%s is not valid JSON", p);
+	free(text);
 	return v;
+}
+
+/* Free what read_summary returned. */
+static void summary_free(struct jm *v)
+{
+	jm_free(v);
+	free(v);
 }
 
 static struct jm *task_json(struct jm *sum, const char *task)
@@ -381,6 +389,9 @@ RTF_TEST(jobs_follow_the_absolute_timeline)
 	RTF_EQ_INT(rtf_config_load(p, NULL, 0, &again, &o.diag), 0);
 	RTF_EQ_INT(again->n_tasks, 2);
 	RTF_EQ_INT(again->tasks[1].offset_ns, 5 * RTF_NS_PER_MS);
+	rtf_taskset_free(again);
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 RTF_TEST(rm_kernel_policy_matches_assignment)
@@ -406,6 +417,7 @@ RTF_TEST(rm_kernel_policy_matches_assignment)
 	}
 	/* rate monotonic: the shorter period has the higher priority */
 	RTF_CMP_INT(prio[0], >, prio[1]);
+	summary_free(sum);
 }
 
 RTF_TEST(prio_range_is_passed_to_the_plugin)
@@ -426,6 +438,7 @@ RTF_TEST(prio_range_is_passed_to_the_plugin)
 	RTF_EQ_INT(num(jm_get(task_json(sum, "fast"), "kernel"), "priority"), 41);
 	RTF_EQ_INT(num(jm_get(task_json(sum, "slow"), "kernel"), "priority"), 40);
 	RTF_EQ_INT(num(sum, "duration_ns"), 100 * RTF_NS_PER_MS); /* --duration */
+	summary_free(sum);
 }
 
 RTF_TEST(edf_kernel_reservation_matches_assignment)
@@ -465,6 +478,8 @@ RTF_TEST(edf_kernel_reservation_matches_assignment)
 	struct rtf_recset rs = read_csv(o.dir);
 	RTF_CMP_INT(rows_of(&rs, "a"), >=, 49);
 	RTF_CMP_INT(rows_of(&rs, "b"), >=, 24);
+	rtf_recset_free(&rs);
+	summary_free(sum);
 }
 
 /* ------------------------------------------------------------ threads */
@@ -481,13 +496,15 @@ RTF_TEST(threads_named_raised_after_thread_init_helpers_stay_other)
 	struct outcome o = run_yaml("probe", y, false);
 	if (o.rc < 0)
 		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
-	struct jm *p = jm_get(task_json(read_summary(o.dir), "a-very-long-task-name"), "probe");
+	struct jm *sum = read_summary(o.dir);
+	struct jm *p = jm_get(task_json(sum, "a-very-long-task-name"), "probe");
 	RTF_ASSERT(p && p->t == JM_OBJ);
 	RTF_EQ_STR(str(p, "name"), "a-very-long-tas"); /* 15 characters */
 	RTF_EQ_INT(num(p, "init_policy"), SCHED_OTHER); /* thread_init before the raise */
 	RTF_EQ_INT(num(p, "job_policy"), SCHED_FIFO);
 	RTF_EQ_INT(num(p, "main_policy"), SCHED_OTHER); /* other threads stay SCHED_OTHER */
 	RTF_EQ_INT(sched_getscheduler(0), SCHED_OTHER);
+	summary_free(sum);
 }
 
 RTF_TEST(best_effort_runs_sched_other_and_says_so)
@@ -509,6 +526,7 @@ RTF_TEST(best_effort_runs_sched_other_and_says_so)
 	RTF_EQ_STR(str(jm_get(t, "kernel"), "policy"), "SCHED_OTHER");
 	RTF_EQ_INT(num(jm_get(t, "probe"), "job_policy"), SCHED_OTHER);
 	RTF_CMP_INT(num(t, "jobs"), >=, 19);
+	summary_free(sum);
 }
 
 /* Keep only the capabilities in keep (a mask of CAP_* bits) across setuid(nobody). */
@@ -556,7 +574,9 @@ RTF_TEST(no_privilege_for_the_policy_is_a_clear_error)
 		rtf_test_fail(__FILE__, __LINE__, "best-effort run failed: %s", o.diag.msg);
 	RTF_ASSERT(!o.res.real_time);
 	RTF_CMP_INT(o.res.jobs, >=, 19);
-	RTF_EQ_INT(boolean(read_summary(o.dir), "real_time"), 0);
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_INT(boolean(sum, "real_time"), 0);
+	summary_free(sum);
 }
 
 /* No capabilities at all: memory locking is refused first, with its own message;
@@ -582,6 +602,7 @@ RTF_TEST(no_privilege_at_all_best_effort_still_runs)
 	if (mlock_failed)
 		RTF_HAS_STR(str(sum, "warning"), "memory not locked");
 	RTF_EQ_STR(str(jm_get(task_json(sum, "p"), "kernel"), "policy"), "SCHED_OTHER");
+	summary_free(sum);
 }
 
 /* ------------------------------------------------------------ overruns */
@@ -601,7 +622,8 @@ RTF_TEST(skip_mode_drops_whole_periods_and_counts_them)
 	if (o.rc < 0)
 		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
 	struct rtf_recset rs = read_csv(o.dir);
-	struct jm *t = task_json(read_summary(o.dir), "hog");
+	struct jm *sum = read_summary(o.dir);
+	struct jm *t = task_json(sum, "hog");
 	size_t rows = rows_of(&rs, "hog");
 	size_t skipped = (size_t)num(t, "skipped");
 	RTF_CMP_INT(skipped, >, 0);
@@ -620,6 +642,8 @@ RTF_TEST(skip_mode_drops_whole_periods_and_counts_them)
 	RTF_EQ_INT(num(t, "late"), misses_of(&rs, "hog"));
 	RTF_EQ_INT(num(t, "misses"), misses_of(&rs, "hog") + skipped);
 	RTF_EQ_INT(boolean(t, "hrts"), 0);
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 RTF_TEST(continue_mode_runs_late_jobs_and_the_run_still_ends)
@@ -650,6 +674,8 @@ RTF_TEST(continue_mode_runs_late_jobs_and_the_run_still_ends)
 	RTF_EQ_INT(num(t, "skipped"), num(t, "dropped_at_end"));
 	RTF_EQ_INT(boolean(sum, "overloaded"), 1);
 	RTF_EQ_STR(str(sum, "status"), "complete");
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 /* ------------------------------------------------------------ faults */
@@ -682,6 +708,8 @@ RTF_TEST(sigint_mid_run_leaves_a_valid_partial_run_dir)
 	struct sigaction sa;
 	sigaction(SIGINT, NULL, &sa);
 	RTF_ASSERT(sa.sa_handler == SIG_DFL);
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 RTF_TEST(runaway_job_is_caught_by_the_watchdog)
@@ -710,6 +738,8 @@ RTF_TEST(runaway_job_is_caught_by_the_watchdog)
 	RTF_EQ_STR(str(sum, "status"), "failed");
 	RTF_HAS_STR(str(sum, "error"), "did not finish");
 	RTF_EQ_INT(boolean(task_json(sum, "stuck"), "runaway"), 1);
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 RTF_TEST(a_jobs_error_fails_the_run_with_its_name)
@@ -727,7 +757,10 @@ RTF_TEST(a_jobs_error_fails_the_run_with_its_name)
 	RTF_HAS_STR(o.diag.msg, "task 'bad' job 3 failed");
 	struct rtf_recset rs = read_csv(o.dir);
 	RTF_EQ_INT(rows_of(&rs, "bad"), 4); /* jobs 0..3: the failing one is recorded */
-	RTF_EQ_STR(str(read_summary(o.dir), "status"), "failed");
+	struct jm *sum = read_summary(o.dir);
+	RTF_EQ_STR(str(sum, "status"), "failed");
+	summary_free(sum);
+	rtf_recset_free(&rs);
 }
 
 RTF_TEST(simulation_only_and_unknown_schedulers_are_bad_input)
@@ -778,6 +811,8 @@ RTF_TEST(cli_shipped_configs_check_and_run)
 		RTF_EQ_STR(str(sum, "status"), "complete");
 		struct rtf_recset rs = read_csv(dir);
 		RTF_EQ_INT(num(sum, "jobs"), rs.n);
+		summary_free(sum);
+		rtf_recset_free(&rs);
 	}
 }
 
@@ -812,6 +847,8 @@ RTF_TEST(cli_overload_misses_under_rm_and_edf_and_ends)
 			RTF_EQ_INT(num(tj, "jobs") + num(tj, "skipped"), releases);
 			RTF_EQ_INT(num(tj, "misses"), num(tj, "late") + num(tj, "skipped"));
 		}
+		summary_free(sum);
+		rtf_recset_free(&rs);
 	}
 }
 
@@ -871,6 +908,8 @@ RTF_TEST(cli_sigint_leaves_partial_run_marked_interrupted)
 		lines += *c == '\n';
 	RTF_EQ_INT(num(sum, "jobs"), lines - 1);
 	RTF_CMP_INT(num(sum, "elapsed_ns"), <, num(sum, "duration_ns"));
+	free(csv);
+	summary_free(sum);
 }
 
 RTF_TEST(cli_edf_admission_failure_is_reported_before_anything_runs)
