@@ -1,10 +1,15 @@
 /* cli.c - helpers shared by the subcommands (see rtf_cmd.h).
  *
  * One implementation of the command-line plumbing every cmd_*.c needs: usage and
- * bad-input messages, "--opt VALUE" / "--opt=VALUE" options. Nothing here exits; each
+ * bad-input messages, "--opt VALUE" / "--opt=VALUE" options, strictly parsed numbers
+ * (the whole string, no overflow). Nothing here exits or prints unless it says so; each
  * helper returns, and the command decides its exit status.
  */
+#include <errno.h>
+#include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
+#include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -55,4 +60,56 @@ const char *rtf_cli_opt_value(int argc, char **argv, int *i, const char *name, i
 		return NULL;
 	}
 	return argv[++*i];
+}
+
+int rtf_cli_parse_long(const char *s, long lo, long hi, long *out)
+{
+	if (!s || !*s)
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	long v = strtol(s, &end, 10);
+	if (errno || *end || v < lo || v > hi)
+		return -EINVAL;
+	*out = v;
+	return 0;
+}
+
+int rtf_cli_parse_ulong(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
+{
+	if (!s || !*s || *s == '-' || *s == '+')
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	unsigned long long v = strtoull(s, &end, 10);
+	if (errno || *end || v < lo || v > hi)
+		return -EINVAL;
+	*out = (unsigned long)v;
+	return 0;
+}
+
+int rtf_cli_parse_seed(const char *s, uint64_t *out)
+{
+	if (!s)
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	unsigned long long v = strtoull(s, &end, 10);
+	if (!*s || *end || errno || s[0] == '-')
+		return -EINVAL;
+	*out = (uint64_t)v;
+	return 0;
+}
+
+int rtf_cli_parse_double(const char *s, double *out)
+{
+	if (!s || !*s)
+		return -EINVAL;
+	char *end;
+	errno = 0;
+	double v = strtod(s, &end);
+	if (errno || *end || !isfinite(v))
+		return -EINVAL;
+	*out = v;
+	return 0;
 }

@@ -69,19 +69,13 @@ int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
 						      "with a unit (e.g. 500ms, 2s)", v);
 		o->duration = v;
 	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--c", &missing))) {
-		char *end;
-		errno = 0;
-		double c = strtod(v, &end);
-		if (!*v || *end || errno || !isfinite(c) || !(c > 0))
+		double c;
+		if (rtf_cli_parse_double(v, &c) < 0 || !(c > 0))
 			return -rtf_cli_usage(o->cmd, "--c: '%s' is not a number > 0", v);
 		o->tcc.c = c;
 	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--seed", &missing))) {
-		char *end;
-		errno = 0;
-		unsigned long long s = strtoull(v, &end, 10);
-		if (!*v || *end || errno || v[0] == '-')
+		if (rtf_cli_parse_seed(v, &o->seed) < 0)
 			return -rtf_cli_usage(o->cmd, "--seed '%s': expected a non-negative integer", v);
-		o->seed = s;
 	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--plugin", &missing))) {
 		o->plugins[o->n_plugins++] = v;
 	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--set", &missing))) {

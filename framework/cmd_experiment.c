@@ -162,32 +162,6 @@ struct exp {
 
 /* ---- parsing ------------------------------------------------------------------ */
 
-static int parse_ulong(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
-{
-	if (!s || !*s || *s == '-' || *s == '+')
-		return -EINVAL;
-	char *end;
-	errno = 0;
-	unsigned long long v = strtoull(s, &end, 10);
-	if (errno || *end || v < lo || v > hi)
-		return -EINVAL;
-	*out = (unsigned long)v;
-	return 0;
-}
-
-static int parse_num(const char *s, double *out)
-{
-	if (!s || !*s)
-		return -EINVAL;
-	char *end;
-	errno = 0;
-	double v = strtod(s, &end);
-	if (errno || *end || !isfinite(v))
-		return -EINVAL;
-	*out = v;
-	return 0;
-}
-
 static int parse_util(struct exp *e, const char *s)
 {
 	char buf[64], *a = buf, *b, *c;
@@ -196,7 +170,7 @@ static int parse_util(struct exp *e, const char *s)
 	strcpy(buf, s);
 	b = strchr(a, ':');
 	if (!b) {
-		if (parse_num(a, &e->ua) < 0 || !(e->ua > 0))
+		if (rtf_cli_parse_double(a, &e->ua) < 0 || !(e->ua > 0))
 			return -EINVAL;
 		e->ub = e->ua;
 		e->ustep = 1;
@@ -208,7 +182,7 @@ static int parse_util(struct exp *e, const char *s)
 	if (!c)
 		return -EINVAL;
 	*c++ = 0;
-	if (parse_num(a, &e->ua) < 0 || parse_num(b, &e->ub) < 0 || parse_num(c, &e->ustep) < 0 ||
+	if (rtf_cli_parse_double(a, &e->ua) < 0 || rtf_cli_parse_double(b, &e->ub) < 0 || rtf_cli_parse_double(c, &e->ustep) < 0 ||
 	    !(e->ua > 0) || e->ub < e->ua || !(e->ustep > 0))
 		return -EINVAL;
 	double k = floor((e->ub - e->ua) / e->ustep + 1e-9);
@@ -973,13 +947,13 @@ static int experiment_main(int argc, char **argv)
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--util", &bad))) {
 			snprintf(e->util_spec, sizeof(e->util_spec), "%s", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--sets", &bad))) {
-			if (parse_ulong(v, 1, 100000000, &v_ul) < 0) {
+			if (rtf_cli_parse_ulong(v, 1, 100000000, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--sets '%s': expected 1..1e8", v);
 				goto out;
 			}
 			e->sets = (unsigned)v_ul;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tasks", &bad))) {
-			if (parse_ulong(v, 1, RTF_TASKGEN_MAX_TASKS, &v_ul) < 0) {
+			if (rtf_cli_parse_ulong(v, 1, RTF_TASKGEN_MAX_TASKS, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--tasks '%s': expected 1..%d", v,
 						   RTF_TASKGEN_MAX_TASKS);
 				goto out;
@@ -988,7 +962,7 @@ static int experiment_main(int argc, char **argv)
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tests", &bad))) {
 			snprintf(e->tests_spec, sizeof(e->tests_spec), "%s", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
-			if (parse_ulong(v, 0, ~0ul, &v_ul) < 0) {
+			if (rtf_cli_parse_ulong(v, 0, ~0ul, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--seed '%s': expected an integer >= 0",
 						   v);
 				goto out;
@@ -1018,7 +992,7 @@ static int experiment_main(int argc, char **argv)
 			}
 			e->go.constrained = !strcmp(v, "constrained");
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--sim-horizon", &bad))) {
-			if (parse_num(v, &e->horizon_k) < 0 || !(e->horizon_k >= 1) ||
+			if (rtf_cli_parse_double(v, &e->horizon_k) < 0 || !(e->horizon_k >= 1) ||
 			    e->horizon_k > 1e6) {
 				rc = rtf_cli_usage("experiment",
 						   "--sim-horizon '%s': expected 1..1e6 (longest "
@@ -1038,7 +1012,7 @@ static int experiment_main(int argc, char **argv)
 			e->shard_n = sn;
 			e->sharded = true;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--threads", &bad))) {
-			if (parse_ulong(v, 1, 4096, &v_ul) < 0) {
+			if (rtf_cli_parse_ulong(v, 1, 4096, &v_ul) < 0) {
 				rc = rtf_cli_usage("experiment", "--threads '%s': expected 1..4096", v);
 				goto out;
 			}

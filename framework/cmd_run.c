@@ -150,19 +150,6 @@ static const char help[] =
 	"    rtframe run configs/paper.yaml --best-effort --set tasks.plant.period=10ms\n";
 #pragma GCC diagnostic pop
 
-static int parse_int_strict(const char *s, long lo, long hi, long *out)
-{
-	if (!s || !*s)
-		return -EINVAL;
-	char *end;
-	errno = 0;
-	long v = strtol(s, &end, 10);
-	if (errno || *end || v < lo || v > hi)
-		return -EINVAL;
-	*out = v;
-	return 0;
-}
-
 static int parse_prio_range(const char *s, int *lo, int *hi)
 {
 	const char *dash = s ? strchr(s, '-') : NULL;
@@ -175,7 +162,7 @@ static int parse_prio_range(const char *s, int *lo, int *hi)
 	memcpy(a, s, n);
 	a[n] = '\0';
 	long l, h;
-	if (parse_int_strict(a, 1, 99, &l) < 0 || parse_int_strict(dash + 1, 1, 99, &h) < 0 ||
+	if (rtf_cli_parse_long(a, 1, 99, &l) < 0 || rtf_cli_parse_long(dash + 1, 1, 99, &h) < 0 ||
 	    l > h)
 		return -EINVAL;
 	*lo = (int)l;
@@ -237,15 +224,11 @@ static int run_main(int argc, char **argv)
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
 			plugins[n_plugins++] = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad)) != NULL) {
-			char *end;
-			errno = 0;
-			unsigned long long s = strtoull(v, &end, 10);
-			if (!*v || *end || errno || v[0] == '-') {
+			if (rtf_cli_parse_seed(v, &opts.seed) < 0) {
 				rc = rtf_cli_usage("run", "--seed '%s': expected a non-negative integer",
 						   v);
 				goto out;
 			}
-			opts.seed = (uint64_t)s;
 		} else if (bad) {
 			rc = rtf_cli_usage("run", "option %s needs a value", argv[i]);
 			goto out;

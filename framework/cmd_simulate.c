@@ -174,15 +174,11 @@ static int simulate_main(int argc, char **argv)
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--etm", &bad))) {
 			etm_spec = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
-			char *end;
-			errno = 0;
-			unsigned long long s = strtoull(v, &end, 10);
-			if (!*v || *v == '-' || *end || errno) {
+			if (rtf_cli_parse_seed(v, &seed) < 0) {
 				rc = rtf_cli_usage("simulate",
 						   "--seed '%s': expected a non-negative integer", v);
 				goto out;
 			}
-			seed = s;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--out", &bad))) {
 			if (!*v) {
 				rc = rtf_cli_usage("simulate", "--out needs a directory name");

@@ -108,10 +108,7 @@ static int parse_numbers(struct swept *s)
 		return -ENOMEM;
 	bool num = true, dur = true;
 	for (size_t i = 0; i < s->n; i++) {
-		char *end;
-		errno = 0;
-		x[i] = strtod(s->vals[i], &end);
-		if (!*s->vals[i] || *end || errno || !isfinite(x[i]))
+		if (rtf_cli_parse_double(s->vals[i], &x[i]) < 0)
 			num = false;
 	}
 	if (!num) {

@@ -104,32 +104,6 @@ static const char help[] =
 	"        --scheduler edf --periods loguniform:1ms-100ms --output mp.yaml\n";
 #pragma GCC diagnostic pop
 
-static int parse_uint(const char *s, unsigned long lo, unsigned long hi, unsigned long *out)
-{
-	if (!s || !*s || *s == '-' || *s == '+')
-		return -EINVAL;
-	char *end;
-	errno = 0;
-	unsigned long long v = strtoull(s, &end, 10);
-	if (errno || *end || v < lo || v > hi)
-		return -EINVAL;
-	*out = (unsigned long)v;
-	return 0;
-}
-
-static int parse_double(const char *s, double *out)
-{
-	if (!s || !*s)
-		return -EINVAL;
-	char *end;
-	errno = 0;
-	double v = strtod(s, &end);
-	if (errno || *end || !isfinite(v))
-		return -EINVAL;
-	*out = v;
-	return 0;
-}
-
 static void put_dur(FILE *f, const char *key, int64_t ns)
 {
 	char b[48];
@@ -153,11 +127,11 @@ static int taskgen_main(int argc, char **argv)
 		if (!strcmp(argv[i], "--force")) {
 			force = 1;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--tasks", &bad))) {
-			if (parse_uint(v, 1, RTF_TASKGEN_MAX_TASKS, &n) < 0)
+			if (rtf_cli_parse_ulong(v, 1, RTF_TASKGEN_MAX_TASKS, &n) < 0)
 				return rtf_cli_usage("taskgen", "--tasks '%s': expected 1..%d", v,
 						     RTF_TASKGEN_MAX_TASKS);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--util", &bad))) {
-			if (parse_double(v, &util) < 0 || !(util > 0))
+			if (rtf_cli_parse_double(v, &util) < 0 || !(util > 0))
 				return rtf_cli_usage("taskgen", "--util '%s': expected a number > 0", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--periods", &bad))) {
 			periods = v;
@@ -165,7 +139,7 @@ static int taskgen_main(int argc, char **argv)
 			if (rtf_util_method_parse(v, &o.method, &diag) < 0)
 				return rtf_cli_usage("taskgen", "%s", diag.msg);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad))) {
-			if (parse_uint(v, 0, ~0ul, &seed) < 0)
+			if (rtf_cli_parse_ulong(v, 0, ~0ul, &seed) < 0)
 				return rtf_cli_usage("taskgen", "--seed '%s': expected an integer >= 0", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--index", &bad))) {
 			const char *comma = strchr(v, ',');
@@ -174,10 +148,10 @@ static int taskgen_main(int argc, char **argv)
 				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
 			memcpy(a, v, (size_t)(comma - v));
 			a[comma - v] = 0;
-			if (parse_uint(a, 0, ~0ul, &k_idx) < 0 || parse_uint(comma + 1, 0, ~0ul, &j_idx) < 0)
+			if (rtf_cli_parse_ulong(a, 0, ~0ul, &k_idx) < 0 || rtf_cli_parse_ulong(comma + 1, 0, ~0ul, &j_idx) < 0)
 				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--cpus", &bad))) {
-			if (parse_uint(v, 1, 4096, &cpus) < 0)
+			if (rtf_cli_parse_ulong(v, 1, 4096, &cpus) < 0)
 				return rtf_cli_usage("taskgen", "--cpus '%s': expected 1..4096", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--granularity", &bad))) {
 			if (rtf_duration_parse(v, &o.granularity_ns) < 0 || o.granularity_ns <= 0)
@@ -194,7 +168,7 @@ static int taskgen_main(int argc, char **argv)
 				return rtf_cli_usage("taskgen",
 						     "--deadlines '%s': implicit or constrained", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--bcet-ratio", &bad))) {
-			if (parse_double(v, &bcet_ratio) < 0 || !(bcet_ratio > 0 && bcet_ratio <= 1))
+			if (rtf_cli_parse_double(v, &bcet_ratio) < 0 || !(bcet_ratio > 0 && bcet_ratio <= 1))
 				return rtf_cli_usage("taskgen", "--bcet-ratio '%s': expected 0 < R <= 1",
 						     v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad))) {

@@ -99,18 +99,6 @@ static const char tcc_help[] =
 	"    rtframe tcc instances.csv --json | jq '.tasks[] | {task, rt_class, c_min}'\n";
 #pragma GCC diagnostic pop
 
-/* A strictly parsed finite number > 0. */
-static int parse_pos(const char *s, double *v)
-{
-	char *end;
-	errno = 0;
-	double x = strtod(s, &end);
-	if (!*s || *end || errno || !isfinite(x) || !(x > 0))
-		return -EINVAL;
-	*v = x;
-	return 0;
-}
-
 static int tcc_main(int argc, char **argv)
 {
 	const char *input = NULL, *task = NULL, *plot = NULL;
@@ -136,7 +124,7 @@ static int tcc_main(int argc, char **argv)
 			task = val;
 		} else if (which == 1 || which == 2) {
 			double v;
-			if (parse_pos(val, &v) < 0)
+			if (rtf_cli_parse_double(val, &v) < 0 || !(v > 0))
 				return rtf_cli_usage("tcc", "%s: '%s' is not a number > 0", opts[which],
 						     val);
 			if (which == 1)

@@ -8,6 +8,7 @@
 #ifndef RTF_CMD_H
 #define RTF_CMD_H
 
+#include <stdint.h>
 #include <stdio.h>
 
 #include "rtf_error.h"
@@ -31,6 +32,14 @@ int rtf_cli_wants_help(int argc, char **argv);
  * too), or when NAME is last with no VALUE: then *missing = 1 (so the caller can
  * say "option NAME needs a value"). */
 const char *rtf_cli_opt_value(int argc, char **argv, int *i, const char *name, int *missing);
+/* Strict numbers: the whole of s (decimal), in range, no overflow; 0, or -EINVAL
+ * (nothing printed; *out untouched). rtf_cli_parse_ulong refuses a sign;
+ * rtf_cli_parse_seed (--seed of run, simulate, compare, sweep) refuses '-' only;
+ * rtf_cli_parse_double takes any finite strtod number. */
+int rtf_cli_parse_long(const char *s, long lo, long hi, long *out);
+int rtf_cli_parse_ulong(const char *s, unsigned long lo, unsigned long hi, unsigned long *out);
+int rtf_cli_parse_seed(const char *s, uint64_t *out);
+int rtf_cli_parse_double(const char *s, double *out);
 /* Load a plugin given with --plugin FILE.so (registers its policies and kinds). */
 int rtf_cli_plugin(const char *path, struct rtf_diag *diag);
 
