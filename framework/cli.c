@@ -113,3 +113,23 @@ int rtf_cli_parse_double(const char *s, double *out)
 	*out = v;
 	return 0;
 }
+
+int rtf_cli_parse_prio_range(const char *s, int *lo, int *hi)
+{
+	const char *dash = s ? strchr(s, '-') : NULL;
+	if (!dash || dash == s)
+		return -EINVAL;
+	char a[16];
+	size_t n = (size_t)(dash - s);
+	if (n >= sizeof(a))
+		return -EINVAL;
+	memcpy(a, s, n);
+	a[n] = '\0';
+	long l, h;
+	if (rtf_cli_parse_long(a, 1, 99, &l) < 0 || rtf_cli_parse_long(dash + 1, 1, 99, &h) < 0 ||
+	    l > h)
+		return -EINVAL;
+	*lo = (int)l;
+	*hi = (int)h;
+	return 0;
+}

@@ -150,26 +150,6 @@ static const char help[] =
 	"    rtframe run configs/paper.yaml --best-effort --set tasks.plant.period=10ms\n";
 #pragma GCC diagnostic pop
 
-static int parse_prio_range(const char *s, int *lo, int *hi)
-{
-	const char *dash = s ? strchr(s, '-') : NULL;
-	if (!dash || dash == s)
-		return -EINVAL;
-	char a[16];
-	size_t n = (size_t)(dash - s);
-	if (n >= sizeof(a))
-		return -EINVAL;
-	memcpy(a, s, n);
-	a[n] = '\0';
-	long l, h;
-	if (rtf_cli_parse_long(a, 1, 99, &l) < 0 || rtf_cli_parse_long(dash + 1, 1, 99, &h) < 0 ||
-	    l > h)
-		return -EINVAL;
-	*lo = (int)l;
-	*hi = (int)h;
-	return 0;
-}
-
 static int run_main(int argc, char **argv)
 {
 	const char *config = NULL, *scheduler = NULL, *duration = NULL;
@@ -208,7 +188,7 @@ static int run_main(int argc, char **argv)
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
 			scheduler = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--prio-range", &bad)) != NULL) {
-			if (parse_prio_range(v, &opts.sched.prio_min, &opts.sched.prio_max) < 0) {
+			if (rtf_cli_parse_prio_range(v, &opts.sched.prio_min, &opts.sched.prio_max) < 0) {
 				rc = rtf_cli_usage("run",
 						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
 						   "HI <= 99 (e.g. 10-89)",

@@ -101,16 +101,6 @@ static const char help[] =
 	"    rtframe simulate configs/mixed-rm.yaml --scheduler edf --etm trace:runs/real\n";
 #pragma GCC diagnostic pop
 
-static int parse_prio_range(const char *s, int *lo, int *hi)
-{
-	int a, b, n = 0;
-	if (!s || sscanf(s, "%d-%d%n", &a, &b, &n) != 2 || s[n] || a < 1 || b > 99 || a > b)
-		return -EINVAL;
-	*lo = a;
-	*hi = b;
-	return 0;
-}
-
 static int open_rundir(struct rtf_rundir *rd, const char *out, bool force,
 		       const struct rtf_taskset *set, struct rtf_diag *diag)
 {
@@ -186,7 +176,7 @@ static int simulate_main(int argc, char **argv)
 			}
 			out = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--prio-range", &bad))) {
-			if (parse_prio_range(v, &prio_lo, &prio_hi) < 0) {
+			if (rtf_cli_parse_prio_range(v, &prio_lo, &prio_hi) < 0) {
 				rc = rtf_cli_usage("simulate",
 						   "--prio-range '%s': expected LO-HI with 1 <= LO <= "
 						   "HI <= 99",

@@ -40,6 +40,9 @@ int rtf_cli_parse_long(const char *s, long lo, long hi, long *out);
 int rtf_cli_parse_ulong(const char *s, unsigned long lo, unsigned long hi, unsigned long *out);
 int rtf_cli_parse_seed(const char *s, uint64_t *out);
 int rtf_cli_parse_double(const char *s, double *out);
+/* --prio-range LO-HI (the band the fixed-priority plugins map onto): two strict
+ * integers with 1 <= LO <= HI <= 99; 0, or -EINVAL (nothing printed). */
+int rtf_cli_parse_prio_range(const char *s, int *lo, int *hi);
 /* Load a plugin given with --plugin FILE.so (registers its policies and kinds). */
 int rtf_cli_plugin(const char *path, struct rtf_diag *diag);
 
