@@ -55,9 +55,31 @@ __attribute__((format(printf, 3, 4))) static void xsnprintf(char *buf, size_t le
 
 static int two_cpus[2] = { 0, 1 };
 
+/* A set made by mkset, with the kind blocks kind_init parsed for its tasks: kept
+ * until freeset, since a kind's state may point into its block (the controller's
+ * does). The set's strings and cpus are the test's literals, never freed. */
+#define MAX_BLOCKS 32
+struct test_set {
+	struct rtf_taskset set; /* first: mkset hands out &ts->set */
+	const struct rtf_task_kind *block_kind[MAX_BLOCKS];
+	void *block[MAX_BLOCKS];
+	unsigned n_blocks;
+};
+
+static const cyaml_config_t block_cfg = { .log_fn = NULL, .mem_fn = cyaml_mem,
+					  .log_level = CYAML_LOG_ERROR };
+
+static void block_free(const struct rtf_task_kind *k, void *block)
+{
+	if (block)
+		cyaml_free(&block_cfg, k->block_schema, block, 0);
+}
+
 static struct rtf_taskset *mkset(unsigned n)
 {
-	struct rtf_taskset *s = calloc(1, sizeof(*s));
+	struct test_set *ts = calloc(1, sizeof(*ts));
+	RTF_ASSERT(ts != NULL);
+	struct rtf_taskset *s = &ts->set;
 	s->name = "test";
 	s->path = "set.yaml";
 	s->scheduler = "rm";
@@ -75,6 +97,20 @@ static struct rtf_taskset *mkset(unsigned n)
 		s->tasks[i].line = 10 + (int)i;
 	}
 	return s;
+}
+
+/* Free a set from mkset: its blocks, task names and tasks (kind states first). */
+static void freeset(struct rtf_taskset *s)
+{
+	if (!s)
+		return;
+	struct test_set *ts = (struct test_set *)s;
+	for (unsigned b = 0; b < ts->n_blocks; b++)
+		block_free(ts->block_kind[b], ts->block[b]);
+	for (unsigned i = 0; i < s->n_tasks; i++)
+		free(s->tasks[i].name);
+	free(s->tasks);
+	free(ts);
 }
 
 static void tdef(struct rtf_taskset *s, unsigned i, int64_t t_ms, int64_t d_ms, double c_ms)
@@ -131,11 +167,9 @@ static struct rtf_task_env fake_env(const struct rtf_taskset *s, unsigned i)
 /* Parse a kind's block from YAML with the kind's own schema (NULL on a schema error). */
 static void *parse_block(const struct rtf_task_kind *k, const char *yaml)
 {
-	static const cyaml_config_t cfg = { .log_fn = NULL, .mem_fn = cyaml_mem,
-					    .log_level = CYAML_LOG_ERROR };
 	cyaml_data_t *out = NULL;
-	cyaml_err_t e = cyaml_load_data((const uint8_t *)yaml, strlen(yaml), &cfg, k->block_schema,
-					&out, NULL);
+	cyaml_err_t e = cyaml_load_data((const uint8_t *)yaml, strlen(yaml), &block_cfg,
+					k->block_schema, &out, NULL);
 	return e == CYAML_OK ? out : NULL;
 }
 
@@ -146,6 +180,13 @@ static int kind_init(const struct rtf_task_kind *k, struct rtf_taskset *s, unsig
 	s->tasks[i].block = yaml ? parse_block(k, yaml) : NULL;
 	if (yaml && !s->tasks[i].block)
 		rtf_test_fail(__FILE__, __LINE__, "block did not parse: %s", yaml);
+	if (s->tasks[i].block) {
+		struct test_set *ts = (struct test_set *)s;
+		if (ts->n_blocks == MAX_BLOCKS)
+			rtf_test_fail(__FILE__, __LINE__, "more than %d blocks in one set", MAX_BLOCKS);
+		ts->block_kind[ts->n_blocks] = k;
+		ts->block[ts->n_blocks++] = (void *)(uintptr_t)s->tasks[i].block;
+	}
 	struct rtf_task_env env = fake_env(s, i);
 	memset(d, 0, sizeof(*d));
 	*state = NULL;
@@ -222,6 +263,7 @@ RTF_TEST(rm_orders_by_period_then_deadline_then_declaration)
 	/* the simulator's key is the rank */
 	struct rtf_sim_job j = { .task = &s->tasks[2], .deadline_ns = 5 };
 	RTF_EQ_INT(sched("rm")->sim_key(&j, 0), 3);
+	freeset(s);
 }
 
 RTF_TEST(dm_orders_by_deadline_then_period)
@@ -243,6 +285,7 @@ RTF_TEST(dm_orders_by_deadline_then_period)
 	RTF_EQ_INT(assign("rm", s, NULL, &d), 0);
 	RTF_EQ_INT(s->tasks[1].as.rank, 0);
 	RTF_EQ_INT(s->tasks[0].as.rank, 3);
+	freeset(s);
 }
 
 RTF_TEST(monotonic_band_limits)
@@ -286,6 +329,8 @@ RTF_TEST(monotonic_band_limits)
 	struct rtf_sched_ctx bad2 = { .prio_min = 50, .prio_max = 40 };
 	RTF_CMP_INT(assign("dm", s, &bad2, &d), <, 0);
 	RTF_HAS_STR(d.msg, "1 <= MIN <= MAX <= 99");
+	freeset(s4);
+	freeset(s);
 }
 
 /* ------------------------------------------------------------ edf */
@@ -309,6 +354,7 @@ RTF_TEST(edf_parameters_and_missing_wcet)
 	s->tasks[1].wcet_ns = 0;
 	RTF_CMP_INT(assign("edf", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "set.yaml:11: tasks.t1.wcet: missing");
+	freeset(s);
 }
 
 RTF_TEST(edf_admit_refuses_over_bandwidth_with_both_numbers)
@@ -339,6 +385,7 @@ RTF_TEST(edf_admit_refuses_over_bandwidth_with_both_numbers)
 	memset(&d, 0, sizeof(d));
 	RTF_EQ_INT(rtf_sched_admit(sched("edf"), s, &d), 0);
 	RTF_CMP_INT(ncpu, >=, 1);
+	freeset(s);
 }
 
 RTF_TEST(edf_admit_refuses_pins_partitions_and_kernel_limits)
@@ -388,6 +435,7 @@ RTF_TEST(edf_admit_refuses_pins_partitions_and_kernel_limits)
 		RTF_CMP_INT(rtf_sched_admit(sched("edf"), s, &d), <, 0);
 		RTF_HAS_STR(d.msg, "cpus: edf runs global EDF");
 	}
+	freeset(s);
 }
 
 /* ------------------------------------------------------------ fifo, nice */
@@ -415,6 +463,7 @@ RTF_TEST(fifo_needs_priorities_in_range)
 	s->tasks[2].priority = 100;
 	RTF_CMP_INT(assign("fifo", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "100 is outside");
+	freeset(s);
 }
 
 RTF_TEST(nice_values_from_priority_or_argument)
@@ -459,6 +508,7 @@ RTF_TEST(nice_values_from_priority_or_argument)
 	}
 	memset(&d, 0, sizeof(d));
 	RTF_EQ_INT(sched("nice")->configure("-20", &d), 0);
+	freeset(s);
 }
 
 RTF_TEST(other_is_plain_sched_other)
@@ -473,6 +523,7 @@ RTF_TEST(other_is_plain_sched_other)
 	RTF_EQ_INT(s->tasks[0].as.nice, 0);
 	RTF_EQ_INT(s->tasks[0].as.cpu, -1);
 	RTF_EQ_INT(s->tasks[1].as.cpu, 1);
+	freeset(s);
 }
 
 /* ------------------------------------------------------------ partitioning */
@@ -518,6 +569,7 @@ RTF_TEST(partition_first_fit_vs_worst_fit)
 	RTF_EQ_INT(assign("rm", s, NULL, &d), 0);
 	for (unsigned i = 0; i < 4; i++)
 		RTF_EQ_INT(s->tasks[i].as.cpu, -1);
+	freeset(s);
 }
 
 RTF_TEST(partition_counts_pins_and_reports_misfits)
@@ -540,6 +592,7 @@ RTF_TEST(partition_counts_pins_and_reports_misfits)
 	tdef(s, 0, 10, 10, 5.5);
 	RTF_CMP_INT(assign("rm", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "tasks.t0: partition first-fit: utilization 0.550 fits on no CPU");
+	freeset(s);
 }
 
 RTF_TEST(partition_errors_name_the_key)
@@ -554,21 +607,25 @@ RTF_TEST(partition_errors_name_the_key)
 	RTF_HAS_STR(d.msg, "set.yaml:12: tasks.t2: partition first-fit: utilization 0.700 fits on "
 			   "no CPU (loads: cpu0 0.700, cpu1 0.700)");
 
+	freeset(s);
 	s = util_set();
 	s->partition = "worst-fit";
 	s->tasks[3].wcet_ns = 0;
 	RTF_CMP_INT(assign("rm", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "tasks.t3.wcet: partition: worst-fit places tasks by utilization");
 
+	freeset(s);
 	s = util_set();
 	s->tasks[0].cpu = 5;
 	RTF_CMP_INT(assign("rm", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "set.yaml:10: tasks.t0.cpu: CPU 5 is not one of the set's cpus [0, 1]");
 
+	freeset(s);
 	s = util_set();
 	s->partition = "best-fit";
 	RTF_CMP_INT(assign("rm", s, NULL, &d), <, 0);
 	RTF_HAS_STR(d.msg, "partition: unknown partitioning 'best-fit'");
+	freeset(s);
 }
 
 /* ------------------------------------------------------------ apply on threads */
@@ -625,6 +682,7 @@ RTF_TEST(apply_rm_sets_fifo_priorities_and_pins)
 			RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
 			RTF_HAS_STR(j.d.msg, "CAP_SYS_NICE");
 			RTF_HAS_STR(j.d.msg, "--best-effort");
+			freeset(s);
 			return;
 		}
 		RTF_EQ_INT(j.rc, 0);
@@ -637,6 +695,7 @@ RTF_TEST(apply_rm_sets_fifo_priorities_and_pins)
 	}
 	/* rate monotonic: the 10 ms task got the higher priority */
 	RTF_CMP_INT(s->tasks[1].as.priority, >, s->tasks[0].as.priority);
+	freeset(s);
 }
 
 RTF_TEST(apply_edf_sets_sched_deadline)
@@ -650,6 +709,7 @@ RTF_TEST(apply_edf_sets_sched_deadline)
 	apply_on_thread(&j);
 	if (!privileged()) {
 		RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
+		freeset(s);
 		return;
 	}
 	RTF_EQ_INT(j.rc, 0);
@@ -658,6 +718,7 @@ RTF_TEST(apply_edf_sets_sched_deadline)
 	RTF_EQ_INT(j.got.sched_deadline, 50 * MS);
 	RTF_EQ_INT(j.got.sched_period, 100 * MS);
 	RTF_ASSERT(j.got.sched_flags & SCHED_FLAG_RESET_ON_FORK);
+	freeset(s);
 }
 
 RTF_TEST(apply_edf_reports_ebusy_with_bandwidth)
@@ -674,8 +735,10 @@ RTF_TEST(apply_edf_reports_ebusy_with_bandwidth)
 	RTF_EQ_INT(assign("edf", s, NULL, &d), 0);
 	struct rtf_dl_bandwidth bw;
 	rtf_edf_bandwidth(s, &bw);
-	if (bw.unlimited)
+	if (bw.unlimited) {
+		freeset(s);
 		return; /* sched_rt_runtime_us = -1: no admission control to test */
+	}
 	struct rtf_sched_ctx ctx = { .set = s };
 	pthread_barrier_t hold;
 	pthread_barrier_init(&hold, NULL, n + 1);
@@ -699,6 +762,10 @@ RTF_TEST(apply_edf_reports_ebusy_with_bandwidth)
 		}
 	}
 	RTF_CMP_INT(busy, >=, 1);
+	pthread_barrier_destroy(&hold);
+	free(th);
+	free(j);
+	freeset(s);
 }
 
 RTF_TEST(apply_nice_and_best_effort)
@@ -728,6 +795,7 @@ RTF_TEST(apply_nice_and_best_effort)
 	RTF_EQ_INT(k.got.sched_nice, 0);
 	RTF_EQ_INT(CPU_COUNT(&k.cpus), 1);
 	RTF_ASSERT(CPU_ISSET(0, &k.cpus));
+	freeset(s);
 }
 
 RTF_TEST(apply_without_privilege_names_it)
@@ -763,6 +831,9 @@ RTF_TEST(apply_without_privilege_names_it)
 	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
 	RTF_HAS_STR(j.d.msg, "SCHED_OTHER nice -5");
 	RTF_HAS_STR(j.d.msg, "RLIMIT_NICE");
+	freeset(ni);
+	freeset(dl);
+	freeset(fp);
 }
 
 static void *pinned_edf_main(void *arg)
@@ -789,6 +860,7 @@ RTF_TEST(apply_edf_explains_the_root_domain_rule)
 	pthread_join(th, NULL);
 	RTF_EQ_INT(j.rc, RTF_E_NOPRIV);
 	RTF_HAS_STR(j.d.msg, "must be allowed on every CPU of its root domain");
+	freeset(s);
 }
 
 /* ------------------------------------------------------------ plugins */
@@ -897,8 +969,10 @@ RTF_TEST(out_of_tree_plugin_builds_loads_and_runs)
 	counter->report(st, f);
 	fclose(f);
 	RTF_HAS_STR(json, "\"value\":12");
+	rtf_kind_fini(counter, st);
 	RTF_CMP_INT(kind_init(counter, s, 0, "step: 3x", &st, &d), <, 0);
 	RTF_HAS_STR(d.msg, "set.yaml:42: tasks.t0.counter.step:");
+	freeset(s);
 
 	plugin_through_cli(tmp, so);
 
@@ -1030,9 +1104,16 @@ static struct jm *read_summary(const char *dir)
 	fclose(f);
 	text[n] = '\0';
 	struct jm *v = calloc(1, sizeof(*v));
-	if (!jm_parse(text, v))
+	if (!v || !jm_parse(text, v))
 		rtf_test_fail(__FILE__, __LINE__, "%s is not valid JSON", path);
 	return v;
+}
+
+/* Free what read_summary returned. */
+static void summary_free(struct jm *v)
+{
+	jm_free(v);
+	free(v);
 }
 
 static struct jm *summary_task(struct jm *sum, const char *name)
@@ -1109,6 +1190,7 @@ static void plugin_through_cli(const char *tmp, const char *so)
 		struct jm *k2 = jm_get(summary_task(sum, "spin"), "kernel");
 		RTF_CMP_INT(jm_num(k, "priority"), >, jm_num(k2, "priority"));
 	}
+	summary_free(sum);
 }
 
 static const char hover_yaml[] =
@@ -1135,7 +1217,8 @@ static const char hover_ctl_yaml[] =
 /* Largest position error and |yaw| of the drone's final state in a run. */
 static void final_error(const char *dir, double *pos, double *yaw)
 {
-	struct jm *fs = jm_get(summary_task(read_summary(dir), "drone"), "final_state");
+	struct jm *sum = read_summary(dir);
+	struct jm *fs = jm_get(summary_task(sum, "drone"), "final_state");
 	RTF_ASSERT(fs != NULL);
 	struct jm *q = jm_get(fs, "q");
 	RTF_ASSERT(q && q->t == JM_ARR && q->n == 6);
@@ -1144,6 +1227,7 @@ static void final_error(const char *dir, double *pos, double *yaw)
 	for (int i = 0; i < 3; i++)
 		*pos = fmax(*pos, fabs(q->items[i].num - sp[i]));
 	*yaw = fabs(q->items[3].num);
+	summary_free(sum);
 }
 
 RTF_TEST(cli_closed_loop_holds_hover_and_open_loop_drifts)
@@ -1160,9 +1244,11 @@ RTF_TEST(cli_closed_loop_holds_hover_and_open_loop_drifts)
 	int rc = cli_run(args, out, sizeof(out));
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "closed-loop run failed (%d): %s", rc, out);
-	struct jm *ctl = jm_get(summary_task(read_summary(dir), "ctl"), "controller");
+	struct jm *sum = read_summary(dir);
+	struct jm *ctl = jm_get(summary_task(sum, "ctl"), "controller");
 	RTF_ASSERT(ctl != NULL);
 	RTF_CMP_INT(jm_num(ctl, "commands"), >=, 590);
+	summary_free(sum);
 	final_error(dir, &pos, &yaw);
 	if (!(pos < 0.05 && yaw < 0.02))
 		rtf_test_fail(__FILE__, __LINE__, "closed loop: position error %.3g m, yaw %.3g rad",
@@ -1209,12 +1295,14 @@ RTF_TEST(cli_kernel_reports_edf_and_nice_assignments)
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "edf run failed (%d): %s", rc, out);
 	if (privileged()) {
-		struct jm *k = jm_get(summary_task(read_summary(dir), "fast"), "kernel");
+		struct jm *edf = read_summary(dir);
+		struct jm *k = jm_get(summary_task(edf, "fast"), "kernel");
 		RTF_ASSERT(k != NULL);
 		RTF_EQ_STR(jm_get(k, "policy")->str, "SCHED_DEADLINE");
 		RTF_EQ_INT(jm_num(k, "runtime_ns"), 2 * MS);
 		RTF_EQ_INT(jm_num(k, "deadline_ns"), 8 * MS);
 		RTF_EQ_INT(jm_num(k, "period_ns"), 10 * MS);
+		summary_free(edf);
 	}
 	/* nice:N overrides every task's priority; without :N the priorities are used */
 	xsnprintf(dir, sizeof(dir), "%s/nice", tmp);
@@ -1223,6 +1311,7 @@ RTF_TEST(cli_kernel_reports_edf_and_nice_assignments)
 	struct jm *sum = read_summary(dir);
 	RTF_EQ_INT(jm_num(jm_get(summary_task(sum, "fast"), "kernel"), "nice"), privileged() ? 7 : 0);
 	RTF_EQ_INT(jm_num(jm_get(summary_task(sum, "slow"), "kernel"), "nice"), privileged() ? 7 : 0);
+	summary_free(sum);
 	/* bad argument: bad input, exit 2, before anything runs */
 	xsnprintf(dir, sizeof(dir), "%s/nice2", tmp);
 	xsnprintf(args, sizeof(args), "'%s' --out '%s' --scheduler nice:40", yaml, dir);
@@ -1273,6 +1362,7 @@ static void load_bad(const char *yaml, const char *want)
 	if (rc >= 0)
 		rtf_test_fail(__FILE__, __LINE__, "load block '%s' was accepted", yaml ? yaml : "(none)");
 	RTF_HAS_STR(d.msg, want);
+	freeset(s);
 }
 
 RTF_TEST(load_block_errors_name_the_key)
@@ -1331,6 +1421,7 @@ RTF_TEST(load_exec_consumes_at_least_its_cpu_time)
 	RTF_HAS_STR(json, "\"jobs\":3");
 	rtf_kind_fini(&rtf_kind_load, cpu);
 	rtf_kind_fini(&rtf_kind_load, mem);
+	freeset(s);
 }
 
 RTF_TEST(load_loops_do_fixed_work)
@@ -1350,6 +1441,7 @@ RTF_TEST(load_loops_do_fixed_work)
 	RTF_HAS_STR(json, "\"mode\":\"loops\"");
 	RTF_HAS_STR(json, "\"loops\":2000000");
 	rtf_kind_fini(&rtf_kind_load, st);
+	freeset(s);
 }
 
 RTF_TEST(load_threads_run_a_team_of_k)
@@ -1361,6 +1453,7 @@ RTF_TEST(load_threads_run_a_team_of_k)
 #if !RTF_HAVE_OPENMP
 	RTF_CMP_INT(rc, <, 0);
 	RTF_HAS_STR(d.msg, "OpenMP");
+	freeset(s);
 	return;
 #else
 	RTF_EQ_INT(rc, 0);
@@ -1378,6 +1471,7 @@ RTF_TEST(load_threads_run_a_team_of_k)
 	RTF_HAS_STR(json, "\"threads\":3,\"team_created\":3,\"team_min\":3,\"team_max\":3");
 	RTF_HAS_STR(json, "\"policy_adopt_failures\":0");
 	rtf_kind_fini(&rtf_kind_load, st);
+	freeset(s);
 #endif
 }
 
@@ -1433,6 +1527,9 @@ RTF_TEST(load_helpers_adopt_the_task_policy)
 	xsnprintf(want, sizeof(want), "\"policy_adopt_failures\":0,\"helper_policy\":%d,"
 		  "\"helper_priority\":%d", SCHED_FIFO, s->tasks[0].as.priority);
 	RTF_HAS_STR(t.json, want);
+	pthread_attr_destroy(&a);
+	rtf_kind_fini(&rtf_kind_load, t.state);
+	freeset(s);
 #endif
 }
 
@@ -1610,6 +1707,8 @@ RTF_TEST(controller_kind_commands_the_plant_through_channels)
 	rtf_chan_read(cmd, &c);
 	for (int i = 0; i < 4; i++)
 		RTF_NEAR(c.f[i], 1.4 * 9.81 / 4, 1e-9);
+	rtf_kind_fini(&rtf_kind_controller, st);
+	freeset(s);
 }
 
 static void ctl_bad_init(const char *yaml, const char *want)
@@ -1621,6 +1720,7 @@ static void ctl_bad_init(const char *yaml, const char *want)
 		rtf_test_fail(__FILE__, __LINE__, "controller block '%s' was accepted",
 			      yaml ? yaml : "(none)");
 	RTF_HAS_STR(d.msg, want);
+	freeset(s);
 }
 
 static void ctl_bad_link(const char *yaml, const char *want)
@@ -1632,6 +1732,8 @@ static void ctl_bad_link(const char *yaml, const char *want)
 	if (ctl_link(s, 1, st, &d) >= 0)
 		rtf_test_fail(__FILE__, __LINE__, "controller '%s' linked", yaml);
 	RTF_HAS_STR(d.msg, want);
+	rtf_kind_fini(&rtf_kind_controller, st);
+	freeset(s);
 }
 
 RTF_TEST(controller_errors_name_the_key)
@@ -1665,6 +1767,9 @@ RTF_TEST(controller_errors_name_the_key)
 	RTF_EQ_INT(kind_init(&rtf_kind_controller, s, 2, "plant: drone", &b, &d), 0);
 	RTF_CMP_INT(ctl_link(s, 2, b, &d), <, 0);
 	RTF_HAS_STR(d.msg, "quadrotor 'drone' is already controlled by task 'ctl'");
+	rtf_kind_fini(&rtf_kind_controller, b);
+	rtf_kind_fini(&rtf_kind_controller, a);
+	freeset(s);
 }
 
 int main(int argc, char **argv)
