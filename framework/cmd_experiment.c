@@ -182,8 +182,8 @@ static int parse_util(struct exp *e, const char *s)
 	if (!c)
 		return -EINVAL;
 	*c++ = 0;
-	if (rtf_cli_parse_double(a, &e->ua) < 0 || rtf_cli_parse_double(b, &e->ub) < 0 || rtf_cli_parse_double(c, &e->ustep) < 0 ||
-	    !(e->ua > 0) || e->ub < e->ua || !(e->ustep > 0))
+	if (rtf_cli_parse_double(a, &e->ua) < 0 || rtf_cli_parse_double(b, &e->ub) < 0 ||
+	    rtf_cli_parse_double(c, &e->ustep) < 0 || !(e->ua > 0) || e->ub < e->ua || !(e->ustep > 0))
 		return -EINVAL;
 	double k = floor((e->ub - e->ua) / e->ustep + 1e-9);
 	if (k + 1 > MAX_STEPS)

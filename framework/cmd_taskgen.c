@@ -148,7 +148,8 @@ static int taskgen_main(int argc, char **argv)
 				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
 			memcpy(a, v, (size_t)(comma - v));
 			a[comma - v] = 0;
-			if (rtf_cli_parse_ulong(a, 0, ~0ul, &k_idx) < 0 || rtf_cli_parse_ulong(comma + 1, 0, ~0ul, &j_idx) < 0)
+			if (rtf_cli_parse_ulong(a, 0, ~0ul, &k_idx) < 0 ||
+			    rtf_cli_parse_ulong(comma + 1, 0, ~0ul, &j_idx) < 0)
 				return rtf_cli_usage("taskgen", "--index '%s': expected K,J", v);
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--cpus", &bad))) {
 			if (rtf_cli_parse_ulong(v, 1, 4096, &cpus) < 0)
