@@ -2,8 +2,10 @@
  *
  * One implementation of the command-line plumbing every cmd_*.c needs: usage and
  * bad-input messages, "--opt VALUE" / "--opt=VALUE" options, strictly parsed numbers
- * (the whole string, no overflow). Nothing here exits or prints unless it says so; each
- * helper returns, and the command decides its exit status.
+ * (the whole string, no overflow), the CONFIG operand, and the prelude of the commands
+ * that load one task set (--plugin, --set, --scheduler, rtf_config_load). Nothing here
+ * exits, and nothing prints unless its declaration says so; the command decides its
+ * exit status.
  */
 #include <errno.h>
 #include <math.h>
@@ -14,6 +16,7 @@
 #include <string.h>
 
 #include "rtf_cmd.h"
+#include "rtf_config.h"
 
 int rtf_cli_usage(const char *cmd, const char *fmt, ...)
 {
@@ -132,4 +135,82 @@ int rtf_cli_parse_prio_range(const char *s, int *lo, int *hi)
 	*lo = (int)l;
 	*hi = (int)h;
 	return 0;
+}
+
+int rtf_cli_config_arg(const char *cmd, int argc, char **argv, int *i, const char **config)
+{
+	if (!strcmp(argv[*i], "--") && *i + 1 < argc && !*config) {
+		*config = argv[++*i];
+	} else if (argv[*i][0] == '-' && argv[*i][1] != '\0') {
+		return rtf_cli_usage(cmd, "unknown option '%s'", argv[*i]);
+	} else if (!*config) {
+		*config = argv[*i];
+	} else {
+		return rtf_cli_usage(cmd, "one CONFIG only (got '%s' and '%s')", *config, argv[*i]);
+	}
+	return RTF_EXIT_OK;
+}
+
+int rtf_cli_plugins_load(const char *const *plugins, size_t n, struct rtf_diag *diag)
+{
+	for (size_t i = 0; i < n; i++) {
+		int rc = rtf_cli_plugin(plugins[i], diag);
+		if (rc < 0)
+			return rtf_cli_bad_input(diag, rc);
+	}
+	return RTF_EXIT_OK;
+}
+
+int rtf_cli_taskset_init(struct rtf_cli_taskset *ts, int argc)
+{
+	*ts = (struct rtf_cli_taskset){ .ov = calloc((size_t)argc + 2, sizeof(*ts->ov)),
+					.plugins = calloc((size_t)argc + 1, sizeof(*ts->plugins)) };
+	return ts->ov && ts->plugins ? 0 : -ENOMEM;
+}
+
+void rtf_cli_taskset_fini(struct rtf_cli_taskset *ts)
+{
+	free(ts->ov);
+	free(ts->plugins);
+	ts->ov = NULL;
+	ts->plugins = NULL;
+}
+
+int rtf_cli_taskset_set(struct rtf_cli_taskset *ts, const char *kv)
+{
+	struct rtf_diag d = { .msg = "" };
+	if (rtf_override_parse((char *)kv, &ts->ov[ts->n_ov], &d) < 0)
+		return rtf_cli_bad_input(&d, RTF_E_CONFIG);
+	ts->n_ov++;
+	return RTF_EXIT_OK;
+}
+
+int rtf_cli_taskset_opt(struct rtf_cli_taskset *ts, int argc, char **argv, int *i, int *missing)
+{
+	const char *v;
+	if ((v = rtf_cli_opt_value(argc, argv, i, "--scheduler", missing))) {
+		ts->scheduler = v;
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--set", missing))) {
+		int rc = rtf_cli_taskset_set(ts, v);
+		if (rc != RTF_EXIT_OK)
+			return -rc;
+	} else if ((v = rtf_cli_opt_value(argc, argv, i, "--plugin", missing))) {
+		ts->plugins[ts->n_plugins++] = v;
+	} else {
+		return 0;
+	}
+	return 1;
+}
+
+int rtf_cli_taskset_load(struct rtf_cli_taskset *ts, struct rtf_taskset **set,
+			 struct rtf_diag *diag)
+{
+	if (ts->scheduler) /* last, so it wins over any --set scheduler= */
+		ts->ov[ts->n_ov++] = (struct rtf_override){ .key = "scheduler", .value = ts->scheduler };
+	int rc = rtf_cli_plugins_load(ts->plugins, ts->n_plugins, diag);
+	if (rc != RTF_EXIT_OK)
+		return rc;
+	if ((rc = rtf_config_load(ts->config, ts->ov, ts->n_ov, set, diag)) < 0)
+		return rtf_cli_bad_input(diag, rc);
+	return RTF_EXIT_OK;
 }

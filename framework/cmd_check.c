@@ -234,71 +234,41 @@ static void print_assignment(FILE *out, const struct rtf_taskset *set)
 
 static int check_main(int argc, char **argv)
 {
-	const char *config = NULL, *scheduler = NULL;
 	int json = 0, bad = 0, rc;
-	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
-	size_t n_ov = 0;
-	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
-	size_t n_plugins = 0;
+	struct rtf_cli_taskset ts;
 	struct rtf_diag diag = { .msg = "" };
 	struct rtf_taskset *set = NULL;
-	if (!ov || !plugins) {
+	if (rtf_cli_taskset_init(&ts, argc) < 0) {
 		rc = rtf_cli_bad_input(NULL, -ENOMEM);
 		goto out;
 	}
 
 	for (int i = 1; i < argc; i++) {
-		const char *v;
+		int t;
 		if (!strcmp(argv[i], "--json")) {
 			json = 1;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
-			scheduler = v;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
-			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
-				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+		} else if ((t = rtf_cli_taskset_opt(&ts, argc, argv, &i, &bad)) != 0) {
+			if (t < 0) {
+				rc = -t;
 				goto out;
 			}
-			n_ov++;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
-			plugins[n_plugins++] = v;
 		} else if (bad) {
 			rc = rtf_cli_usage("check", "option %s needs a value", argv[i]);
 			goto out;
-		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
-			config = argv[++i];
-		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-			rc = rtf_cli_usage("check", "unknown option '%s'", argv[i]);
-			goto out;
-		} else if (!config) {
-			config = argv[i];
-		} else {
-			rc = rtf_cli_usage("check", "one CONFIG only (got '%s' and '%s')", config,
-					   argv[i]);
+		} else if ((rc = rtf_cli_config_arg("check", argc, argv, &i, &ts.config)) != 0) {
 			goto out;
 		}
 	}
-	if (!config) {
+	if (!ts.config) {
 		rc = rtf_cli_usage("check", "missing CONFIG (a YAML task-set file)");
 		goto out;
 	}
-	if (scheduler) /* last, so it wins over any --set scheduler= */
-		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
 
-	for (size_t i = 0; i < n_plugins; i++) {
-		int prc = rtf_cli_plugin(plugins[i], &diag);
-		if (prc < 0) {
-			rc = rtf_cli_bad_input(&diag, prc);
-			goto out;
-		}
-	}
-
-	/* 1. load and validate */
-	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
-	if (lrc < 0) {
-		rc = rtf_cli_bad_input(&diag, lrc);
+	/* 1. load and validate (plugins, --set, --scheduler) */
+	if ((rc = rtf_cli_taskset_load(&ts, &set, &diag)) != RTF_EXIT_OK)
 		goto out;
-	}
 	/* 1b. the kinds' blocks, as a run checks them */
+	int lrc;
 	if ((lrc = check_kinds(set, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
@@ -336,8 +306,7 @@ static int check_main(int argc, char **argv)
 	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
 out:
 	rtf_taskset_free(set);
-	free(ov);
-	free(plugins);
+	rtf_cli_taskset_fini(&ts);
 	return rc;
 }
 

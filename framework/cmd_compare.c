@@ -142,11 +142,9 @@ static int check_simulate(struct rtf_taskset *set, const struct rtf_sched_ops **
 int rtf_mr_load(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n)
 {
 	struct rtf_diag d = { "" };
-	for (size_t i = 0; i < o->n_plugins; i++) {
-		int rc = rtf_cli_plugin(o->plugins[i], &d);
-		if (rc < 0)
-			return rtf_cli_bad_input(&d, rc);
-	}
+	int prc = rtf_cli_plugins_load(o->plugins, o->n_plugins, &d);
+	if (prc != RTF_EXIT_OK)
+		return prc;
 	for (size_t k = 0; k < n; k++) {
 		/* the set's own overrides, then the variant's, then --duration/--scheduler */
 		size_t m = o->n_ov + v[k].n_ov + 2, j = 0;
@@ -946,18 +944,8 @@ static int compare_main(int argc, char **argv)
 		}
 		if (p > 0)
 			continue;
-		if (!strcmp(argv[i], "--") && i + 1 < argc && !o.config) {
-			o.config = argv[++i];
-		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-			rc = rtf_cli_usage("compare", "unknown option '%s'", argv[i]);
+		if ((rc = rtf_cli_config_arg("compare", argc, argv, &i, &o.config)) != RTF_EXIT_OK)
 			goto out;
-		} else if (!o.config) {
-			o.config = argv[i];
-		} else {
-			rc = rtf_cli_usage("compare", "one CONFIG only (got '%s' and '%s')", o.config,
-					   argv[i]);
-			goto out;
-		}
 	}
 	if (!o.config) {
 		rc = rtf_cli_usage("compare", "missing CONFIG (a YAML task-set file)");

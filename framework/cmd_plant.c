@@ -235,11 +235,11 @@ static int plant_main(int argc, char **argv)
 		{ NULL, 0, NULL, 0 },
 	};
 	const char *task_name = NULL, *output = NULL;
-	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
-	size_t n_ov = 0;
+	struct rtf_cli_taskset ts;
 	struct rtf_diag diag = { .msg = "" };
 	int rc, c;
-	if (!ov) {
+	if (rtf_cli_taskset_init(&ts, argc) < 0) {
+		rtf_cli_taskset_fini(&ts);
 		fprintf(stderr, "rtframe plant: out of memory\n");
 		return RTF_EXIT_FAIL;
 	}
@@ -254,40 +254,40 @@ static int plant_main(int argc, char **argv)
 			output = optarg;
 			break;
 		case 's':
-			if ((rc = rtf_override_parse(optarg, &ov[n_ov], &diag)) < 0) {
-				free(ov);
-				return rtf_cli_bad_input(&diag, rc);
+			if ((rc = rtf_cli_taskset_set(&ts, optarg)) != RTF_EXIT_OK) {
+				rtf_cli_taskset_fini(&ts);
+				return rc;
 			}
-			n_ov++;
 			break;
-		case 'p':
+		case 'p': /* loaded at once, in order with the other options */
 			if ((rc = rtf_cli_plugin(optarg, &diag)) < 0) {
-				free(ov);
+				rtf_cli_taskset_fini(&ts);
 				return rtf_cli_bad_input(&diag, rc);
 			}
 			break;
 		default:
-			free(ov);
+			rtf_cli_taskset_fini(&ts);
 			return rtf_cli_usage("plant", "unknown option or missing value: %s",
 					     argv[optind - 1]);
 		}
 	}
 	if (argc - optind != 1) {
-		free(ov);
+		rtf_cli_taskset_fini(&ts);
 		if (argc - optind < 1)
 			return rtf_cli_usage("plant", "missing CONFIG");
 		return rtf_cli_usage("plant", "expected one CONFIG, got %d files", argc - optind);
 	}
 	if (output && !*output) {
-		free(ov);
+		rtf_cli_taskset_fini(&ts);
 		return rtf_cli_usage("plant", "--output needs a file name");
 	}
 
 	struct rtf_taskset *set = NULL;
-	rc = rtf_config_load(argv[optind], ov, n_ov, &set, &diag);
-	free(ov);
-	if (rc < 0)
-		return rtf_cli_bad_input(&diag, rc);
+	ts.config = argv[optind];
+	rc = rtf_cli_taskset_load(&ts, &set, &diag);
+	rtf_cli_taskset_fini(&ts);
+	if (rc != RTF_EXIT_OK)
+		return rc;
 
 	int ti = pick_task(set, task_name);
 	if (ti < 0) {

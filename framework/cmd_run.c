@@ -152,21 +152,19 @@ static const char help[] =
 
 static int run_main(int argc, char **argv)
 {
-	const char *config = NULL, *scheduler = NULL, *duration = NULL;
+	const char *duration = NULL;
 	int bad = 0, rc;
 	struct rtf_run_opts opts = { .seed = 1, .progress = true };
-	struct rtf_override *ov = calloc((size_t)argc + 2, sizeof(*ov));
-	size_t n_ov = 0;
-	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
-	size_t n_plugins = 0;
+	struct rtf_cli_taskset ts;
 	struct rtf_diag diag = { .msg = "" };
 	struct rtf_taskset *set = NULL;
-	if (!ov || !plugins) {
+	if (rtf_cli_taskset_init(&ts, argc) < 0) {
 		rc = rtf_cli_bad_input(NULL, -ENOMEM);
 		goto out;
 	}
 	for (int i = 1; i < argc; i++) {
 		const char *v;
+		int t;
 		if (!strcmp(argv[i], "--force")) {
 			opts.force = true;
 		} else if (!strcmp(argv[i], "--best-effort")) {
@@ -185,8 +183,6 @@ static int run_main(int argc, char **argv)
 			opts.out_dir = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--duration", &bad)) != NULL) {
 			duration = v;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad)) != NULL) {
-			scheduler = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--prio-range", &bad)) != NULL) {
 			if (rtf_cli_parse_prio_range(v, &opts.sched.prio_min, &opts.sched.prio_max) < 0) {
 				rc = rtf_cli_usage("run",
@@ -195,14 +191,11 @@ static int run_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad)) != NULL) {
-			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
-				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+		} else if ((t = rtf_cli_taskset_opt(&ts, argc, argv, &i, &bad)) != 0) {
+			if (t < 0) {
+				rc = -t;
 				goto out;
 			}
-			n_ov++;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad)) != NULL) {
-			plugins[n_plugins++] = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--seed", &bad)) != NULL) {
 			if (rtf_cli_parse_seed(v, &opts.seed) < 0) {
 				rc = rtf_cli_usage("run", "--seed '%s': expected a non-negative integer",
@@ -212,20 +205,11 @@ static int run_main(int argc, char **argv)
 		} else if (bad) {
 			rc = rtf_cli_usage("run", "option %s needs a value", argv[i]);
 			goto out;
-		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
-			config = argv[++i];
-		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-			rc = rtf_cli_usage("run", "unknown option '%s'", argv[i]);
-			goto out;
-		} else if (!config) {
-			config = argv[i];
-		} else {
-			rc = rtf_cli_usage("run", "one CONFIG only (got '%s' and '%s')", config,
-					   argv[i]);
+		} else if ((rc = rtf_cli_config_arg("run", argc, argv, &i, &ts.config)) != 0) {
 			goto out;
 		}
 	}
-	if (!config) {
+	if (!ts.config) {
 		rc = rtf_cli_usage("run", "missing CONFIG (a YAML task-set file)");
 		goto out;
 	}
@@ -238,22 +222,10 @@ static int run_main(int argc, char **argv)
 					   duration);
 			goto out;
 		}
-		ov[n_ov++] = (struct rtf_override){ .key = "duration", .value = duration };
+		ts.ov[ts.n_ov++] = (struct rtf_override){ .key = "duration", .value = duration };
 	}
-	if (scheduler) /* last, so it wins over any --set scheduler= */
-		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
-	for (size_t i = 0; i < n_plugins; i++) {
-		int prc = rtf_cli_plugin(plugins[i], &diag);
-		if (prc < 0) {
-			rc = rtf_cli_bad_input(&diag, prc);
-			goto out;
-		}
-	}
-	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
-	if (lrc < 0) {
-		rc = rtf_cli_bad_input(&diag, lrc);
+	if ((rc = rtf_cli_taskset_load(&ts, &set, &diag)) != RTF_EXIT_OK)
 		goto out;
-	}
 	opts.progress = !opts.quiet && isatty(STDERR_FILENO);
 	struct rtf_run_result res;
 	int xrc = rtf_run_execute(set, &opts, &res, &diag);
@@ -277,8 +249,7 @@ static int run_main(int argc, char **argv)
 	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
 out:
 	rtf_taskset_free(set);
-	free(ov);
-	free(plugins);
+	rtf_cli_taskset_fini(&ts);
 	return rc;
 }
 

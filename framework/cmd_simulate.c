@@ -126,14 +126,12 @@ static int open_rundir(struct rtf_rundir *rd, const char *out, bool force,
 
 static int simulate_main(int argc, char **argv)
 {
-	const char *config = NULL, *scheduler = NULL, *out = NULL, *etm_spec = "wcet";
+	const char *out = NULL, *etm_spec = "wcet";
 	int64_t duration = 0;
 	uint64_t seed = 1;
 	bool force = false, quiet = false;
 	int bad = 0, rc = RTF_EXIT_USAGE, prio_lo = 10, prio_hi = 89;
-	struct rtf_override *ov = calloc((size_t)argc + 1, sizeof(*ov));
-	const char **plugins = calloc((size_t)argc + 1, sizeof(*plugins));
-	size_t n_ov = 0, n_plugins = 0;
+	struct rtf_cli_taskset ts;
 	struct rtf_diag diag = { "" };
 	struct rtf_taskset *set = NULL;
 	struct rtf_recset trace;
@@ -141,18 +139,17 @@ static int simulate_main(int argc, char **argv)
 	struct rtf_rundir rd = { .fd = -1 };
 	rtf_simrun_init(&sr);
 	rtf_recset_init(&trace);
-	if (!ov || !plugins) {
+	if (rtf_cli_taskset_init(&ts, argc) < 0) {
 		rc = rtf_cli_bad_input(NULL, -ENOMEM);
 		goto out;
 	}
 	for (int i = 1; i < argc; i++) {
 		const char *v;
+		int t;
 		if (!strcmp(argv[i], "--force")) {
 			force = true;
 		} else if (!strcmp(argv[i], "--quiet")) {
 			quiet = true;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--scheduler", &bad))) {
-			scheduler = v;
 		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--duration", &bad))) {
 			if (rtf_duration_parse(v, &duration) < 0 || duration <= 0) {
 				rc = rtf_cli_usage("simulate",
@@ -183,31 +180,19 @@ static int simulate_main(int argc, char **argv)
 						   v);
 				goto out;
 			}
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--set", &bad))) {
-			if (rtf_override_parse((char *)v, &ov[n_ov], &diag) < 0) {
-				rc = rtf_cli_bad_input(&diag, RTF_E_CONFIG);
+		} else if ((t = rtf_cli_taskset_opt(&ts, argc, argv, &i, &bad)) != 0) {
+			if (t < 0) {
+				rc = -t;
 				goto out;
 			}
-			n_ov++;
-		} else if ((v = rtf_cli_opt_value(argc, argv, &i, "--plugin", &bad))) {
-			plugins[n_plugins++] = v;
 		} else if (bad) {
 			rc = rtf_cli_usage("simulate", "option %s needs a value", argv[i]);
 			goto out;
-		} else if (!strcmp(argv[i], "--") && i + 1 < argc && !config) {
-			config = argv[++i];
-		} else if (argv[i][0] == '-' && argv[i][1]) {
-			rc = rtf_cli_usage("simulate", "unknown option '%s'", argv[i]);
-			goto out;
-		} else if (!config) {
-			config = argv[i];
-		} else {
-			rc = rtf_cli_usage("simulate", "one CONFIG only (got '%s' and '%s')", config,
-					   argv[i]);
+		} else if ((rc = rtf_cli_config_arg("simulate", argc, argv, &i, &ts.config)) != 0) {
 			goto out;
 		}
 	}
-	if (!config) {
+	if (!ts.config) {
 		rc = rtf_cli_usage("simulate", "missing CONFIG (a YAML task-set file)");
 		goto out;
 	}
@@ -217,24 +202,13 @@ static int simulate_main(int argc, char **argv)
 		rc = rtf_cli_usage("simulate", "%s", diag.msg);
 		goto out;
 	}
-	if (scheduler) /* last, so it wins over any --set scheduler= */
-		ov[n_ov++] = (struct rtf_override){ .key = "scheduler", .value = scheduler };
-	for (size_t i = 0; i < n_plugins; i++) {
-		int prc = rtf_cli_plugin(plugins[i], &diag);
-		if (prc < 0) {
-			rc = rtf_cli_bad_input(&diag, prc);
-			goto out;
-		}
-	}
-	int lrc = rtf_config_load(config, ov, n_ov, &set, &diag);
-	if (lrc < 0) {
-		rc = rtf_cli_bad_input(&diag, lrc);
+	if ((rc = rtf_cli_taskset_load(&ts, &set, &diag)) != RTF_EXIT_OK)
 		goto out;
-	}
 	if (duration)
 		set->duration_ns = duration; /* config.yaml records what was simulated */
 
 	const struct rtf_sched_ops *ops = NULL;
+	int lrc;
 	if ((lrc = rtf_simrun_assign(set, prio_lo, prio_hi, &ops, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
@@ -279,8 +253,7 @@ out:
 	rtf_simrun_free(&sr);
 	rtf_recset_free(&trace);
 	rtf_taskset_free(set);
-	free(ov);
-	free(plugins);
+	rtf_cli_taskset_fini(&ts);
 	return rc;
 }
 

@@ -494,18 +494,8 @@ static int sweep_main(int argc, char **argv)
 		}
 		if (p > 0)
 			continue;
-		if (!strcmp(argv[i], "--") && i + 1 < argc && !o.config) {
-			o.config = argv[++i];
-		} else if (argv[i][0] == '-' && argv[i][1] != '\0') {
-			rc = rtf_cli_usage("sweep", "unknown option '%s'", argv[i]);
+		if ((rc = rtf_cli_config_arg("sweep", argc, argv, &i, &o.config)) != RTF_EXIT_OK)
 			goto out;
-		} else if (!o.config) {
-			o.config = argv[i];
-		} else {
-			rc = rtf_cli_usage("sweep", "one CONFIG only (got '%s' and '%s')", o.config,
-					   argv[i]);
-			goto out;
-		}
 	}
 	if (!o.config) {
 		rc = rtf_cli_usage("sweep", "missing CONFIG (a YAML task-set file)");

@@ -8,10 +8,14 @@
 #ifndef RTF_CMD_H
 #define RTF_CMD_H
 
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 
 #include "rtf_error.h"
+
+struct rtf_override;
+struct rtf_taskset;
 
 struct rtf_cmd {
 	const char *name;
@@ -45,5 +49,40 @@ int rtf_cli_parse_double(const char *s, double *out);
 int rtf_cli_parse_prio_range(const char *s, int *lo, int *hi);
 /* Load a plugin given with --plugin FILE.so (registers its policies and kinds). */
 int rtf_cli_plugin(const char *path, struct rtf_diag *diag);
+
+/* The tail of an option loop, for a command with one CONFIG operand: "-- CONFIG",
+ * an unknown option, or CONFIG itself. RTF_EXIT_OK when argv[*i] was taken into
+ * *config; RTF_EXIT_USAGE (message printed) for an unknown option or a second CONFIG. */
+int rtf_cli_config_arg(const char *cmd, int argc, char **argv, int *i, const char **config);
+/* rtf_cli_plugin for each of plugins[0..n), in order; RTF_EXIT_OK, or RTF_EXIT_USAGE
+ * after rtf_cli_bad_input for the first that fails. */
+int rtf_cli_plugins_load(const char *const *plugins, size_t n, struct rtf_diag *diag);
+
+/* The options of a command that loads one task set, and its prelude. */
+struct rtf_cli_taskset {
+	const char *config;          /* the CONFIG operand (rtf_cli_config_arg) */
+	const char *scheduler;       /* --scheduler: applied last, so it wins over --set */
+	struct rtf_override *ov;     /* --set in order; room for argc + 2 entries, so a
+	                              * command may append one more (ov[n_ov++]) before load */
+	size_t n_ov;
+	const char **plugins;        /* --plugin in order */
+	size_t n_plugins;
+};
+/* Allocate for argc arguments; 0 or -ENOMEM. rtf_cli_taskset_fini frees (always safe
+ * after init, even a failed one). */
+int rtf_cli_taskset_init(struct rtf_cli_taskset *ts, int argc);
+void rtf_cli_taskset_fini(struct rtf_cli_taskset *ts);
+/* One --set KEY=VALUE (kv is split in place); RTF_EXIT_OK, or RTF_EXIT_USAGE after
+ * printing the parse error. */
+int rtf_cli_taskset_set(struct rtf_cli_taskset *ts, const char *kv);
+/* argv[*i] if it is --scheduler, --set or --plugin (with its value): 1 consumed;
+ * 0 not one of them (*missing = 1 when it was one without a value); -RTF_EXIT_USAGE
+ * after printing a bad --set. */
+int rtf_cli_taskset_opt(struct rtf_cli_taskset *ts, int argc, char **argv, int *i, int *missing);
+/* The prelude: append --scheduler to the overrides, load every --plugin, then
+ * rtf_config_load(config, overrides) into *set. RTF_EXIT_OK, or RTF_EXIT_USAGE after
+ * rtf_cli_bad_input (diag holds the message). */
+int rtf_cli_taskset_load(struct rtf_cli_taskset *ts, struct rtf_taskset **set,
+			 struct rtf_diag *diag);
 
 #endif
