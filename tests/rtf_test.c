@@ -15,6 +15,8 @@
  * not exist, and the check would say "Running thread N was not suspended" for each.
  * That line, and only for a thread that is not in this process, is dropped; every
  * other word of the report goes where the sanitizer options say (log_path or stderr).
+ * LeakSanitizer scans stacks conservatively: before the check, the stack the case
+ * used is overwritten, so a pointer left in one of its dead frames cannot hide a leak.
  */
 #include "rtf_test.h"
 
@@ -89,6 +91,19 @@ static void on_runner_alarm(int sig)
 }
 
 #ifdef RTF_TEST_LSAN
+/* Bytes of stack below the caller that scrub_stack overwrites (a case's frames,
+ * with ASan's redzones, rarely reach 100 KiB). */
+#define SCRUB_BYTES (1024 * 1024)
+
+/* Zero the stack below the caller, where the finished case's frames were. Not
+ * instrumented, so the bytes ASan kept as redzones are cleared as well. */
+__attribute__((noinline, no_sanitize_address)) static void scrub_stack(void)
+{
+	volatile char buf[SCRUB_BYTES];
+	for (size_t i = 0; i < sizeof(buf); i++)
+		buf[i] = 0;
+}
+
 static void write_all(int fd, const char *p, size_t n)
 {
 	while (n > 0) {
@@ -205,6 +220,9 @@ static int run_one(int i, int timeout)
 		signal(SIGALRM, SIG_DFL);
 		alarm((unsigned)timeout);
 		tests[i].fn();
+#ifdef RTF_TEST_LSAN
+		scrub_stack();
+#endif
 		child_exit_ok();
 	}
 	setpgid(pid, pid); /* also here: the group exists before either side goes on */
@@ -260,6 +278,9 @@ int rtf_test_main(int argc, char **argv)
 		for (int i = 0; i < n_tests; i++)
 			if (strcmp(tests[i].name, argv[1]) == 0) {
 				tests[i].fn();
+#ifdef RTF_TEST_LSAN
+				scrub_stack(); /* before the exit-time leak check */
+#endif
 				printf("ok %s\n", tests[i].name);
 				return 0;
 			}
