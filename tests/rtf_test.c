@@ -5,7 +5,9 @@
  * whatever is left in that group (e.g. a hung grandchild of rtf_test_run's popen),
  * before the child is reaped, so no leftover process can keep the test harness's
  * pipe open and the group id cannot be reused meanwhile. A child that ignores its
- * own alarm is killed by the runner a grace period later.
+ * own alarm is killed by the runner a grace period later. A SIGINT, SIGTERM or
+ * SIGHUP to the runner (Ctrl-C, or meson's timeout, which signals only the runner's
+ * group) kills the running case's group too; then the runner dies of that signal.
  *
  * Under AddressSanitizer the child ends with _exit(0), which skips LeakSanitizer's
  * exit-time check, so the runner runs the leak check itself at the end of a passing
@@ -82,13 +84,20 @@ void rtf_test_fail(const char *file, int line, const char *fmt, ...)
 	exit(1);
 }
 
-static volatile sig_atomic_t runner_alarm;
+static volatile sig_atomic_t runner_alarm, runner_stop;
 
-static void on_runner_alarm(int sig)
+static void on_runner_signal(int sig)
 {
-	(void)sig;
-	runner_alarm = 1;
+	if (sig == SIGALRM)
+		runner_alarm = 1;
+	else
+		runner_stop = sig;
 }
+
+/* Signals the runner handles while it waits for a case (not those it inherited as
+ * ignored); restored after each case. */
+static const int runner_sigs[] = { SIGALRM, SIGINT, SIGTERM, SIGHUP };
+#define N_RUNNER_SIGS (sizeof(runner_sigs) / sizeof(runner_sigs[0]))
 
 #ifdef RTF_TEST_LSAN
 /* Bytes of stack below the caller that scrub_stack overwrites (a case's frames,
@@ -227,12 +236,17 @@ static int run_one(int i, int timeout)
 	}
 	setpgid(pid, pid); /* also here: the group exists before either side goes on */
 
-	struct sigaction sa, old_sa;
+	struct sigaction sa, old_sa[N_RUNNER_SIGS];
 	memset(&sa, 0, sizeof(sa));
-	sa.sa_handler = on_runner_alarm; /* no SA_RESTART: waitid returns EINTR */
+	sa.sa_handler = on_runner_signal; /* no SA_RESTART: waitid returns EINTR */
 	sigemptyset(&sa.sa_mask);
-	sigaction(SIGALRM, &sa, &old_sa);
 	runner_alarm = 0;
+	runner_stop = 0;
+	for (size_t k = 0; k < N_RUNNER_SIGS; k++) {
+		sigaction(runner_sigs[k], NULL, &old_sa[k]);
+		if (runner_sigs[k] == SIGALRM || old_sa[k].sa_handler != SIG_IGN)
+			sigaction(runner_sigs[k], &sa, NULL);
+	}
 	alarm((unsigned)timeout + RUNNER_GRACE_S);
 	bool runner_killed = false;
 	siginfo_t si;
@@ -243,14 +257,15 @@ static int run_one(int i, int timeout)
 			break;
 		if (errno != EINTR)
 			break;
-		if (runner_alarm && !runner_killed) {
+		if ((runner_alarm || runner_stop) && !runner_killed) {
 			kill(-pid, SIGKILL);
 			kill(pid, SIGKILL);
 			runner_killed = true;
 		}
 	}
 	alarm(0);
-	sigaction(SIGALRM, &old_sa, NULL);
+	for (size_t k = 0; k < N_RUNNER_SIGS; k++)
+		sigaction(runner_sigs[k], &old_sa[k], NULL);
 	kill(-pid, SIGKILL); /* whatever the case left behind in its group */
 
 	int st = 0;
@@ -260,6 +275,16 @@ static int run_one(int i, int timeout)
 	if (w != pid) {
 		fprintf(stderr, "  waitpid failed: %s\n", strerror(errno));
 		return 1;
+	}
+	if (runner_stop) {
+		/* the runner itself was told to stop: the case is gone, now go too */
+		int sig = runner_stop;
+		fprintf(stderr, "  %s: the runner got signal %d; the case was killed\n",
+			tests[i].name, sig);
+		fflush(NULL);
+		signal(sig, SIG_DFL);
+		raise(sig);
+		_exit(128 + sig);
 	}
 	if (WIFEXITED(st))
 		return WEXITSTATUS(st);
