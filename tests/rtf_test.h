@@ -6,7 +6,9 @@
  *   int main(int argc, char **argv) { return rtf_test_main(argc, argv); }
  *
  * `./test_x CASE` runs one case in-process (for gdb); RTF_TEST_TIMEOUT sets the
- * per-case timeout in seconds (default 60).
+ * per-case timeout in seconds (default 60). Each forked case is its own process
+ * group, killed whole when the case ends. Under AddressSanitizer a passing case is
+ * also checked by LeakSanitizer, and a leak fails it: free what a case allocates.
  */
 #ifndef RTF_TEST_H
 #define RTF_TEST_H
