@@ -15,6 +15,10 @@ cyaml_dep = dependency('libcyaml', required : true)
 yaml_dep = dependency('yaml-0.1', required : true)
 
 openmp_dep = dependency('openmp', required : get_option('openmp'))
+if not openmp_dep.found()
+  # without OpenMP the parallel loops run serially; their pragmas are then ignored on purpose
+  add_project_arguments('-Wno-unknown-pragmas', language : 'c')
+endif
 lttng_ust_dep = dependency('lttng-ust', version : '>= 2.13', required : get_option('lttng'))
 lttng_ctl_dep = dependency('lttng-ctl', required : get_option('lttng'))
 bt2_dep = dependency('babeltrace2', required : get_option('lttng'))

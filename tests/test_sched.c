@@ -1387,7 +1387,7 @@ RTF_TEST(load_block_errors_name_the_key)
 	RTF_ASSERT(parse_block(&rtf_kind_load, "exec: 2ms\nexecs: 3ms") == NULL);
 }
 
-static int64_t proc_cpu_ns(void)
+static __attribute__((unused)) int64_t proc_cpu_ns(void) /* used only with OpenMP */
 {
 	struct timespec ts;
 	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
