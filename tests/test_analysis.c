@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fx_taskset.h"
 #include "json_mini.h"
 #include "rtf_analysis.h"
 #include "rtf_sched.h"
@@ -20,53 +21,13 @@
 
 /* ---- fixtures --------------------------------------------------------------- */
 
-struct fx {
-	struct rtf_taskset set;
-	struct rtf_task tasks[16];
-	char names[16][16];
-	int cpus[4];
-};
-
-/* A set of n tasks with C, T, D in ms (D NULL: D = T) on ncpu CPUs 0..ncpu-1. */
+/* A set of n tasks with C, T, D in ms (D NULL: D = T) on ncpu CPUs 0..ncpu-1, 1 s long. */
 static void fx_make(struct fx *f, unsigned n, const double *C, const double *T, const double *D,
 		    unsigned ncpu)
 {
-	memset(f, 0, sizeof(*f));
-	for (unsigned i = 0; i < n; i++) {
-		snprintf(f->names[i], sizeof(f->names[i]), "t%u", i + 1);
-		struct rtf_task *t = &f->tasks[i];
-		t->name = f->names[i];
-		t->period_ns = (int64_t)llround(T[i] * MS);
-		t->deadline_ns = (int64_t)llround((D ? D[i] : T[i]) * MS);
-		t->wcet_ns = (int64_t)llround(C[i] * MS);
-		t->cpu = -1;
-		t->line = (int)i + 1;
-	}
-	for (unsigned c = 0; c < ncpu; c++)
-		f->cpus[c] = (int)c;
-	f->set.name = "fixture";
-	f->set.scheduler = "rm";
-	f->set.duration_ns = RTF_NS_PER_S;
-	f->set.tasks = f->tasks;
-	f->set.n_tasks = n;
-	f->set.cpus = f->cpus;
-	f->set.n_cpus = ncpu;
-	f->set.cpus_given = true;
+	fx_build(f, n, C, T, D, ncpu, 1000);
 }
 
-static const struct rtf_sched_ops *assign(struct fx *f, const char *sched)
-{
-	const struct rtf_sched_ops *ops = rtf_sched_find(sched);
-	if (!ops)
-		rtf_test_fail(__FILE__, __LINE__, "scheduler %s is not registered", sched);
-	f->set.scheduler = (char *)sched;
-	struct rtf_sched_ctx ctx = { .prio_min = 10, .prio_max = 89, .set = &f->set };
-	struct rtf_diag d = { "" };
-	int rc = rtf_sched_assign(ops, &f->set, &ctx, &d);
-	if (rc < 0)
-		rtf_test_fail(__FILE__, __LINE__, "assign %s: %d %s", sched, rc, d.msg);
-	return ops;
-}
 
 static const struct rtf_check_test *find_test(const struct rtf_check_report *r, const char *name,
 					      int cpu)
@@ -81,7 +42,7 @@ static const struct rtf_check_test *find_test(const struct rtf_check_report *r, 
 
 static void analyse(struct fx *f, const char *sched, struct rtf_check_report *rep)
 {
-	const struct rtf_sched_ops *ops = assign(f, sched);
+	const struct rtf_sched_ops *ops = fx_assign(f, sched);
 	RTF_EQ_INT(rtf_analysis_run(&f->set, ops, rep), 0);
 }
 
@@ -485,7 +446,7 @@ RTF_TEST(check_plugin_op_and_json)
 	double C[] = { 1, 2 }, T[] = { 10, 20 };
 	fx_make(&f, 2, C, T, NULL, 1);
 	RTF_EQ_INT(rtf_sched_register(&custom_ops), 0);
-	const struct rtf_sched_ops *ops = assign(&f, "test-custom");
+	const struct rtf_sched_ops *ops = fx_assign(&f, "test-custom");
 	struct rtf_check_report rep;
 	RTF_EQ_INT(rtf_analysis_run(&f.set, ops, &rep), 0);
 	VERDICT(&rep, "rta", 0, "pass");

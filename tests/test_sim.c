@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fx_taskset.h"
 #include "json_mini.h"
 #include "rtf_analysis.h"
 #include "rtf_record.h"
@@ -24,56 +25,18 @@
 
 #define MS RTF_NS_PER_MS
 
-struct fx {
-	struct rtf_taskset set;
-	struct rtf_task tasks[16];
-	char names[16][16];
-	int cpus[4];
-};
-
 static void fx_make(struct fx *f, unsigned n, const double *C, const double *T, const double *D,
 		    unsigned ncpu, double duration_ms)
 {
-	memset(f, 0, sizeof(*f));
-	for (unsigned i = 0; i < n; i++) {
-		snprintf(f->names[i], sizeof(f->names[i]), "t%u", i + 1);
-		struct rtf_task *t = &f->tasks[i];
-		t->name = f->names[i];
-		t->period_ns = (int64_t)llround(T[i] * MS);
-		t->deadline_ns = (int64_t)llround((D ? D[i] : T[i]) * MS);
-		t->wcet_ns = (int64_t)llround(C[i] * MS);
-		t->cpu = -1;
-	}
-	for (unsigned c = 0; c < ncpu; c++)
-		f->cpus[c] = (int)c;
-	f->set.name = "fixture";
-	f->set.duration_ns = (int64_t)llround(duration_ms * MS);
-	f->set.tasks = f->tasks;
-	f->set.n_tasks = n;
-	f->set.cpus = f->cpus;
-	f->set.n_cpus = ncpu;
-	f->set.cpus_given = true;
+	fx_build(f, n, C, T, D, ncpu, duration_ms);
 }
 
-static const struct rtf_sched_ops *assign(struct fx *f, const char *sched)
-{
-	const struct rtf_sched_ops *ops = rtf_sched_find(sched);
-	if (!ops)
-		rtf_test_fail(__FILE__, __LINE__, "scheduler %s is not registered", sched);
-	f->set.scheduler = (char *)sched;
-	struct rtf_sched_ctx ctx = { .prio_min = 10, .prio_max = 89, .set = &f->set };
-	struct rtf_diag d = { "" };
-	int rc = rtf_sched_assign(ops, &f->set, &ctx, &d);
-	if (rc < 0)
-		rtf_test_fail(__FILE__, __LINE__, "assign %s: %d %s", sched, rc, d.msg);
-	return ops;
-}
 
 /* Simulate with records; fails the test on error. */
 static void simulate(struct fx *f, const char *sched, const struct rtf_sim_opts *o,
 		     struct rtf_recset *rs, struct rtf_sim_result *res, struct rtf_sim **keep)
 {
-	const struct rtf_sched_ops *ops = assign(f, sched);
+	const struct rtf_sched_ops *ops = fx_assign(f, sched);
 	struct rtf_sim *sim = rtf_sim_create();
 	RTF_ASSERT(sim);
 	struct rtf_diag d = { "" };
@@ -431,7 +394,7 @@ RTF_TEST(trace_etm_resamples_measured_times)
 	rtf_sim_destroy(sim);
 	/* a task the trace does not have is an error naming it */
 	f.tasks[1].name = "nope";
-	const struct rtf_sched_ops *ops = assign(&f, "rm");
+	const struct rtf_sched_ops *ops = fx_assign(&f, "rm");
 	sim = rtf_sim_create();
 	struct rtf_diag d = { "" };
 	RTF_CMP_INT(rtf_sim_exec(sim, &f.set, ops, &o, NULL, &res, &d), <, 0);
@@ -445,7 +408,7 @@ RTF_TEST(bad_input_is_refused)
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 10, 15 };
 	fx_make(&f, 2, C, T, NULL, 1, 100);
-	const struct rtf_sched_ops *ops = assign(&f, "rm");
+	const struct rtf_sched_ops *ops = fx_assign(&f, "rm");
 	struct rtf_sim *sim = rtf_sim_create();
 	struct rtf_sim_result res;
 	struct rtf_diag d = { "" };
@@ -479,7 +442,7 @@ RTF_TEST(stop_conditions)
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 4, 6 };
 	fx_make(&f, 2, C, T, NULL, 1, 1000);
-	const struct rtf_sched_ops *rm = assign(&f, "rm");
+	const struct rtf_sched_ops *rm = fx_assign(&f, "rm");
 	struct rtf_sim *sim = rtf_sim_create();
 	struct rtf_sim_result res;
 	struct rtf_diag d = { "" };
@@ -491,7 +454,7 @@ RTF_TEST(stop_conditions)
 	/* C = 1, 1.5: the synchronous busy period is 1 + 1.5 = 2.5 */
 	double C2[] = { 1, 1.5 };
 	fx_make(&f, 2, C2, T, NULL, 1, 1000);
-	rm = assign(&f, "rm");
+	rm = fx_assign(&f, "rm");
 	struct rtf_sim_opts o2 = { .stop_at_idle = true };
 	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o2, NULL, &res, &d), 0);
 	RTF_EQ_INT(res.end_ns, 5 * MS / 2); /* w = 1 + 1.5 = 2.5 */
@@ -536,7 +499,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 			}
 			int64_t Cs[6], Ts[6], Ds[6], R[6];
 			int rank[6];
-			assign(&f, "rm");
+			fx_assign(&f, "rm");
 			for (int i = 0; i < 6; i++) {
 				Cs[i] = g[i].C;
 				Ts[i] = g[i].T;
@@ -559,7 +522,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 				for (unsigned i = 0; i < 6; i++)
 					RTF_EQ_INT(rec(&rs, i, 0)->end_ns, R[i]); /* critical instant */
 			rtf_recset_free(&rs);
-			assign(&f, "edf");
+			fx_assign(&f, "edf");
 			int qpa = rtf_qpa(6, Cs, Ts, Ds, 0, NULL, NULL);
 			RTF_CMP_INT(qpa, >=, 0);
 			struct rtf_sim_opts o2 = { .stop_at_first_miss = true, .stop_at_idle = true };
