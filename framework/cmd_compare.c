@@ -46,6 +46,29 @@ const char *rtf_mr_human(double ns, char *buf, size_t len)
 	return buf;
 }
 
+int rtf_mr_plots_open(const char *cmd, const struct rtf_rundir *rd, struct rtf_plot_dir *pd,
+		      char *dir, size_t len)
+{
+	snprintf(dir, len, "%s/plots", rd->path);
+	struct rtf_diag d = { "" };
+	if (rtf_plot_dir_open(pd, dir, &d) < 0) {
+		fprintf(stderr, "rtframe %s: %s\n", cmd, d.msg);
+		return RTF_EXIT_FAIL;
+	}
+	return RTF_EXIT_OK;
+}
+
+int rtf_mr_plots_close(const char *cmd, struct rtf_plot_dir *pd,
+		       const struct rtf_plot_status *ps, const char *dir, int status)
+{
+	if (ps->rendered)
+		printf("plots: %s (%u SVG)\n", dir, ps->rendered);
+	if (ps->hint[0])
+		fprintf(stderr, "rtframe %s: %s\n", cmd, ps->hint);
+	rtf_plot_dir_close(pd);
+	return ps->failed ? RTF_EXIT_FAIL : status;
+}
+
 int rtf_mr_parse_opt(struct rtf_mr_opts *o, int argc, char **argv, int *i)
 {
 	const char *a = argv[*i], *v;
@@ -864,13 +887,10 @@ static int write_outputs(struct rtf_rundir *rd, const struct rtf_mr_opts *o,
 static int plot_overlays(const struct rtf_rundir *rd, const struct rtf_mr_variant *v, size_t n)
 {
 	char dir[PATH_MAX + 16];
-	snprintf(dir, sizeof(dir), "%s/plots", rd->path);
 	struct rtf_plot_dir pd;
-	struct rtf_diag d = { "" };
-	if (rtf_plot_dir_open(&pd, dir, &d) < 0) {
-		fprintf(stderr, "rtframe compare: %s\n", d.msg);
+	if (rtf_mr_plots_open("compare", rd, &pd, dir, sizeof(dir)) != RTF_EXIT_OK)
 		return RTF_EXIT_FAIL;
-	}
+	struct rtf_diag d = { "" };
 	struct rtf_plot_series *s = calloc(n, sizeof(*s));
 	struct rtf_plot_status ps = { 0 };
 	int status = RTF_EXIT_OK;
@@ -897,14 +917,7 @@ static int plot_overlays(const struct rtf_rundir *rd, const struct rtf_mr_varian
 			}
 		}
 	free(s);
-	if (ps.rendered)
-		printf("plots: %s (%u SVG)\n", dir, ps.rendered);
-	if (ps.hint[0])
-		fprintf(stderr, "rtframe compare: %s\n", ps.hint);
-	if (ps.failed)
-		status = RTF_EXIT_FAIL;
-	rtf_plot_dir_close(&pd);
-	return status;
+	return rtf_mr_plots_close("compare", &pd, &ps, dir, status);
 }
 
 static int compare_main(int argc, char **argv)

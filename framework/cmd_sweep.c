@@ -426,13 +426,10 @@ static int plot_fits(const struct rtf_rundir *rd, const struct swept *sw, size_t
 		     const struct fit *f, size_t nf)
 {
 	char dir[PATH_MAX + 16];
-	snprintf(dir, sizeof(dir), "%s/plots", rd->path);
 	struct rtf_plot_dir pd;
-	struct rtf_diag d = { "" };
-	if (rtf_plot_dir_open(&pd, dir, &d) < 0) {
-		fprintf(stderr, "rtframe sweep: %s\n", d.msg);
+	if (rtf_mr_plots_open("sweep", rd, &pd, dir, sizeof(dir)) != RTF_EXIT_OK)
 		return RTF_EXIT_FAIL;
-	}
+	struct rtf_diag d = { "" };
 	struct rtf_plot_status ps = { 0 };
 	int status = RTF_EXIT_OK;
 	for (size_t i = 0; i < nf; i++) {
@@ -451,14 +448,7 @@ static int plot_fits(const struct rtf_rundir *rd, const struct swept *sw, size_t
 			status = RTF_EXIT_FAIL;
 		}
 	}
-	if (ps.rendered)
-		printf("plots: %s (%u SVG)\n", dir, ps.rendered);
-	if (ps.hint[0])
-		fprintf(stderr, "rtframe sweep: %s\n", ps.hint);
-	if (ps.failed)
-		status = RTF_EXIT_FAIL;
-	rtf_plot_dir_close(&pd);
-	return status;
+	return rtf_mr_plots_close("sweep", &pd, &ps, dir, status);
 }
 
 static int sweep_main(int argc, char **argv)

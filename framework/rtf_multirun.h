@@ -79,4 +79,13 @@ void rtf_mr_free(struct rtf_mr_variant *v, size_t n);
 /* "1.23ms" */
 const char *rtf_mr_human(double ns, char *buf, size_t len);
 
+/* The plots/ folder of a comparison or sweep: open it (dir receives its path; an
+ * error is printed as "rtframe CMD: ..." and returns RTF_EXIT_FAIL), and close it,
+ * reporting what was rendered or how to render it; returns status, or
+ * RTF_EXIT_FAIL when a plot failed. */
+int rtf_mr_plots_open(const char *cmd, const struct rtf_rundir *rd, struct rtf_plot_dir *pd,
+		      char *dir, size_t len);
+int rtf_mr_plots_close(const char *cmd, struct rtf_plot_dir *pd,
+		       const struct rtf_plot_status *ps, const char *dir, int status);
+
 #endif
