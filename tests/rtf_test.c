@@ -24,6 +24,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <dirent.h>
 #include <signal.h>
 #include <stdarg.h>
 #include <stdbool.h>
@@ -370,4 +371,117 @@ const char *rtf_test_tmpdir(void)
 			rtf_test_fail(__FILE__, __LINE__, "mkdtemp failed");
 	}
 	return dir;
+}
+
+int rtf_test_runf(char *out, size_t cap, const char *fmt, ...)
+{
+	char *cmd = NULL;
+	va_list ap;
+	va_start(ap, fmt);
+	int n = vasprintf(&cmd, fmt, ap);
+	va_end(ap);
+	if (n < 0)
+		rtf_test_fail(__FILE__, __LINE__, "out of memory formatting a command");
+	int rc = rtf_test_run(cmd, out, cap);
+	free(cmd);
+	return rc;
+}
+
+int rtf_test_cli(char *out, size_t cap, const char *fmt, ...)
+{
+	char *args = NULL;
+	va_list ap;
+	va_start(ap, fmt);
+	int n = vasprintf(&args, fmt, ap);
+	va_end(ap);
+	if (n < 0)
+		rtf_test_fail(__FILE__, __LINE__, "out of memory formatting a command");
+	int rc = rtf_test_runf(out, cap, "cd '%s' && '%s' %s", rtf_test_srcdir(), rtf_test_rtframe(),
+			       args);
+	free(args);
+	return rc;
+}
+
+char *rtf_test_slurp(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	size_t cap = 1 << 16, n = 0, r;
+	char *b = malloc(cap + 1);
+	while (b && (r = fread(b + n, 1, cap - n, f)) > 0) {
+		n += r;
+		if (n == cap) {
+			char *nb = realloc(b, (cap *= 2) + 1);
+			if (!nb)
+				free(b);
+			b = nb;
+		}
+	}
+	fclose(f);
+	if (!b)
+		rtf_test_fail(__FILE__, __LINE__, "out of memory reading %s", path);
+	b[n] = '\0';
+	if (len)
+		*len = n;
+	return b;
+}
+
+const char *rtf_test_write_tmp(const char *name, const char *text)
+{
+	static char paths[8][4096];
+	static int i;
+	char *p = paths[i++ % 8];
+	snprintf(p, sizeof(paths[0]), "%s/%s", rtf_test_tmpdir(), name);
+	FILE *f = fopen(p, "w");
+	if (!f)
+		rtf_test_fail(__FILE__, __LINE__, "cannot write %s: %s", p, strerror(errno));
+	fputs(text, f);
+	if (fclose(f) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "cannot write %s: %s", p, strerror(errno));
+	return p;
+}
+
+/* The first line of /proc/PID/comm into comm ("" when it cannot be read). */
+static void proc_comm(int pid, char *comm, size_t len)
+{
+	char p[64];
+	snprintf(p, sizeof(p), "/proc/%d/comm", pid);
+	FILE *f = fopen(p, "r");
+	comm[0] = '\0';
+	if (f) {
+		if (!fgets(comm, (int)len, f))
+			comm[0] = '\0';
+		fclose(f);
+	}
+}
+
+int rtf_test_sessiond_pids(pid_t *pids, int max)
+{
+	DIR *d = opendir("/proc");
+	int n = 0;
+	struct dirent *e;
+	while (d && (e = readdir(d)) && n < max) {
+		char p[300], buf[512];
+		if (e->d_name[0] < '0' || e->d_name[0] > '9')
+			continue;
+		snprintf(p, sizeof(p), "/proc/%s/stat", e->d_name);
+		FILE *f = fopen(p, "r");
+		if (!f)
+			continue;
+		size_t k = fread(buf, 1, sizeof(buf) - 1, f);
+		fclose(f);
+		buf[k] = '\0';
+		char *o = strchr(buf, '('), *c = strrchr(buf, ')');
+		if (!o || !c || strncmp(o + 1, "lttng-sessiond)", 15) != 0 || c[2] == 'Z')
+			continue;
+		char comm[64];
+		proc_comm(atoi(c + 4), comm, sizeof(comm));
+		if (strncmp(comm, "lttng-sessiond", 14) == 0)
+			continue; /* its run-as helper */
+		pids[n++] = atoi(e->d_name);
+	}
+	if (d)
+		closedir(d);
+	return n;
 }

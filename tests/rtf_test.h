@@ -9,6 +9,8 @@
  * per-case timeout in seconds (default 60). Each forked case is its own process
  * group, killed whole when the case ends. Under AddressSanitizer a passing case is
  * also checked by LeakSanitizer, and a leak fails it: free what a case allocates.
+ * Below the runner, the few helpers more than one suite needs (commands, files in
+ * the temporary directory, the session daemons running).
  */
 #ifndef RTF_TEST_H
 #define RTF_TEST_H
@@ -18,6 +20,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
 
 typedef void (*rtf_test_fn)(void);
 void rtf_test_register(const char *name, rtf_test_fn fn);
@@ -84,5 +87,19 @@ int rtf_test_run(const char *cmdline, char *out, size_t cap);
 const char *rtf_test_rtframe(void);
 const char *rtf_test_srcdir(void);
 const char *rtf_test_tmpdir(void);
+
+/* rtf_test_run of a printf-formatted command line. */
+int rtf_test_runf(char *out, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* `rtframe ARGS` (ARGS printf-formatted) run from the source root, as rtf_test_run. */
+int rtf_test_cli(char *out, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* The whole file at path, NUL-terminated, in malloc'd memory (free it), its size in
+ * *len (when len is not NULL); NULL when it cannot be opened. */
+char *rtf_test_slurp(const char *path, size_t *len);
+/* Write text to a file named name in rtf_test_tmpdir() (the case fails when it
+ * cannot); returns its path, valid until eight later calls. */
+const char *rtf_test_write_tmp(const char *name, const char *text);
+/* The pids of the running main lttng-sessiond processes (not zombies, not the
+ * run-as helpers a daemon forks), up to max; returns how many. */
+int rtf_test_sessiond_pids(pid_t *pids, int max);
 
 #endif

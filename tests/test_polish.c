@@ -160,19 +160,6 @@ RTF_TEST(a_runaway_job_is_a_job_that_missed)
 /* ---- issue 19, items 11 and 12: check refuses what run refuses; messages name
  * the file, the line and the option that gave the value ---- */
 
-static int cli(char *buf, size_t len, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int cli(char *buf, size_t len, const char *fmt, ...)
-{
-	char args[4096], cmd[8192];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(args, sizeof(args), fmt, ap);
-	va_end(ap);
-	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' %s", rtf_test_srcdir(), rtf_test_rtframe(),
-		 args);
-	return rtf_test_run(cmd, buf, len);
-}
-
 static void put_file(const char *path, const char *text)
 {
 	FILE *f = fopen(path, "w");
@@ -191,15 +178,15 @@ RTF_TEST(check_edf_partial_cpus_is_not_called_runnable)
 {
 	if (allowed_cpus() < 2)
 		return; /* cpus=0 is every CPU here: nothing run would refuse */
-	int rc = cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf --set cpus=0");
+	int rc = rtf_test_cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf --set cpus=0");
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "run on this machine: refused: ");
 	RTF_HAS_STR(out, "edf runs global EDF over the whole root domain");
 	RTF_HAS_STR(out, "rtframe check: warning: run would refuse this set");
-	rc = cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf --set cpus=0 --json");
+	rc = rtf_test_cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf --set cpus=0 --json");
 	RTF_HAS_STR(out, "\"run_refused\":");
 	/* the whole machine: no refusal line */
-	rc = cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf");
+	rc = rtf_test_cli(out, sizeof(out), "check configs/paper.yaml --scheduler edf");
 	RTF_EQ_INT(rc, 0);
 	if (strstr(out, "run on this machine"))
 		rtf_test_fail(__FILE__, __LINE__, "refusal without cause: %s", out);
@@ -226,7 +213,7 @@ RTF_TEST(check_edf_bandwidth_applies_kernel_admission)
 					i);
 	snprintf(path, sizeof(path), "%s/fat.yaml", rtf_test_tmpdir());
 	put_file(path, yaml);
-	int rc = cli(out, sizeof(out), "check '%s'", path);
+	int rc = rtf_test_cli(out, sizeof(out), "check '%s'", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "run on this machine: refused: ");
 	RTF_HAS_STR(out, "asks for SCHED_DEADLINE bandwidth");
@@ -235,15 +222,15 @@ RTF_TEST(check_edf_bandwidth_applies_kernel_admission)
 
 RTF_TEST(check_and_run_refuse_a_cpu_this_machine_lacks)
 {
-	int rc = cli(out, sizeof(out), "check configs/paper.yaml --set cpus=1023");
+	int rc = rtf_test_cli(out, sizeof(out), "check configs/paper.yaml --set cpus=1023");
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "run on this machine: refused: configs/paper.yaml: cpus: CPU 1023 is "
 			 "not available on this machine");
 	char dir[4096];
 	snprintf(dir, sizeof(dir), "%s/cpu1023", rtf_test_tmpdir());
-	rc = cli(out, sizeof(out),
-		 "run configs/paper.yaml --set cpus=1023 --best-effort --duration 100ms --out '%s'",
-		 dir);
+	rc = rtf_test_cli(out, sizeof(out),
+			  "run configs/paper.yaml --set cpus=1023 --best-effort --duration 100ms --out '%s'",
+			  dir);
 	RTF_EQ_INT(rc, 2);
 	RTF_HAS_STR(out, "cpus: CPU 1023 is not available on this machine");
 	if (access(dir, F_OK) == 0)
@@ -256,10 +243,10 @@ RTF_TEST(compare_admits_every_variant_before_the_first_runs)
 		return;
 	char dir[4096];
 	snprintf(dir, sizeof(dir), "%s/cmp-admit", rtf_test_tmpdir());
-	int rc = cli(out, sizeof(out),
-		     "compare configs/paper.yaml --schedulers rm,edf --set cpus=0 --duration 2s "
-		     "--out '%s'",
-		     dir);
+	int rc = rtf_test_cli(out, sizeof(out),
+			      "compare configs/paper.yaml --schedulers rm,edf --set cpus=0 --duration 2s "
+			      "--out '%s'",
+			      dir);
 	RTF_EQ_INT(rc, 2);
 	RTF_HAS_STR(out, "edf runs global EDF over the whole root domain");
 	RTF_HAS_STR(out, "(in compare variant edf)");
@@ -278,7 +265,7 @@ RTF_TEST(load_exec_above_or_without_wcet_is_warned)
 		       "    load:\n      exec: 3ms\n"
 		       "  - name: c\n    kind: load\n    period: 10ms\n    wcet: 2ms\n"
 		       "    load:\n      exec: 1ms\n");
-	int rc = cli(out, sizeof(out), "check '%s'", path);
+	int rc = rtf_test_cli(out, sizeof(out), "check '%s'", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "exec.yaml:10: warning: tasks.a.load.exec: 2ms exceeds the task's wcet "
 			 "of 1.00ms");
@@ -304,38 +291,38 @@ RTF_TEST(a_priority_the_policy_ignores_is_warned)
 	static const char *const rm_why =
 		"no effect: rm does not read `priority:` (rate monotonic: SCHED_FIFO "
 		"priorities by period (shorter = higher))";
-	int rc = cli(out, sizeof(out), "check '%s'", path);
+	int rc = rtf_test_cli(out, sizeof(out), "check '%s'", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "rtframe: warning: ");
 	RTF_HAS_STR(out, "prio.yaml:10: tasks.a.priority (5) and tasks.c.priority (7) have no "
 			 "effect: rm does not read `priority:`");
 	RTF_ASSERT(strstr(out, "tasks.b.priority") == NULL);
-	rc = cli(out, sizeof(out), "check '%s' --scheduler edf", path);
+	rc = rtf_test_cli(out, sizeof(out), "check '%s' --scheduler edf", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "have no effect: edf does not read `priority:`");
-	rc = cli(out, sizeof(out), "check '%s' --scheduler nice:3", path);
+	rc = rtf_test_cli(out, sizeof(out), "check '%s' --scheduler nice:3", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "have no effect: nice:3 gives every task its argument instead");
 	/* the policies that read it: no warning (b gets one so that fifo and nice load) */
 	static const char *const takes[] = { "fifo", "nice" };
 	for (int i = 0; i < 2; i++) {
-		rc = cli(out, sizeof(out), "check '%s' --scheduler %s --set tasks.b.priority=9",
-			 path, takes[i]);
+		rc = rtf_test_cli(out, sizeof(out), "check '%s' --scheduler %s --set tasks.b.priority=9",
+				  path, takes[i]);
 		RTF_EQ_INT(rc, 0);
 		if (strstr(out, "no effect"))
 			rtf_test_fail(__FILE__, __LINE__, "%s warned: %s", takes[i], out);
 	}
 	/* --set gives a priority the file has not: the task's line */
-	rc = cli(out, sizeof(out), "check '%s' --set tasks.b.priority=2 --set tasks.a.priority=1 "
-		 "--set tasks.c.priority=1 --scheduler dm", path);
+	rc = rtf_test_cli(out, sizeof(out), "check '%s' --set tasks.b.priority=2 --set tasks.a.priority=1 "
+			  "--set tasks.c.priority=1 --scheduler dm", path);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "tasks.a.priority (1), tasks.b.priority (2) and tasks.c.priority (1) "
 			 "have no effect: dm does not read");
 	/* compare: one line per variant that ignores it, before anything runs */
 	char dir[4096];
 	snprintf(dir, sizeof(dir), "%s/cmp-prio", rtf_test_tmpdir());
-	rc = cli(out, sizeof(out), "compare '%s' --simulate --schedulers rm,edf,fifo "
-		 "--set tasks.b.priority=3 --out '%s'", path, dir);
+	rc = rtf_test_cli(out, sizeof(out), "compare '%s' --simulate --schedulers rm,edf,fifo "
+			  "--set tasks.b.priority=3 --out '%s'", path, dir);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "rtframe compare: warning: variant rm: ");
 	RTF_HAS_STR(out, rm_why);
@@ -348,8 +335,8 @@ RTF_TEST(a_priority_the_policy_ignores_is_warned)
 	RTF_ASSERT(strstr(out, "warning: variant rm") < strstr(out, "[1/3] rm"));
 	/* the varied priority itself, under a policy that ignores it */
 	snprintf(dir, sizeof(dir), "%s/cmp-prio-var", rtf_test_tmpdir());
-	rc = cli(out, sizeof(out), "compare '%s' --simulate --set tasks.b.priority=4,6 --out '%s'",
-		 path, dir);
+	rc = rtf_test_cli(out, sizeof(out), "compare '%s' --simulate --set tasks.b.priority=4,6 --out '%s'",
+			  path, dir);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "rtframe compare: warning: variant 4: ");
 	RTF_HAS_STR(out, "tasks.b.priority (4)");
@@ -357,8 +344,8 @@ RTF_TEST(a_priority_the_policy_ignores_is_warned)
 	RTF_HAS_STR(out, "tasks.b.priority (6)");
 	/* run: the same line as check */
 	snprintf(dir, sizeof(dir), "%s/run-prio", rtf_test_tmpdir());
-	rc = cli(out, sizeof(out), "run '%s' --best-effort --no-trace --kernel-trace off "
-		 "--quiet --out '%s'", path, dir);
+	rc = rtf_test_cli(out, sizeof(out), "run '%s' --best-effort --no-trace --kernel-trace off "
+			  "--quiet --out '%s'", path, dir);
 	RTF_EQ_INT(rc, 0);
 	RTF_HAS_STR(out, "rtframe: warning: ");
 	RTF_HAS_STR(out, "tasks.a.priority (5) and tasks.c.priority (7) ");
@@ -372,10 +359,10 @@ RTF_TEST(scheduler_messages_name_file_line_or_option)
 	put_file(path, "name: x\nduration: 1s\nscheduler: \"nice:99\"\ntasks:\n"
 		       "  - name: a\n    kind: load\n    period: 10ms\n    wcet: 1ms\n"
 		       "    load:\n      exec: 1ms\n");
-	int rc = cli(out, sizeof(out), "check '%s'", path);
+	int rc = rtf_test_cli(out, sizeof(out), "check '%s'", path);
 	RTF_EQ_INT(rc, 2);
 	RTF_HAS_STR(out, "nice99.yaml:3: scheduler: 'nice:99': ");
-	rc = cli(out, sizeof(out), "check configs/paper.yaml --scheduler ''");
+	rc = rtf_test_cli(out, sizeof(out), "check configs/paper.yaml --scheduler ''");
 	RTF_EQ_INT(rc, 2);
 	RTF_HAS_STR(out, "rtframe: --scheduler: unknown scheduler ''");
 	if (strstr(out, "--set scheduler"))

@@ -159,21 +159,11 @@ static const char *tmp_path(const char *name)
 	return p;
 }
 
-static const char *write_yaml(const char *name, const char *text)
-{
-	const char *p = tmp_path(name);
-	FILE *f = fopen(p, "w");
-	RTF_ASSERT(f != NULL);
-	fputs(text, f);
-	fclose(f);
-	return p;
-}
-
 static struct rtf_taskset *load_yaml(const char *name, const char *text)
 {
 	struct rtf_taskset *set = NULL;
 	struct rtf_diag d = { .msg = "" };
-	int rc = rtf_config_load(write_yaml(name, text), NULL, 0, &set, &d);
+	int rc = rtf_config_load(rtf_test_write_tmp(name, text), NULL, 0, &set, &d);
 	if (rc < 0)
 		rtf_test_fail(__FILE__, __LINE__, "config did not load: %s", d.msg);
 	return set;
@@ -213,26 +203,11 @@ static struct rtf_recset read_csv(const char *dir)
 	return rs;
 }
 
-static char *slurp(const char *path)
-{
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return NULL;
-	fseek(f, 0, SEEK_END);
-	long n = ftell(f);
-	fseek(f, 0, SEEK_SET);
-	char *buf = malloc((size_t)n + 1);
-	size_t got = fread(buf, 1, (size_t)n, f);
-	buf[got] = '\0';
-	fclose(f);
-	return buf;
-}
-
 static struct jm *read_summary(const char *dir)
 {
 	char p[PATH_MAX + 32];
 	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *text = slurp(p);
+	char *text = rtf_test_slurp(p, NULL);
 	if (!text)
 		rtf_test_fail(__FILE__, __LINE__, "%s missing", p);
 	struct jm *v = calloc(1, sizeof(*v));
@@ -317,19 +292,6 @@ static bool exists(const char *dir, const char *name)
 	snprintf(p, sizeof(p), "%s/%s", dir, name);
 	struct stat st;
 	return stat(p, &st) == 0;
-}
-
-static int cli(char *out, size_t cap, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-static int cli(char *out, size_t cap, const char *fmt, ...)
-{
-	char args[2048], cmd[4096];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(args, sizeof(args), fmt, ap);
-	va_end(ap);
-	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' %s", rtf_test_srcdir(), rtf_test_rtframe(),
-		 args);
-	return rtf_test_run(cmd, out, cap);
 }
 
 /* ------------------------------------------------------------ the timeline */
@@ -771,7 +733,7 @@ static void startup_interrupted(const char *kind, const char *step, int inits, i
 	summary_free(sum);
 	char p[PATH_MAX + 32];
 	snprintf(p, sizeof(p), "%s/instances.csv", o.dir);
-	char *csv = slurp(p);
+	char *csv = rtf_test_slurp(p, NULL);
 	RTF_ASSERT(csv != NULL);
 	RTF_ASSERT(strncmp(csv, RTF_CSV_HEADER, strlen(RTF_CSV_HEADER)) == 0);
 	RTF_ASSERT(strchr(csv, '\n') == csv + strlen(csv) - 1); /* the header alone */
@@ -1070,14 +1032,14 @@ RTF_TEST(cli_shipped_configs_check_and_run)
 {
 	char out[16384];
 	for (size_t i = 0; i < sizeof(shipped) / sizeof(shipped[0]); i++) {
-		int rc = cli(out, sizeof(out), "check %s", shipped[i]);
+		int rc = rtf_test_cli(out, sizeof(out), "check %s", shipped[i]);
 		if (rc != 0)
 			rtf_test_fail(__FILE__, __LINE__, "check %s: exit %d: %s", shipped[i], rc,
 				      out);
 		char dir[PATH_MAX];
 		snprintf(dir, sizeof(dir), "%s/shipped-%zu", rtf_test_tmpdir(), i);
-		rc = cli(out, sizeof(out), "run %s --duration 500ms --no-trace --out %s",
-			 shipped[i], dir);
+		rc = rtf_test_cli(out, sizeof(out), "run %s --duration 500ms --no-trace --out %s",
+				  shipped[i], dir);
 		if (rc != 0)
 			rtf_test_fail(__FILE__, __LINE__, "run %s: exit %d: %s", shipped[i], rc, out);
 		RTF_HAS_STR(out, "HRTS");
@@ -1097,10 +1059,10 @@ RTF_TEST(cli_overload_misses_under_rm_and_edf_and_ends)
 	for (int i = 0; i < 2; i++) {
 		char dir[PATH_MAX];
 		snprintf(dir, sizeof(dir), "%s/overload-%s", rtf_test_tmpdir(), sched[i]);
-		int rc = cli(out, sizeof(out),
-			     "run configs/overload.yaml --scheduler %s --duration 1s --no-trace "
-			     "--quiet --out %s",
-			     sched[i], dir);
+		int rc = rtf_test_cli(out, sizeof(out),
+				      "run configs/overload.yaml --scheduler %s --duration 1s --no-trace "
+				      "--quiet --out %s",
+				      sched[i], dir);
 		if (rc != 0)
 			rtf_test_fail(__FILE__, __LINE__, "%s: exit %d: %s", sched[i], rc, out);
 		struct rtf_recset rs = read_csv(dir);
@@ -1131,15 +1093,15 @@ RTF_TEST(cli_existing_out_dir_is_refused_without_force)
 	char out[16384], dir[PATH_MAX];
 	snprintf(dir, sizeof(dir), "%s/again", rtf_test_tmpdir());
 	const char *cfg = "configs/priorities.yaml";
-	RTF_EQ_INT(cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
-		       cfg, dir),
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
+				cfg, dir),
 		   0);
-	RTF_EQ_INT(cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
-		       cfg, dir),
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run %s --duration 100ms --no-trace --quiet --out %s",
+				cfg, dir),
 		   2);
 	RTF_HAS_STR(out, "exists");
-	RTF_EQ_INT(cli(out, sizeof(out),
-		       "run %s --duration 100ms --no-trace --quiet --force --out %s", cfg, dir),
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out),
+				"run %s --duration 100ms --no-trace --quiet --force --out %s", cfg, dir),
 		   0);
 	RTF_ASSERT(exists(dir, "summary.json"));
 }
@@ -1150,8 +1112,8 @@ RTF_TEST(cli_summary_names_kernel_and_machine)
 {
 	char dir[PATH_MAX], out[4096];
 	snprintf(dir, sizeof(dir), "%s/env", rtf_test_tmpdir());
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --duration 100ms --no-trace --quiet "
-			   "--out %s", dir),
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --duration 100ms --no-trace --quiet "
+				    "--out %s", dir),
 		   0);
 	struct jm *sum = read_summary(dir), *env = jm_get(sum, "environment");
 	RTF_ASSERT(env != NULL);
@@ -1200,7 +1162,7 @@ static void signal_mid_run(int sig, const char *name)
 	RTF_EQ_STR(str(sum, "status"), "interrupted");
 	char p[PATH_MAX + 32];
 	snprintf(p, sizeof(p), "%s/instances.csv", dir);
-	char *csv = slurp(p);
+	char *csv = rtf_test_slurp(p, NULL);
 	RTF_ASSERT(csv != NULL);
 	/* the header, with the schedstat columns runs append (rtf_record.h) */
 	RTF_ASSERT(strncmp(csv, RTF_CSV_HEADER "," RTF_CSV_SCHED_COLS "\n",
@@ -1229,7 +1191,7 @@ RTF_TEST(cli_sighup_and_sigquit_end_a_run_like_sigint)
 /* Lines of a file (0 when it does not exist). */
 static size_t count_lines(const char *path)
 {
-	char *t = slurp(path);
+	char *t = rtf_test_slurp(path, NULL);
 	size_t n = 0;
 	for (char *c = t; c && *c; c++)
 		n += *c == '\n';
@@ -1270,28 +1232,6 @@ static size_t kill_and_recover(const char *dir, pid_t pid, size_t rows, const ch
 	return kill_and_recover_ex(dir, pid, rows, expect_from, traced, false);
 }
 
-/* The pids of the running lttng-sessiond main processes (not zombies), up to max. */
-static int sessiond_pids(int *pids, int max)
-{
-	DIR *d = opendir("/proc");
-	int n = 0;
-	struct dirent *e;
-	while (d && n < max && (e = readdir(d))) {
-		char p[300], comm[64] = "", state = 0;
-		snprintf(p, sizeof(p), "/proc/%s/stat", e->d_name);
-		FILE *f = fopen(p, "r");
-		if (!f)
-			continue;
-		if (fscanf(f, "%*d (%63[^)]) %c", comm, &state) == 2 &&
-		    strcmp(comm, "lttng-sessiond") == 0 && state != 'Z')
-			pids[n++] = atoi(e->d_name);
-		fclose(f);
-	}
-	if (d)
-		closedir(d);
-	return n;
-}
-
 /* The lttng-sessiond a run into run directory dir started (its command line names
  * the pidfile dir/trace/.lttng-sessiond.pid), 0 when none runs. */
 static int sessiond_of(const char *dir)
@@ -1301,26 +1241,22 @@ static int sessiond_of(const char *dir)
 	if (!realpath(want, real))
 		return 0;
 	snprintf(want, sizeof(want), "--pidfile=%s/.lttng-sessiond.pid", real);
-	DIR *d = opendir("/proc");
-	if (!d)
-		return 0;
-	int found = 0;
-	struct dirent *e;
-	while (!found && (e = readdir(d))) {
-		char p[300], cmd[8192];
-		snprintf(p, sizeof(p), "/proc/%s/cmdline", e->d_name);
+	pid_t d[16];
+	int n = rtf_test_sessiond_pids(d, 16);
+	for (int k = 0; k < n; k++) {
+		char p[64], cmd[8192];
+		snprintf(p, sizeof(p), "/proc/%d/cmdline", (int)d[k]);
 		FILE *f = fopen(p, "r");
 		if (!f)
 			continue;
-		size_t n = fread(cmd, 1, sizeof(cmd) - 1, f);
+		size_t len = fread(cmd, 1, sizeof(cmd) - 1, f);
 		fclose(f);
-		cmd[n] = '\0';
-		for (size_t i = 0; i < n && !found; i += strlen(cmd + i) + 1)
-			if (strcmp(cmd + i, want) == 0 && strstr(cmd, "lttng-sessiond"))
-				found = atoi(e->d_name);
+		cmd[len] = '\0';
+		for (size_t i = 0; i < len; i += strlen(cmd + i) + 1)
+			if (strcmp(cmd + i, want) == 0)
+				return d[k];
 	}
-	closedir(d);
-	return found;
+	return 0;
 }
 
 /* The same; drop_stream: the stream is removed after the kill, so that recover
@@ -1357,7 +1293,7 @@ static size_t kill_and_recover_ex(const char *dir, pid_t pid, size_t rows,
 		RTF_HAS_STR(out, session);
 		daemon = sessiond_of(dir);
 	}
-	int rc = cli(out, sizeof(out), "recover %s", dir);
+	int rc = rtf_test_cli(out, sizeof(out), "recover %s", dir);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "recover exited %d: %s", rc, out);
 	RTF_HAS_STR(out, "recovered: ");
@@ -1405,7 +1341,7 @@ static size_t kill_and_recover_ex(const char *dir, pid_t pid, size_t rows,
 	RTF_ASSERT(!exists(dir, "instances.stream.csv"));
 	RTF_ASSERT(!exists(dir, ".rtframe-live"));
 	/* complete now: a second recover is refused with one line, exit 2 */
-	RTF_EQ_INT(cli(out, sizeof(out), "recover %s", dir), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover %s", dir), 2);
 	RTF_HAS_STR(out, "the run is complete");
 	rtf_recset_free(&rs);
 	return before;
@@ -1484,7 +1420,7 @@ static void check_recovered_chains(const char *dir)
 	RTF_EQ_INT(rtf_chains_write_csv(r, set->n_chains, m), 0);
 	fclose(m);
 	snprintf(p, sizeof(p), "%s/chains.csv", dir);
-	char *got = slurp(p);
+	char *got = rtf_test_slurp(p, NULL);
 	RTF_ASSERT(got != NULL);
 	RTF_EQ_STR(got, want);
 	struct jm *sum = read_summary(dir);
@@ -1539,12 +1475,8 @@ RTF_TEST(cli_sigkill_then_recover_counts_skipped_releases)
 				"    period: 10ms\n"
 				"    on_overrun: skip\n"
 				"    load: {exec: 25ms}\n";
-	char cfg[PATH_MAX], dir[PATH_MAX], stream[PATH_MAX + 32], out[8192];
-	snprintf(cfg, sizeof(cfg), "%s/skipkill.yaml", rtf_test_tmpdir());
-	FILE *f = fopen(cfg, "w");
-	RTF_ASSERT(f != NULL);
-	fputs(y, f);
-	fclose(f);
+	char dir[PATH_MAX], stream[PATH_MAX + 32], out[8192];
+	const char *cfg = rtf_test_write_tmp("skipkill.yaml", y);
 	snprintf(dir, sizeof(dir), "%s/killed-skip", rtf_test_tmpdir());
 	snprintf(stream, sizeof(stream), "%s/instances.stream.csv", dir);
 	pid_t pid = run_background(cfg, dir, "--no-trace");
@@ -1557,7 +1489,7 @@ RTF_TEST(cli_sigkill_then_recover_counts_skipped_releases)
 	RTF_EQ_INT(kill(pid, SIGKILL), 0);
 	int st;
 	RTF_EQ_INT(waitpid(pid, &st, 0), pid);
-	RTF_EQ_INT(cli(out, sizeof(out), "recover %s --quiet", dir), 0);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover %s --quiet", dir), 0);
 	struct rtf_recset rs = read_csv(dir);
 	RTF_CMP_INT(rs.n, >=, 10);
 	size_t gaps = 0;
@@ -1583,19 +1515,19 @@ RTF_TEST(cli_recover_refuses_what_is_not_a_killed_run)
 	/* not a run directory at all */
 	snprintf(dir, sizeof(dir), "%s/plain", rtf_test_tmpdir());
 	RTF_EQ_INT(mkdir(dir, 0755), 0);
-	RTF_EQ_INT(cli(out, sizeof(out), "recover %s", dir), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover %s", dir), 2);
 	RTF_HAS_STR(out, "not an rtframe run directory");
 	RTF_ASSERT(strchr(out, '\n') == strrchr(out, '\n')); /* one line */
-	RTF_EQ_INT(cli(out, sizeof(out), "recover %s/none", dir), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover %s/none", dir), 2);
 	RTF_HAS_STR(out, "not a run directory");
 	/* a complete run */
 	snprintf(dir, sizeof(dir), "%s/done", rtf_test_tmpdir());
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --duration 200ms --no-trace --quiet "
-			   "--out %s", dir), 0);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --duration 200ms --no-trace --quiet "
+				    "--out %s", dir), 0);
 	RTF_ASSERT(!exists(dir, "instances.stream.csv")); /* removed when complete */
-	RTF_EQ_INT(cli(out, sizeof(out), "recover %s", dir), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover %s", dir), 2);
 	RTF_HAS_STR(out, "the run is complete");
-	RTF_EQ_INT(cli(out, sizeof(out), "recover"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "recover"), 2);
 }
 
 RTF_TEST(cli_edf_admission_failure_is_reported_before_anything_runs)
@@ -1607,10 +1539,10 @@ RTF_TEST(cli_edf_admission_failure_is_reported_before_anything_runs)
 				"  - {name: a, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n"
 				"  - {name: b, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n"
 				"  - {name: c, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n";
-	const char *cfg = write_yaml("toobig.yaml", y);
+	const char *cfg = rtf_test_write_tmp("toobig.yaml", y);
 	char out[16384], dir[PATH_MAX];
 	snprintf(dir, sizeof(dir), "%s/toobig.out", rtf_test_tmpdir());
-	int rc = cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
+	int rc = rtf_test_cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
 	RTF_EQ_INT(rc, 1);
 	RTF_HAS_STR(out, "bandwidth");
 	struct stat st;
@@ -1787,7 +1719,7 @@ RTF_TEST(cpuset_v2_on_the_kernel_where_available)
 RTF_TEST(cli_pedf_sigint_removes_its_cpusets)
 {
 	int lb = root_load_balance();
-	const char *cfg = write_yaml("pedfint.yaml", pedf_yaml);
+	const char *cfg = rtf_test_write_tmp("pedfint.yaml", pedf_yaml);
 	char dir[PATH_MAX];
 	snprintf(dir, sizeof(dir), "%s/pedfint.out", rtf_test_tmpdir());
 	pid_t pid = fork();
@@ -1824,15 +1756,15 @@ RTF_TEST(cli_pedf_sigint_removes_its_cpusets)
 RTF_TEST(cli_usage_errors_exit_2)
 {
 	char out[16384];
-	RTF_EQ_INT(cli(out, sizeof(out), "run"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run"), 2);
 	RTF_HAS_STR(out, "missing CONFIG");
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --duration 5"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --duration 5"), 2);
 	RTF_HAS_STR(out, "--duration");
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --prio-range 50-20"), 2);
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --bogus"), 2);
-	RTF_EQ_INT(cli(out, sizeof(out), "run configs/paper.yaml --scheduler nosuch"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --prio-range 50-20"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --bogus"), 2);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run configs/paper.yaml --scheduler nosuch"), 2);
 	RTF_HAS_STR(out, "nosuch");
-	RTF_EQ_INT(cli(out, sizeof(out), "run --help"), 0);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run --help"), 0);
 	RTF_HAS_STR(out, "EXIT STATUS");
 }
 
@@ -1922,7 +1854,8 @@ RTF_TEST(cli_run_sweeps_the_leftovers_of_dead_rtframe_processes)
 	snprintf(live, sizeof(live), "rtframe-%d-0", (int)getpid());
 	/* `lttng create` starts a session daemon when none runs: the daemons alive now,
 	 * so that one this case started is stopped at its end */
-	int before[16], n_before = sessiond_pids(before, 16);
+	pid_t before[16];
+	int n_before = rtf_test_sessiond_pids(before, 16);
 	if (rtf_trace_available()) {
 		snprintf(cmd, sizeof(cmd), "lttng create %s --output '%s/t1' && lttng create %s "
 			 "--output '%s/t2' && lttng create %s --output '%s/t3'", sess, tmp, keep, tmp,
@@ -1954,8 +1887,8 @@ RTF_TEST(cli_run_sweeps_the_leftovers_of_dead_rtframe_processes)
 	} else {
 		printf("skip (cpuset part): no cgroup v1 cpuset at %s\n", cg);
 	}
-	int rc = cli(out, sizeof(out), "run configs/mixed-rm.yaml --duration 100ms --quiet "
-		     "--out '%s/run'", tmp);
+	int rc = rtf_test_cli(out, sizeof(out), "run configs/mixed-rm.yaml --duration 100ms --quiet "
+			      "--out '%s/run'", tmp);
 	char lst[16384] = "";
 	if (lt)
 		rtf_test_run("lttng list", lst, sizeof(lst));
@@ -1966,7 +1899,8 @@ RTF_TEST(cli_run_sweeps_the_leftovers_of_dead_rtframe_processes)
 		snprintf(cmd, sizeof(cmd), "(lttng destroy %s; lttng destroy %s; lttng destroy %s) "
 			 ">/dev/null 2>&1", sess, keep, live);
 		rtf_test_run(cmd, NULL, 0);
-		int now[16], n_now = sessiond_pids(now, 16);
+		pid_t now[16];
+		int n_now = rtf_test_sessiond_pids(now, 16);
 		for (int i = 0; i < n_now; i++) {
 			bool old_one = false;
 			for (int j = 0; j < n_before; j++)

@@ -70,68 +70,10 @@ static void sleep_ms(long ms)
 		;
 }
 
-static char *slurp(const char *path, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return NULL;
-	size_t cap = 1 << 16, n = 0;
-	char *b = malloc(cap + 1);
-	size_t r;
-	while ((r = fread(b + n, 1, cap - n, f)) > 0) {
-		n += r;
-		if (n == cap)
-			b = realloc(b, (cap *= 2) + 1);
-	}
-	fclose(f);
-	b[n] = '\0';
-	if (len)
-		*len = n;
-	return b;
-}
-
 static bool exists(const char *p)
 {
 	struct stat st;
 	return lstat(p, &st) == 0;
-}
-
-/* Main lttng-sessiond processes (not zombies, not their run-as children). */
-static int sessiond_pids(pid_t *pids, int max)
-{
-	DIR *d = opendir("/proc");
-	int n = 0;
-	struct dirent *e;
-	while (d && (e = readdir(d)) && n < max) {
-		char p[300], buf[512];
-		if (e->d_name[0] < '0' || e->d_name[0] > '9')
-			continue;
-		FMT(p, "/proc/%s/stat", e->d_name);
-		FILE *f = fopen(p, "r");
-		if (!f)
-			continue;
-		size_t k = fread(buf, 1, sizeof(buf) - 1, f);
-		fclose(f);
-		buf[k] = '\0';
-		char *o = strchr(buf, '('), *c = strrchr(buf, ')');
-		if (!o || !c || strncmp(o + 1, "lttng-sessiond)", 15) != 0 || c[2] == 'Z')
-			continue;
-		int ppid = atoi(c + 4);
-		FMT(p, "/proc/%d/comm", ppid);
-		f = fopen(p, "r");
-		char comm[64] = "";
-		if (f) {
-			if (!fgets(comm, sizeof(comm), f))
-				comm[0] = '\0';
-			fclose(f);
-		}
-		if (strncmp(comm, "lttng-sessiond", 14) == 0)
-			continue; /* its run-as helper */
-		pids[n++] = atoi(e->d_name);
-	}
-	if (d)
-		closedir(d);
-	return n;
 }
 
 static bool pid_alive(pid_t pid)
@@ -155,7 +97,7 @@ static int wait_new_sessiond(pid_t *d, int max)
 	for (int i = 0; i < 1000 && lttng_session_daemon_alive() != 1; i++)
 		sleep_ms(10);
 	sleep_ms(300);
-	return sessiond_pids(d, max);
+	return rtf_test_sessiond_pids(d, max);
 }
 
 /* A session daemon for the cases that only need one: started once by the suite
@@ -179,7 +121,7 @@ static void suite_daemon_start(void)
 
 static void suite_daemon_stop(void)
 {
-	char *s = slurp(suite_pidfile(), NULL);
+	char *s = rtf_test_slurp(suite_pidfile(), NULL);
 	if (!s)
 		return;
 	pid_t pid = atoi(s);
@@ -207,7 +149,7 @@ static bool skip_if_daemon(const char *why)
 {
 	suite_daemon_stop();
 	pid_t p[8];
-	int n = sessiond_pids(p, 8);
+	int n = rtf_test_sessiond_pids(p, 8);
 	if (n == 0 && lttng_session_daemon_alive() != 1)
 		return false;
 	printf("SKIP: an lttng-sessiond this test did not start is running (pid %d); %s needs "
@@ -272,7 +214,7 @@ static char *csv_bytes(struct rtf_recset *rs, const char *name, size_t *len)
 	RTF_ASSERT(f);
 	RTF_EQ_INT(rtf_recset_write_csv(rs, f), 0);
 	fclose(f);
-	return slurp(p, len);
+	return rtf_test_slurp(p, len);
 }
 
 static void assert_same_records(const struct rtf_recset *a, const struct rtf_recset *b)
@@ -304,7 +246,7 @@ static long bt2_count_jobs(const char *dir)
 static long csv_rows(const char *path)
 {
 	size_t len;
-	char *b = slurp(path, &len);
+	char *b = rtf_test_slurp(path, &len);
 	if (!b)
 		return -1;
 	long n = 0;
@@ -410,7 +352,7 @@ RTF_TEST(export_equals_emitted_records_bytewise)
 	want.sched_cols = false; /* the trace carries the first eight columns only */
 	size_t la, lb;
 	char *a = csv_bytes(&want, "p3-want.csv", &la);
-	char *b = slurp(exp, &lb);
+	char *b = rtf_test_slurp(exp, &lb);
 	RTF_ASSERT(b);
 	RTF_EQ_INT(lb, la);
 	RTF_ASSERT(memcmp(a, b, la) == 0);
@@ -598,7 +540,7 @@ RTF_TEST(two_traced_programs_at_once_keep_their_own_traces)
 	FMT(lb, "%s.log", b);
 	pid_t pa = spawn_bg(ca, la), pb = spawn_bg(cb, lb);
 	int ra = wait_status(pa), rb = wait_status(pb);
-	char *sa = slurp(la, NULL), *sb = slurp(lb, NULL);
+	char *sa = rtf_test_slurp(la, NULL), *sb = rtf_test_slurp(lb, NULL);
 	if (ra != 0 || rb != 0)
 		rtf_test_fail(__FILE__, __LINE__, "exit %d / %d: %s / %s", ra, rb, sa, sb);
 	RTF_HAS_STR(sa, "\"complete\":true");
@@ -860,7 +802,7 @@ static bool patch_stream(const char *dir, const void *pat, size_t n, size_t off,
 	int nf = stream_files(dir, files, 16);
 	for (int i = 0; i < nf; i++) {
 		size_t sz;
-		char *b = slurp(files[i], &sz);
+		char *b = rtf_test_slurp(files[i], &sz);
 		for (size_t at = 0; b && at + n <= sz; at++)
 			if (memcmp(b + at, pat, n) == 0) {
 				int fd = open(files[i], O_WRONLY);
@@ -1009,7 +951,7 @@ RTF_TEST(lttng_ust_plugins_named_by_the_environment_are_recorded_in_the_summary)
 	    "not in effect; LTTNG_UST_GETCPU_PLUGIN=/nonexistent/getcpu.so was not loaded", so);
 	RTF_HAS_STR(out, want);
 	FMT(sum, "%s/summary.json", dir);
-	char *js = slurp(sum, NULL);
+	char *js = rtf_test_slurp(sum, NULL);
 	RTF_ASSERT(js != NULL);
 	FMT(want, "\"lttng_ust_plugins\":{\"clock\":{\"variable\":\"LTTNG_UST_CLOCK_PLUGIN\","
 	    "\"path\":\"%s\",\"loaded\":true,\"in_effect\":false},\"getcpu\":{\"variable\":"
@@ -1022,7 +964,7 @@ RTF_TEST(lttng_ust_plugins_named_by_the_environment_are_recorded_in_the_summary)
 	if (rtf_test_run(cmd, out, sizeof(out)) != 0)
 		rtf_test_fail(__FILE__, __LINE__, "rtframe run failed: %s", out);
 	FMT(sum, "%s/summary.json", plain);
-	js = slurp(sum, NULL);
+	js = rtf_test_slurp(sum, NULL);
 	RTF_ASSERT(js != NULL);
 	RTF_HAS_STR(js, "\"lttng_ust_plugins\":{\"clock\":null,\"getcpu\":null}");
 	free(js);
@@ -1059,7 +1001,7 @@ RTF_TEST(lttng_ust_plugins_are_not_loaded_without_a_traced_run)
 	/* the untraced run says so in its summary: named, not loaded */
 	char sum[4400];
 	FMT(sum, "%s/summary.json", run);
-	char *js = slurp(sum, NULL);
+	char *js = rtf_test_slurp(sum, NULL);
 	RTF_ASSERT(js != NULL);
 	char want[9000];
 	FMT(want, "\"clock\":{\"variable\":\"LTTNG_UST_CLOCK_PLUGIN\",\"path\":\"%s\","
@@ -1266,7 +1208,6 @@ RTF_TEST(export_message_singular_for_one)
 
 /* ---- a user's own session (--trace-external): per-uid and per-pid buffers ----- */
 
-
 /* A user's own session records the probe (--trace-external). The session tracks
  * only the probe's pid, so other programs emitting rtframe events meanwhile (other
  * rtframe runs on this machine) are not recorded into it. */
@@ -1290,7 +1231,7 @@ static void external_session(const char *name, const char *buffers)
 	int rc = wait_status(p);
 	lttng_cmd("lttng stop %s%s", sess, "");
 	lttng_cmd("lttng destroy %s%s", sess, "");
-	char *l = slurp(log, NULL);
+	char *l = rtf_test_slurp(log, NULL);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "external probe: exit %d: %s", rc, l);
 	RTF_HAS_STR(l, "\"complete\":true");
@@ -1486,7 +1427,7 @@ RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
 		}
 	int rc = wait_status(p);
 	if (rc != 0) {
-		char *l = slurp(log, NULL);
+		char *l = rtf_test_slurp(log, NULL);
 		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, l);
 	}
 	RTF_EQ_INT(plant, 1); /* SCHED_FIFO under rm: we looked while it ran */
@@ -1498,7 +1439,7 @@ RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
 	long jobs = csv_rows(csv);
 	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms */
 	RTF_EQ_INT(bt2_count_jobs(trace), jobs);
-	char *s = slurp(sum, NULL);
+	char *s = rtf_test_slurp(sum, NULL);
 	RTF_ASSERT(s);
 	RTF_HAS_STR(s, "\"traced\":true,\"complete\":true,\"discarded\":0");
 	free(s);
@@ -1514,7 +1455,7 @@ RTF_TEST(rtframe_run_is_traced_and_exports_instances_csv)
 	want.sched_cols = false; /* the trace carries the first eight columns only */
 	size_t la, lb;
 	char *a = csv_bytes(&want, "run-want.csv", &la);
-	char *b = slurp(exp, &lb);
+	char *b = rtf_test_slurp(exp, &lb);
 	RTF_EQ_INT(lb, la);
 	RTF_ASSERT(memcmp(a, b, la) == 0);
 	free(a);
@@ -1537,7 +1478,7 @@ RTF_TEST(no_daemon_one_is_started_and_only_it_stopped)
 	pid_t d[8];
 	int n = wait_new_sessiond(d, 8);
 	int rc = wait_status(p);
-	char *l = slurp(log, NULL);
+	char *l = rtf_test_slurp(log, NULL);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
 	RTF_CMP_INT(n, ==, 1); /* the probe started exactly one */
@@ -1566,7 +1507,7 @@ RTF_TEST(daemon_killed_mid_run_warns_and_keeps_records)
 	sleep_ms(500); /* the probe is emitting jobs by now */
 	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
 	int rc = wait_status(p);
-	char *l = slurp(log, NULL);
+	char *l = rtf_test_slurp(log, NULL);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "probe exit %d: %s", rc, l);
 	RTF_HAS_STR(l, "\"complete\":false");
@@ -1598,7 +1539,7 @@ RTF_TEST(rtframe_run_without_daemon_still_traces)
 	RTF_EQ_INT(bt2_count_jobs(trace), csv_rows(csv));
 	pid_t d[8];
 	sleep_ms(100);
-	RTF_EQ_INT(sessiond_pids(d, 8), 0); /* the daemon it started is gone */
+	RTF_EQ_INT(rtf_test_sessiond_pids(d, 8), 0); /* the daemon it started is gone */
 }
 
 RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
@@ -1617,7 +1558,7 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 	sleep_ms(700);
 	RTF_EQ_INT(kill(d[0], SIGKILL), 0);
 	int rc = wait_status(p);
-	char *l = slurp(log, NULL);
+	char *l = rtf_test_slurp(log, NULL);
 	if (rc != 0)
 		rtf_test_fail(__FILE__, __LINE__, "rtframe run exit %d: %s", rc, l);
 	RTF_HAS_STR(l, "session daemon vanished");
@@ -1627,7 +1568,7 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 	long jobs = csv_rows(csv);
 	RTF_CMP_INT(jobs, >=, 79); /* 2 s / 25 ms, +-1 */
 	RTF_CMP_INT(jobs, <=, 81);
-	char *s = slurp(sum, NULL);
+	char *s = rtf_test_slurp(sum, NULL);
 	RTF_ASSERT(s);
 	RTF_HAS_STR(s, "\"complete\":false");
 	RTF_HAS_STR(s, "vanished");
