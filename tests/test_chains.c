@@ -23,39 +23,6 @@
 #include "rtf_trace_read.h"
 #include "rtf_test.h"
 
-static char *slurp(const char *path)
-{
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return NULL;
-	size_t cap = 1 << 16, n = 0;
-	char *buf = malloc(cap);
-	RTF_ASSERT(buf != NULL);
-	size_t r;
-	while ((r = fread(buf + n, 1, cap - n - 1, f)) > 0) {
-		n += r;
-		if (n + 1 == cap) {
-			cap *= 2;
-			buf = realloc(buf, cap);
-			RTF_ASSERT(buf != NULL);
-		}
-	}
-	fclose(f);
-	buf[n] = '\0';
-	return buf;
-}
-
-static const char *write_tmp(const char *name, const char *text)
-{
-	static char path[4096];
-	snprintf(path, sizeof(path), "%s/%s", rtf_test_tmpdir(), name);
-	FILE *f = fopen(path, "w");
-	RTF_ASSERT(f != NULL);
-	fputs(text, f);
-	RTF_ASSERT(fclose(f) == 0);
-	return path;
-}
-
 #define HEAD                                                                       \
 	"name: ch\nduration: 80ms\nscheduler: rm\ncpus: [0]\ntasks:\n"             \
 	"  - {name: a, kind: load, period: 10ms, wcet: 1ms, load: {exec: 1ms}}\n"  \
@@ -65,7 +32,7 @@ static const char *write_tmp(const char *name, const char *text)
 /* `rtframe check` of text: exit 2 and a message starting with FILE:want */
 static void cli_bad(const char *text, const char *want)
 {
-	const char *f = write_tmp("bad.yaml", text);
+	const char *f = rtf_test_write_tmp("bad.yaml", text);
 	char cmd[8192], out[4096], full[4600];
 	snprintf(cmd, sizeof(cmd), "%s check %s", rtf_test_rtframe(), f);
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
@@ -92,7 +59,7 @@ RTF_TEST(config_bad_chains)
 
 RTF_TEST(config_chains_round_trip)
 {
-	const char *f = write_tmp("ok.yaml", HEAD "chains:\n"
+	const char *f = rtf_test_write_tmp("ok.yaml", HEAD "chains:\n"
 				  "  - {name: up, tasks: [c, b, a], deadline: 70ms}\n"
 				  "  - {name: loop, tasks: [a, b, a]}\n");
 	struct rtf_taskset *s = NULL, *s2 = NULL;
@@ -138,7 +105,7 @@ RTF_TEST(config_chains_round_trip)
  *   s 40): age 7; a4 first used by c1, its predecessor a3 started at 30: 47 - 30 = 17. */
 RTF_TEST(simulated_schedule_by_hand)
 {
-	const char *f = write_tmp("hand.yaml", HEAD "chains:\n"
+	const char *f = rtf_test_write_tmp("hand.yaml", HEAD "chains:\n"
 				  "  - {name: up, tasks: [c, b, a], deadline: 50ms}\n"
 				  "  - {name: down, tasks: [a, b, c]}\n");
 	char cmd[8192], out[8192], p[4096];
@@ -147,7 +114,7 @@ RTF_TEST(simulated_schedule_by_hand)
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	RTF_HAS_STR(out, "data age p50/p99/max");
 	snprintf(p, sizeof(p), "%s/sim/chains.csv", rtf_test_tmpdir());
-	char *csv = slurp(p);
+	char *csv = rtf_test_slurp(p, NULL);
 	RTF_ASSERT(csv != NULL);
 	RTF_EQ_STR(csv,
 		   "chain,instance,first_task,first_job,last_task,last_job,start_ns,end_ns,"
@@ -162,7 +129,7 @@ RTF_TEST(simulated_schedule_by_hand)
 	free(csv);
 
 	snprintf(p, sizeof(p), "%s/sim/summary.json", rtf_test_tmpdir());
-	char *js = slurp(p);
+	char *js = rtf_test_slurp(p, NULL);
 	struct jm root;
 	RTF_ASSERT(jm_parse(js, &root));
 	struct jm *up = jm_get(jm_get(&root, "chains"), "up");
@@ -189,7 +156,7 @@ static void bound_above_sim(const char *config, const char *set, double *age_out
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	char p[4096];
 	snprintf(p, sizeof(p), "%s/b/summary.json", rtf_test_tmpdir());
-	char *js = slurp(p);
+	char *js = rtf_test_slurp(p, NULL);
 	struct jm sum;
 	RTF_ASSERT(jm_parse(js, &sum));
 	struct jm *ch = jm_get(&sum, "chains");
@@ -233,7 +200,7 @@ RTF_TEST(bounds_above_simulation_over_the_load_sweep)
 		prev = age;
 	}
 	snprintf(config, sizeof(config), "%s/hand.yaml", rtf_test_tmpdir());
-	write_tmp("hand.yaml", HEAD "chains:\n  - {name: up, tasks: [c, b, a]}\n"
+	rtf_test_write_tmp("hand.yaml", HEAD "chains:\n  - {name: up, tasks: [c, b, a]}\n"
 		  "  - {name: down, tasks: [a, b, c]}\n  - {name: loop, tasks: [a, c, a]}\n");
 	bound_above_sim(config, "", NULL);
 	bound_above_sim(config, "--scheduler dm", NULL);
@@ -286,7 +253,7 @@ RTF_TEST(run_within_bounds_and_export_equal)
 		 rtf_test_rtframe(), src, tmp);
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	snprintf(p, sizeof(p), "%s/r/summary.json", tmp);
-	char *js = slurp(p);
+	char *js = rtf_test_slurp(p, NULL);
 	struct jm sum;
 	RTF_ASSERT(jm_parse(js, &sum));
 	struct jm *ch = jm_get(&sum, "chains");
@@ -327,7 +294,7 @@ RTF_TEST(run_within_bounds_and_export_equal)
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	snprintf(p, sizeof(p), "%s/r/chains.csv", tmp);
 	snprintf(q, sizeof(q), "%s/exported.csv", tmp);
-	char *a = slurp(p), *b = slurp(q);
+	char *a = rtf_test_slurp(p, NULL), *b = rtf_test_slurp(q, NULL);
 	RTF_ASSERT(a && b);
 	RTF_ASSERT(strlen(a) > 200); /* some instances, not only the header */
 	RTF_EQ_STR(a, b);
@@ -385,7 +352,7 @@ RTF_TEST(origin_stamps_against_rule_and_export)
 	RTF_CMP_INT(equal, >, 0);
 	rtf_recset_free(&rs);
 	snprintf(p, sizeof(p), "%s/o/chains.csv", tmp);
-	char *a = slurp(p);
+	char *a = rtf_test_slurp(p, NULL);
 	RTF_ASSERT(a && strlen(a) > 200);
 	/* export the run directory's trace; a build without LTTng wrote none, so
 	 * its instances.csv (with the run's config.yaml) is exported instead */
@@ -400,7 +367,7 @@ RTF_TEST(origin_stamps_against_rule_and_export)
 			 rtf_test_rtframe(), tmp, tmp, tmp);
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	snprintf(q, sizeof(q), "%s/o-dir.csv", tmp);
-	char *b = slurp(q);
+	char *b = rtf_test_slurp(q, NULL);
 	RTF_ASSERT(b != NULL);
 	RTF_EQ_STR(a, b);
 	free(b);
@@ -434,7 +401,7 @@ RTF_TEST(origin_stamps_against_rule_and_export)
 			 "--chains %s/o-trace.csv", rtf_test_rtframe(), tmp, src, tmp);
 		RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 		snprintf(q, sizeof(q), "%s/o-trace.csv", tmp);
-		b = slurp(q);
+		b = rtf_test_slurp(q, NULL);
 		RTF_ASSERT(b != NULL);
 		RTF_EQ_STR(a, b);
 		free(b);

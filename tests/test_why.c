@@ -38,51 +38,30 @@ static int64_t mono_ns(void)
 	return (int64_t)ts.tv_sec * 1000000000 + ts.tv_nsec;
 }
 
-static char *slurp(const char *path)
-{
-	FILE *f = fopen(path, "r");
-	if (!f)
-		return NULL;
-	size_t cap = 1 << 16, n = 0;
-	char *b = malloc(cap);
-	size_t r;
-	while (b && (r = fread(b + n, 1, cap - n - 1, f)) > 0) {
-		n += r;
-		if (n + 1 == cap)
-			b = realloc(b, cap *= 2);
-	}
-	fclose(f);
-	if (b)
-		b[n] = '\0';
-	return b;
-}
-
-static void write_file(const char *path, const char *text)
-{
-	FILE *f = fopen(path, "w");
-	RTF_ASSERT(f);
-	fputs(text, f);
-	RTF_EQ_INT(fclose(f), 0);
-}
-
 /* Write YAML into the temp dir and `rtframe run` it into DIR; returns the status. */
 static int run_set(const char *name, const char *yaml, const char *extra, char *dir, size_t len)
 {
-	char cfg[512], cmd[2048];
-	snprintf(cfg, sizeof(cfg), "%s/%s.yaml", rtf_test_tmpdir(), name);
+	char cfg[512];
+	snprintf(cfg, sizeof(cfg), "%s.yaml", name);
 	snprintf(dir, len, "%s/%s", rtf_test_tmpdir(), name);
-	write_file(cfg, yaml);
-	snprintf(cmd, sizeof(cmd), "%s run %s --out %s --no-trace %s", rtf_test_rtframe(), cfg, dir,
-		 extra ? extra : "");
-	return rtf_test_run(cmd, out, sizeof(out));
+	return rtf_test_runf(out, sizeof(out), "%s run %s --out %s --no-trace %s", rtf_test_rtframe(),
+			     rtf_test_write_tmp(cfg, yaml), dir, extra ? extra : "");
+}
+
+/* The summary.json of run directory dir (malloc'd); the case fails without one. */
+static char *summary_of(const char *dir)
+{
+	char p[800];
+	snprintf(p, sizeof(p), "%s/summary.json", dir);
+	char *s = rtf_test_slurp(p, NULL);
+	if (!s)
+		rtf_test_fail(__FILE__, __LINE__, "no %s", p);
+	return s;
 }
 
 static int64_t summary_i64(const char *dir, const char *key)
 {
-	char p[800];
-	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *s = slurp(p);
-	RTF_ASSERT(s);
+	char *s = summary_of(dir);
 	char k[128];
 	snprintf(k, sizeof(k), "\"%s\":", key);
 	const char *q = strstr(s, k);
@@ -297,10 +276,7 @@ static bool instance_exists(const char *name)
 
 static void instance_of(const char *dir, char *name, size_t len)
 {
-	char p[800];
-	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *s = slurp(p);
-	RTF_ASSERT(s);
+	char *s = summary_of(dir);
 	const char *q = strstr(s, "\"instance\":\"");
 	RTF_ASSERT(q);
 	q += strlen("\"instance\":\"");
@@ -316,9 +292,7 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	char dir[600];
 	RTF_EQ_INT(run_set("why-rm", two_rm, NULL, dir, sizeof(dir)), 0);
 	RTF_HAS_STR(out, "why: misses: "); /* the verdict under the summary */
-	char p[800];
-	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *s = slurp(p);
+	char *s = summary_of(dir);
 	RTF_HAS_STR(s, "\"kernel_trace\":{\"mode\":\"auto\",\"recorded\":true");
 	RTF_HAS_STR(s, "\"environment\":{\"kernel\":");
 	RTF_HAS_STR(s, "\"sched_rt_runtime_us\":");
@@ -657,13 +631,10 @@ RTF_TEST(concurrent_runs_keep_separate_instances)
 	static const char yb[] = "name: why-b\nduration: 800ms\nscheduler: rm\ncpus: [0]\n"
 				 "tasks:\n  - name: beta\n    kind: load\n    period: 10ms\n"
 				 "    wcet: 1ms\n    load: {exec: 500us}\n";
-	char ca[600], cb[600], da[600], db[600], cmd[4096];
-	snprintf(ca, sizeof(ca), "%s/a.yaml", rtf_test_tmpdir());
-	snprintf(cb, sizeof(cb), "%s/b.yaml", rtf_test_tmpdir());
+	char da[600], db[600], cmd[4096];
+	const char *ca = rtf_test_write_tmp("a.yaml", ya), *cb = rtf_test_write_tmp("b.yaml", yb);
 	snprintf(da, sizeof(da), "%s/ra", rtf_test_tmpdir());
 	snprintf(db, sizeof(db), "%s/rb", rtf_test_tmpdir());
-	write_file(ca, ya);
-	write_file(cb, yb);
 	snprintf(cmd, sizeof(cmd),
 		 "%s run %s --out %s --no-trace --quiet & %s run %s --out %s --no-trace --quiet & "
 		 "wait %%1; a=$?; wait %%2; b=$?; exit $((a + b))",
@@ -691,10 +662,9 @@ RTF_TEST(no_instance_left_after_sigint_or_a_failed_run)
 	static const char y[] = "name: why-int\nduration: 20s\nscheduler: rm\ncpus: [0]\n"
 				"tasks:\n  - name: t\n    kind: load\n    period: 10ms\n"
 				"    wcet: 1ms\n    load: {exec: 200us}\n";
-	char cfg[600], dir[600], cmd[2048];
-	snprintf(cfg, sizeof(cfg), "%s/int.yaml", rtf_test_tmpdir());
+	char dir[600], cmd[2048];
+	const char *cfg = rtf_test_write_tmp("int.yaml", y);
 	snprintf(dir, sizeof(dir), "%s/rint", rtf_test_tmpdir());
-	write_file(cfg, y);
 	/* SIGINT once the run is under way (its summary says interrupted); exec'd
 	 * from here, since a shell's background job would ignore SIGINT */
 	pid_t pid = fork();
@@ -764,8 +734,7 @@ RTF_TEST(kernel_trace_off_fills_schedstat_columns)
 	snprintf(cmd, sizeof(cmd), "%s why %s --json", rtf_test_rtframe(), dir);
 	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
 	RTF_HAS_STR(out, "\"not_attributable\":[\"preempted\",\"blocked\",\"interferers\"]");
-	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *s = slurp(p);
+	char *s = summary_of(dir);
 	RTF_HAS_STR(s, "\"recorded\":false");
 	RTF_HAS_STR(s, "\"why_not\":\"--kernel-trace off\"");
 	free(s);
@@ -814,10 +783,7 @@ RTF_TEST(edf_budget_overruns_are_counted)
 				"    load: {exec: 200us}\n";
 	char dir[600];
 	RTF_EQ_INT(run_set("why-budget", y, "", dir, sizeof(dir)), 0);
-	char p[800];
-	snprintf(p, sizeof(p), "%s/summary.json", dir);
-	char *s = slurp(p);
-	RTF_ASSERT(s);
+	char *s = summary_of(dir);
 	/* one exhaustion per 20 ms period while a runs (25 in 500 ms), each signalled
 	 * once a tick finds a running again: at least one */
 	RTF_CMP_INT(task_i64(s, "a", "budget_overruns"), >=, 1);
