@@ -14,6 +14,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "fx_sim.h"
 #include "fx_taskset.h"
 #include "json_mini.h"
 #include "rtf_analysis.h"
@@ -24,48 +25,6 @@
 #include "rtf_test.h"
 #include "rtf_time.h"
 
-#define MS RTF_NS_PER_MS
-
-static void fx_make(struct fx *f, unsigned n, const double *C, const double *T, const double *D,
-		    unsigned ncpu, double duration_ms)
-{
-	fx_build(f, n, C, T, D, ncpu, duration_ms);
-}
-
-
-/* Simulate with records; fails the test on error. */
-static void simulate(struct fx *f, const char *sched, const struct rtf_sim_opts *o,
-		     struct rtf_recset *rs, struct rtf_sim_result *res, struct rtf_sim **keep)
-{
-	const struct rtf_sched_ops *ops = fx_assign(f, sched);
-	struct rtf_sim *sim = rtf_sim_create();
-	RTF_ASSERT(sim);
-	struct rtf_diag d = { .msg = "" };
-	rtf_recset_init(rs);
-	int rc = rtf_sim_exec(sim, &f->set, ops, o, rs, res, &d);
-	if (rc < 0)
-		rtf_test_fail(__FILE__, __LINE__, "simulate: %d %s", rc, d.msg);
-	*keep = sim;
-}
-
-static const struct rtf_record *rec(const struct rtf_recset *rs, unsigned task, int64_t job)
-{
-	for (size_t i = 0; i < rs->n; i++)
-		if (rs->rec[i].task == task && rs->rec[i].job == job)
-			return &rs->rec[i];
-	rtf_test_fail(__FILE__, __LINE__, "no record of task %u job %lld", task, (long long)job);
-}
-
-/* Assert one job: arrival, start, end (ms) and cpu. */
-#define JOB(rs, task, job, arr, st, end, cpu_)                                  \
-	do {                                                                     \
-		const struct rtf_record *r_ = rec(rs, task, job);                \
-		RTF_EQ_INT(r_->arrival_ns, (int64_t)((arr) * MS));               \
-		RTF_EQ_INT(r_->start_ns, (int64_t)((st) * MS));                  \
-		RTF_EQ_INT(r_->end_ns, (int64_t)((end) * MS));                   \
-		RTF_EQ_INT(r_->cpu, cpu_);                                       \
-	} while (0)
-
 /* RM on T = 4, 6, C = 2, 3 (U = 1), 12 ms:
  *   0-2 t1#0 | 2-4 t2#0 | 4-6 t1#1 preempts t2#0 (1 left) | 6-7 t2#0 ends at 7 > 6: miss
  *   t2#1 (arrived 6) starts 7 | 8-10 t1#2 preempts it | 10-12 t2#1 ends at 12 = deadline. */
@@ -73,12 +32,11 @@ RTF_TEST(rm_schedule_misses)
 {
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 4, 6 };
-	fx_make(&f, 2, C, T, NULL, 1, 12);
+	fx_build(&f, 2, C, T, NULL, 1, 12);
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	RTF_EQ_INT(rs.n, 5);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 0, 1, 4, 4, 6, 0);
@@ -93,8 +51,8 @@ RTF_TEST(rm_schedule_misses)
 	RTF_EQ_INT(res.preemptions, 2);
 	RTF_EQ_INT(res.task[1].max_response_ns, 7 * MS);
 	RTF_EQ_INT(res.first_miss_ns, 6 * MS);
-	RTF_EQ_INT(rec(&rs, 1, 0)->exec_ns, 3 * MS);
-	RTF_EQ_INT(rec(&rs, 1, 0)->deadline_ns, 6 * MS);
+	RTF_EQ_INT(fx_rec(&rs, 1, 0)->exec_ns, 3 * MS);
+	RTF_EQ_INT(fx_rec(&rs, 1, 0)->deadline_ns, 6 * MS);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 }
@@ -106,12 +64,11 @@ RTF_TEST(edf_schedule_full_utilization)
 {
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 4, 6 };
-	fx_make(&f, 2, C, T, NULL, 1, 12);
+	fx_build(&f, 2, C, T, NULL, 1, 12);
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "edf", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "edf", &o, &rs, &res);
 	RTF_EQ_INT(rs.n, 5);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 2, 5, 0);
@@ -123,9 +80,9 @@ RTF_TEST(edf_schedule_full_utilization)
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 	/* and over 100 hyperperiods: still no miss, every job ran */
-	fx_make(&f, 2, C, T, NULL, 1, 1200);
+	fx_build(&f, 2, C, T, NULL, 1, 1200);
 	o.duration_ns = 0;
-	simulate(&f, "edf", &o, &rs, &res, &sim);
+	sim = fx_simulate(&f, "edf", &o, &rs, &res);
 	RTF_EQ_INT(res.jobs, 300 + 200);
 	RTF_EQ_INT(res.misses, 0);
 	rtf_recset_free(&rs);
@@ -140,12 +97,11 @@ RTF_TEST(edf_constrained_miss_matches_qpa)
 {
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 4, 6 }, D[] = { 3, 5 };
-	fx_make(&f, 2, C, T, D, 1, 12);
+	fx_build(&f, 2, C, T, D, 1, 12);
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "edf", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "edf", &o, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 2, 5, 0);
 	JOB(&rs, 0, 1, 4, 5, 7, 0);
@@ -165,13 +121,12 @@ RTF_TEST(global_edf_migration)
 {
 	struct fx f;
 	double C[] = { 2, 4, 3 }, T[] = { 10, 10, 10 }, D[] = { 10, 10, 5 };
-	fx_make(&f, 3, C, T, D, 2, 10);
+	fx_build(&f, 3, C, T, D, 2, 10);
 	f.tasks[2].offset_ns = 1 * MS;
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "edf", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "edf", &o, &rs, &res);
 	RTF_EQ_INT(rs.n, 3);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 5, 0);
@@ -189,15 +144,14 @@ RTF_TEST(partitioned_rm)
 {
 	struct fx f;
 	double C[] = { 2, 3, 9 }, T[] = { 4, 6, 10 };
-	fx_make(&f, 3, C, T, NULL, 2, 12);
+	fx_build(&f, 3, C, T, NULL, 2, 12);
 	f.tasks[0].cpu = 0;
 	f.tasks[1].cpu = 0;
 	f.tasks[2].cpu = 1;
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	JOB(&rs, 1, 0, 0, 2, 7, 0);
 	JOB(&rs, 2, 0, 0, 0, 9, 1);
 	JOB(&rs, 2, 1, 10, 10, 19, 1); /* released before 12, drained after */
@@ -217,19 +171,18 @@ RTF_TEST(llf_schedule)
 {
 	struct fx f;
 	double C[] = { 1, 5 }, T[] = { 100, 100 }, D[] = { 4, 6 };
-	fx_make(&f, 2, C, T, D, 1, 10);
+	fx_build(&f, 2, C, T, D, 1, 10);
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "llf", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "llf", &o, &rs, &res);
 	JOB(&rs, 0, 0, 0, 2, 3, 0);
 	JOB(&rs, 1, 0, 0, 0, 6, 0);
 	RTF_EQ_INT(res.task[1].preemptions, 1);
 	RTF_EQ_INT(res.misses, 0);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
-	simulate(&f, "edf", &o, &rs, &res, &sim);
+	sim = fx_simulate(&f, "edf", &o, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 1, 0);
 	JOB(&rs, 1, 0, 0, 1, 6, 0);
 	rtf_recset_free(&rs);
@@ -242,12 +195,11 @@ RTF_TEST(llf_no_thrashing)
 {
 	struct fx f;
 	double C[] = { 2, 3, 1.5 }, T[] = { 5, 7, 11 };
-	fx_make(&f, 3, C, T, NULL, 1, 5 * 7 * 11 * 4);
+	fx_build(&f, 3, C, T, NULL, 1, 5 * 7 * 11 * 4);
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "llf", &o, &rs, &res, &sim); /* U = 0.4 + 0.4286 + 0.136 = 0.965 */
+	struct rtf_sim *sim = fx_simulate(&f, "llf", &o, &rs, &res); /* U = 0.4 + 0.4286 + 0.136 = 0.965 */
 	RTF_EQ_INT(res.misses, 0);
 	RTF_CMP_INT(res.events, <, 6 * res.jobs);
 	rtf_recset_free(&rs);
@@ -268,13 +220,12 @@ RTF_TEST(overrun_skip_and_continue)
 {
 	struct fx f;
 	double C[] = { 3, 3 }, T[] = { 4, 6 };
-	fx_make(&f, 2, C, T, NULL, 1, 12);
+	fx_build(&f, 2, C, T, NULL, 1, 12);
 	f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
 	struct rtf_sim_opts o = { 0 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	JOB(&rs, 1, 0, 0, 3, 12, 0);
 	RTF_EQ_INT(rs.n, 4);
 	RTF_EQ_INT(res.task[1].skipped, 1);
@@ -283,9 +234,9 @@ RTF_TEST(overrun_skip_and_continue)
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 
-	fx_make(&f, 2, C, T, NULL, 1, 13);
+	fx_build(&f, 2, C, T, NULL, 1, 13);
 	f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	RTF_EQ_INT(res.task[1].skipped, 1);
 	RTF_EQ_INT(res.task[1].dropped, 0);
 	JOB(&rs, 0, 3, 12, 12, 15, 0);
@@ -293,8 +244,8 @@ RTF_TEST(overrun_skip_and_continue)
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 
-	fx_make(&f, 2, C, T, NULL, 1, 12);
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	fx_build(&f, 2, C, T, NULL, 1, 12);
+	sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	RTF_EQ_INT(rs.n, 4);
 	RTF_EQ_INT(res.task[1].skipped, 1);
 	RTF_EQ_INT(res.task[1].dropped, 1);
@@ -302,8 +253,8 @@ RTF_TEST(overrun_skip_and_continue)
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 
-	fx_make(&f, 2, C, T, NULL, 1, 13);
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	fx_build(&f, 2, C, T, NULL, 1, 13);
+	sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	JOB(&rs, 1, 1, 6, 15, 18, 0);
 	RTF_EQ_INT(res.task[1].skipped, 1);
 	RTF_EQ_INT(res.task[1].dropped, 1);
@@ -331,7 +282,7 @@ RTF_TEST(records_by_task_same_records_sorted)
 	for (unsigned k = 0; k < 3; k++)
 		for (unsigned ncpu = 1; ncpu <= 2; ncpu++) {
 			struct fx f;
-			fx_make(&f, 3, C, T, NULL, ncpu, 61);
+			fx_build(&f, 3, C, T, NULL, ncpu, 61);
 			f.tasks[0].on_overrun = RTF_OVERRUN_SKIP;
 			if (ncpu == 2) { /* overload two CPUs too */
 				f.tasks[0].wcet_ns = 6 * MS;
@@ -342,8 +293,8 @@ RTF_TEST(records_by_task_same_records_sorted)
 			struct rtf_recset rs, rb;
 			struct rtf_sim_result res, resb;
 			struct rtf_sim *sim, *simb;
-			simulate(&f, scheds[k], &o, &rs, &res, &sim);
-			simulate(&f, scheds[k], &ob, &rb, &resb, &simb);
+			sim = fx_simulate(&f, scheds[k], &o, &rs, &res);
+			simb = fx_simulate(&f, scheds[k], &ob, &rb, &resb);
 			RTF_CMP_INT(res.task[0].skipped, >, 0); /* the first task's room has gaps */
 			/* the result says which order the records are in */
 			RTF_EQ_INT(res.records_by_task, false);
@@ -367,11 +318,10 @@ static void exec_times(struct fx *f, uint64_t seed, int64_t *out, size_t n_out, 
 	struct rtf_sim_opts o = { .etm = RTF_ETM_UNIFORM, .seed = seed };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(f, "edf", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(f, "edf", &o, &rs, &res);
 	size_t k = 0;
 	for (int64_t j = 0; k < n_out; j++, k++)
-		out[k] = rec(&rs, task, j)->exec_ns;
+		out[k] = fx_rec(&rs, task, j)->exec_ns;
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 }
@@ -380,7 +330,7 @@ RTF_TEST(uniform_etm_seeded_per_task)
 {
 	struct fx f;
 	double C[] = { 2, 3, 1 }, T[] = { 10, 15, 30 };
-	fx_make(&f, 2, C, T, NULL, 1, 300);
+	fx_build(&f, 2, C, T, NULL, 1, 300);
 	f.tasks[0].bcet_ns = 1 * MS;
 	f.tasks[1].bcet_ns = 3 * MS / 2;
 	int64_t a[20], b[20], c[20];
@@ -397,7 +347,7 @@ RTF_TEST(uniform_etm_seeded_per_task)
 	exec_times(&f, 8, c, 20, 0);
 	RTF_ASSERT(memcmp(a, c, sizeof(a)) != 0);
 	/* a third task does not change t1's stream (per-task streams by name) */
-	fx_make(&f, 3, C, T, NULL, 1, 300);
+	fx_build(&f, 3, C, T, NULL, 1, 300);
 	f.tasks[0].bcet_ns = 1 * MS;
 	f.tasks[1].bcet_ns = 3 * MS / 2;
 	f.tasks[2].bcet_ns = 1 * MS / 2;
@@ -419,12 +369,11 @@ RTF_TEST(trace_etm_resamples_measured_times)
 	}
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 10, 15 };
-	fx_make(&f, 2, C, T, NULL, 1, 1000);
+	fx_build(&f, 2, C, T, NULL, 1, 1000);
 	struct rtf_sim_opts o = { .etm = RTF_ETM_TRACE, .trace = &tr, .seed = 3 };
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim;
-	simulate(&f, "rm", &o, &rs, &res, &sim);
+	struct rtf_sim *sim = fx_simulate(&f, "rm", &o, &rs, &res);
 	int seen[3] = { 0 };
 	for (size_t i = 0; i < rs.n; i++) {
 		const struct rtf_record *r = &rs.rec[i];
@@ -458,7 +407,7 @@ RTF_TEST(bad_input_is_refused)
 {
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 10, 15 };
-	fx_make(&f, 2, C, T, NULL, 1, 100);
+	fx_build(&f, 2, C, T, NULL, 1, 100);
 	const struct rtf_sched_ops *ops = fx_assign(&f, "rm");
 	struct rtf_sim *sim = rtf_sim_create();
 	struct rtf_sim_result res;
@@ -492,7 +441,7 @@ RTF_TEST(stop_conditions)
 {
 	struct fx f;
 	double C[] = { 2, 3 }, T[] = { 4, 6 };
-	fx_make(&f, 2, C, T, NULL, 1, 1000);
+	fx_build(&f, 2, C, T, NULL, 1, 1000);
 	const struct rtf_sched_ops *rm = fx_assign(&f, "rm");
 	struct rtf_sim *sim = rtf_sim_create();
 	struct rtf_sim_result res;
@@ -504,7 +453,7 @@ RTF_TEST(stop_conditions)
 	RTF_EQ_INT(res.first_miss_ns, 6 * MS);
 	/* C = 1, 1.5: the synchronous busy period is 1 + 1.5 = 2.5 */
 	double C2[] = { 1, 1.5 };
-	fx_make(&f, 2, C2, T, NULL, 1, 1000);
+	fx_build(&f, 2, C2, T, NULL, 1, 1000);
 	rm = fx_assign(&f, "rm");
 	struct rtf_sim_opts o2 = { .stop_at_idle = true };
 	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, rm, &o2, NULL, &res, &d), 0);
@@ -542,7 +491,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 				T[i] = (double)g[i].T / MS;
 				D[i] = (double)g[i].D / MS;
 			}
-			fx_make(&f, 6, C, T, D, 1, 1e5); /* releases during 100 s */
+			fx_build(&f, 6, C, T, D, 1, 1e5); /* releases during 100 s */
 			for (int i = 0; i < 6; i++) { /* exact ns, not via double ms */
 				f.tasks[i].wcet_ns = g[i].C;
 				f.tasks[i].period_ns = g[i].T;
@@ -571,7 +520,7 @@ RTF_TEST(simulation_agrees_with_analysis)
 			rm_no += !rta;
 			if (sim_ok && rta)
 				for (unsigned i = 0; i < 6; i++)
-					RTF_EQ_INT(rec(&rs, i, 0)->end_ns, R[i]); /* critical instant */
+					RTF_EQ_INT(fx_rec(&rs, i, 0)->end_ns, R[i]); /* critical instant */
 			rtf_recset_free(&rs);
 			fx_assign(&f, "edf");
 			int qpa = rtf_qpa(6, Cs, Ts, Ds, 0, NULL, NULL);
@@ -594,16 +543,8 @@ RTF_TEST(simulation_agrees_with_analysis)
 
 static char out[1 << 16];
 
-static int sh(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int sh(const char *fmt, ...)
-{
-	char cmd[4096];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(cmd, sizeof(cmd), fmt, ap);
-	va_end(ap);
-	return rtf_test_run(cmd, out, sizeof(out));
-}
+/* a command line, its output into out */
+#define sh(...) rtf_test_runf(out, sizeof(out), __VA_ARGS__)
 
 static char *slurp(const char *path)
 {

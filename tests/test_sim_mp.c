@@ -10,47 +10,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fx_sim.h"
 #include "fx_taskset.h"
 #include "rtf_analysis.h"
 #include "rtf_sched.h"
 #include "rtf_sim.h"
 #include "rtf_test.h"
 #include "rtf_time.h"
-
-#define MS RTF_NS_PER_MS
-
-static struct rtf_sim *simulate(struct fx *f, const char *sched, struct rtf_recset *rs,
-				struct rtf_sim_result *res)
-{
-	const struct rtf_sched_ops *ops = fx_assign(f, sched);
-	struct rtf_sim *sim = rtf_sim_create();
-	RTF_ASSERT(sim);
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_sim_opts o = { 0 };
-	rtf_recset_init(rs);
-	int rc = rtf_sim_exec(sim, &f->set, ops, &o, rs, res, &d);
-	if (rc < 0)
-		rtf_test_fail(__FILE__, __LINE__, "simulate: %d %s", rc, d.msg);
-	return sim;
-}
-
-static const struct rtf_record *rec(const struct rtf_recset *rs, unsigned task, int64_t job)
-{
-	for (size_t i = 0; i < rs->n; i++)
-		if (rs->rec[i].task == task && rs->rec[i].job == job)
-			return &rs->rec[i];
-	rtf_test_fail(__FILE__, __LINE__, "no record of task %u job %lld", task, (long long)job);
-}
-
-/* One job: arrival, start, end (ms) and the cpu it ended on. */
-#define JOB(rs, task, job, arr, st, end, cpu_)                                  \
-	do {                                                                     \
-		const struct rtf_record *r_ = rec(rs, task, job);                \
-		RTF_EQ_INT(r_->arrival_ns, (int64_t)((arr) * MS));               \
-		RTF_EQ_INT(r_->start_ns, (int64_t)((st) * MS));                  \
-		RTF_EQ_INT(r_->end_ns, (int64_t)((end) * MS));                   \
-		RTF_EQ_INT(r_->cpu, cpu_);                                       \
-	} while (0)
 
 /* Dhall's effect under global EDF: C = 2, 2, 9, T = D = 10. Equal deadlines go by
  * task order: t1, t2 take cpu 0 and 1 in 0-2, t3 gets cpu 0 at 2 and ends at 11 > 10. */
@@ -61,7 +27,7 @@ RTF_TEST(global_edf_dhall)
 	fx_build(&f, 3, C, T, NULL, 2, 10);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "edf", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "edf", NULL, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 2, 1);
 	JOB(&rs, 2, 0, 0, 2, 11, 0);
@@ -83,7 +49,7 @@ RTF_TEST(global_fp_vs_global_edf)
 	fx_build(&f, 3, C, T, NULL, 2, 10);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "gfp", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "gfp", NULL, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 2, 1);
 	JOB(&rs, 2, 0, 0, 2, 8, 0);
@@ -96,7 +62,7 @@ RTF_TEST(global_fp_vs_global_edf)
 	rtf_sim_destroy(sim);
 
 	fx_build(&f, 3, C, T, NULL, 2, 10);
-	sim = simulate(&f, "edf", &rs, &res);
+	sim = fx_simulate(&f, "edf", NULL, &rs, &res);
 	JOB(&rs, 2, 0, 0, 2, 6, 0);
 	JOB(&rs, 0, 1, 5, 5, 7, 1);
 	JOB(&rs, 1, 1, 5, 6, 8, 0);
@@ -117,7 +83,7 @@ RTF_TEST(partitioned_edf_first_fit)
 	fx_build(&f, 3, C, T, NULL, 2, 4);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "pedf", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "pedf", NULL, &rs, &res);
 	RTF_EQ_INT(f.tasks[0].as.cpu, 0);
 	RTF_EQ_INT(f.tasks[1].as.cpu, 1);
 	RTF_EQ_INT(f.tasks[2].as.cpu, 0);
@@ -161,7 +127,7 @@ RTF_TEST(partitioned_fp_worst_fit)
 	f.set.partition = "worst-fit";
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "rm", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "rm", NULL, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 2, 0, 0, 2, 3, 0);
 	JOB(&rs, 0, 1, 4, 4, 6, 0);
@@ -188,7 +154,7 @@ RTF_TEST(edzl_schedules_a_dhall_set_global_edf_misses)
 	fx_build(&f, 3, C, T, NULL, 2, 11);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "edf", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "edf", NULL, &rs, &res);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 2, 1);
 	JOB(&rs, 2, 0, 0, 2, 12, 0);
@@ -197,7 +163,7 @@ RTF_TEST(edzl_schedules_a_dhall_set_global_edf_misses)
 	rtf_sim_destroy(sim);
 
 	fx_build(&f, 3, C, T, NULL, 2, 11);
-	sim = simulate(&f, "edzl", &rs, &res);
+	sim = fx_simulate(&f, "edzl", NULL, &rs, &res);
 	RTF_EQ_INT(rs.n, 5);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 3, 0);
@@ -214,13 +180,13 @@ RTF_TEST(edzl_schedules_a_dhall_set_global_edf_misses)
 
 	/* over the hyperperiod (110 ms): no miss under edzl, h misses under edf */
 	fx_build(&f, 3, C, T, NULL, 2, 110);
-	sim = simulate(&f, "edzl", &rs, &res);
+	sim = fx_simulate(&f, "edzl", NULL, &rs, &res);
 	RTF_EQ_INT(res.jobs, 32);
 	RTF_EQ_INT(res.misses, 0);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 	fx_build(&f, 3, C, T, NULL, 2, 110);
-	sim = simulate(&f, "edf", &rs, &res);
+	sim = fx_simulate(&f, "edf", NULL, &rs, &res);
 	RTF_CMP_INT(res.task[2].misses, >, 0);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
@@ -236,7 +202,7 @@ RTF_TEST(edzl_promotes_at_release_when_laxity_is_zero)
 	fx_build(&f, 2, C, T, NULL, 1, 1);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "edzl", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "edzl", NULL, &rs, &res);
 	JOB(&rs, 1, 0, 0, 0, 3, 0);
 	JOB(&rs, 0, 0, 0, 3, 4, 0);
 	RTF_EQ_INT(res.task[0].misses, 1);
@@ -340,7 +306,7 @@ RTF_TEST(pd2_schedules_full_utilization_in_quanta)
 	fx_build(&f, 3, C, T, NULL, 2, 3);
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "pd2", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "pd2", NULL, &rs, &res);
 	RTF_EQ_INT(rs.n, 3);
 	JOB(&rs, 0, 0, 0, 0, 2, 0);
 	JOB(&rs, 1, 0, 0, 0, 3, 0);
@@ -356,13 +322,13 @@ RTF_TEST(pd2_schedules_full_utilization_in_quanta)
 	rtf_sim_destroy(sim);
 
 	fx_build(&f, 3, C, T, NULL, 2, 30);
-	sim = simulate(&f, "pd2", &rs, &res);
+	sim = fx_simulate(&f, "pd2", NULL, &rs, &res);
 	RTF_EQ_INT(res.jobs, 30);
 	RTF_EQ_INT(res.misses, 0);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 	fx_build(&f, 3, C, T, NULL, 2, 30);
-	sim = simulate(&f, "edf", &rs, &res);
+	sim = fx_simulate(&f, "edf", NULL, &rs, &res);
 	JOB(&rs, 2, 0, 0, 2, 4, 0);
 	RTF_CMP_INT(res.misses, >, 0);
 	rtf_recset_free(&rs);
@@ -400,14 +366,14 @@ RTF_TEST(pd2_offsets_and_light_tasks)
 	f.tasks[0].offset_ns = 2 * MS;
 	struct rtf_recset rs;
 	struct rtf_sim_result res;
-	struct rtf_sim *sim = simulate(&f, "pd2", &rs, &res);
+	struct rtf_sim *sim = fx_simulate(&f, "pd2", NULL, &rs, &res);
 	JOB(&rs, 1, 0, 0, 0, 3, 0);
 	JOB(&rs, 0, 0, 2, 3, 4, 0);
 	rtf_recset_free(&rs);
 	rtf_sim_destroy(sim);
 	fx_build(&f, 2, C, T, NULL, 1, 40);
 	f.tasks[0].offset_ns = 2 * MS;
-	sim = simulate(&f, "pd2", &rs, &res);
+	sim = fx_simulate(&f, "pd2", NULL, &rs, &res);
 	RTF_EQ_INT(res.misses, 0);
 	RTF_EQ_INT(res.jobs, 20);
 	rtf_recset_free(&rs);
@@ -503,16 +469,8 @@ RTF_TEST(edzl_and_pd2_refuse_sets_for_the_body_simulator)
 
 static char out[1 << 16];
 
-static int sh(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int sh(const char *fmt, ...)
-{
-	char cmd[4096];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(cmd, sizeof(cmd), fmt, ap);
-	va_end(ap);
-	return rtf_test_run(cmd, out, sizeof(out));
-}
+/* a command line, its output into out */
+#define sh(...) rtf_test_runf(out, sizeof(out), __VA_ARGS__)
 
 /* edzl and pd2 simulate; run (and compare, which runs) refuse them before anything
  * starts, naming the scheduler and the line of `scheduler:`, exit 2. */

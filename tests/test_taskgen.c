@@ -205,16 +205,8 @@ RTF_TEST(periods_and_method_parse)
 
 static char out[1 << 16];
 
-static int sh(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static int sh(const char *fmt, ...)
-{
-	char cmd[4096];
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(cmd, sizeof(cmd), fmt, ap);
-	va_end(ap);
-	return rtf_test_run(cmd, out, sizeof(out));
-}
+/* a command line, its output into out */
+#define sh(...) rtf_test_runf(out, sizeof(out), __VA_ARGS__)
 
 RTF_TEST(cli_taskgen_file_loads)
 {
