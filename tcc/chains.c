@@ -15,6 +15,7 @@
 
 #include <errno.h>
 #include <inttypes.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -80,47 +81,44 @@ static int task_load(const struct rtf_recset *rs, const char *name, int origin_c
 	return 0;
 }
 
+/* The binary search the three look-ups below share: the first index of a[0..n),
+ * sorted by key, whose key is > v (past: true) or >= v (past: false); n when none. */
+enum ch_key { KEY_START, KEY_END, KEY_JOB };
+static size_t first_from(const struct ch_job *a, size_t n, enum ch_key key, int64_t v, bool past)
+{
+	size_t lo = 0, hi = n;
+	while (lo < hi) {
+		size_t mid = lo + (hi - lo) / 2;
+		int64_t k = key == KEY_START ? a[mid].start : key == KEY_END ? a[mid].end : a[mid].job;
+		if (k < v || (past && k == v))
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
 /* The job with the latest end <= at, or NULL. */
 static const struct ch_job *latest_before(const struct ch_task *t, int64_t at)
 {
-	size_t lo = 0, hi = t->n; /* first index with end > at */
-	while (lo < hi) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->by_end[mid].end <= at)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	return lo ? &t->by_end[lo - 1] : NULL;
+	size_t i = first_from(t->by_end, t->n, KEY_END, at, true);
+	return i ? &t->by_end[i - 1] : NULL;
 }
 
 /* The job of t that started at s, or NULL (a task's starts increase with its job
- * numbers: its jobs run one after the other on its thread). */
+ * numbers: its jobs run one after the other on its thread, so by_job is sorted by
+ * start, too). */
 static const struct ch_job *started_at(const struct ch_task *t, int64_t s)
 {
-	size_t lo = 0, hi = t->n; /* first index with start >= s */
-	while (lo < hi) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->by_job[mid].start < s)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	return lo < t->n && t->by_job[lo].start == s ? &t->by_job[lo] : NULL;
+	size_t i = first_from(t->by_job, t->n, KEY_START, s, false);
+	return i < t->n && t->by_job[i].start == s ? &t->by_job[i] : NULL;
 }
 
 /* The job that ran just before job number `job` of t, or NULL. */
 static const struct ch_job *pred_of(const struct ch_task *t, int64_t job)
 {
-	size_t lo = 0, hi = t->n; /* first index with job >= job */
-	while (lo < hi) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (t->by_job[mid].job < job)
-			lo = mid + 1;
-		else
-			hi = mid;
-	}
-	return lo ? &t->by_job[lo - 1] : NULL;
+	size_t i = first_from(t->by_job, t->n, KEY_JOB, job, false);
+	return i ? &t->by_job[i - 1] : NULL;
 }
 
 int rtf_chain_compute_ex(const struct rtf_recset *rs, const char *const *tasks,
