@@ -86,6 +86,12 @@ bool rtf_summary_unschedulable(const struct rtf_taskset *assigned,
 void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 		       const struct rtf_taskset *set, const struct rtf_recset *rs);
 
+/* One distribution as summary.json writes it: `,"KEY":{"min","p50","p90","p99","max"
+ * (ns, integers),"mean"}`, or `,"KEY":null` when has is false (no samples). */
+void rtf_summary_dist_json(FILE *out, const char *key, const struct rtf_dist *d, bool has);
+/* The console's "p50/p99/max" of a distribution (human durations), "-" when has is
+ * false. */
+void rtf_summary_dist_triple(char *buf, size_t len, const struct rtf_dist *d, bool has);
 
 /* Cause-effect chains (summary_chains.c, tcc/rtf_chains.h); each does nothing for a
  * set without chains. summary.json "chains": {NAME: {"tasks", "deadline_ns" (null

@@ -144,7 +144,7 @@ static bool is_overloaded(const struct rtf_summary_meta *meta, const struct task
 	return util > (double)ncpu || mutil > (double)ncpu || meta->unschedulable;
 }
 
-static void json_dist(FILE *out, const char *key, const struct rtf_dist *d, bool has)
+void rtf_summary_dist_json(FILE *out, const char *key, const struct rtf_dist *d, bool has)
 {
 	fprintf(out, ",\"%s\":", key);
 	if (!has) {
@@ -236,9 +236,9 @@ int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
 			",\"dropped_at_end\":%" PRIu64,
 			t->period_ns, t->deadline_ns, t->wcet_ns, t->offset_ns, t->as.cpu, s->util,
 			s->mutil, s->jobs, s->misses, s->late, s->skipped, s->dropped);
-		json_dist(out, "exec", &s->st.exec, s->has);
-		json_dist(out, "response", &s->st.response, s->has);
-		json_dist(out, "latency", &s->st.latency, s->has);
+		rtf_summary_dist_json(out, "exec", &s->st.exec, s->has);
+		rtf_summary_dist_json(out, "response", &s->st.response, s->has);
+		rtf_summary_dist_json(out, "latency", &s->st.latency, s->has);
 		if (!s->has && !(s->counted && s->st.jobs) && s->skipped == 0 && !s->runaway)
 			fputs(",\"hrts\":null", out);
 		else
@@ -257,7 +257,7 @@ int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
 	return ferror(out) ? -EIO : 0;
 }
 
-static void triple(char *buf, size_t len, const struct rtf_dist *d, bool has)
+void rtf_summary_dist_triple(char *buf, size_t len, const struct rtf_dist *d, bool has)
 {
 	if (!has) {
 		snprintf(buf, len, "-");
@@ -331,9 +331,9 @@ void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 	for (unsigned i = 0; i < set->n_tasks; i++) {
 		const struct task_sum *s = &ts[i];
 		char e[64], r[64], l[64];
-		triple(e, sizeof(e), &s->st.exec, s->has);
-		triple(r, sizeof(r), &s->st.response, s->has);
-		triple(l, sizeof(l), &s->st.latency, s->has);
+		rtf_summary_dist_triple(e, sizeof(e), &s->st.exec, s->has);
+		rtf_summary_dist_triple(r, sizeof(r), &s->st.response, s->has);
+		rtf_summary_dist_triple(l, sizeof(l), &s->st.latency, s->has);
 		const char *h = !s->has && !(s->counted && s->st.jobs) && !s->skipped && !s->runaway
 					? "-"
 				: s->misses == 0 ? "yes"

@@ -10,26 +10,12 @@
 
 #include <errno.h>
 #include <inttypes.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "rtf_chains.h"
 #include "rtf_json.h"
 #include "rtf_time.h"
-
-static void dist(FILE *out, const char *key, const struct rtf_dist *d, bool has)
-{
-	fprintf(out, ",\"%s\":", key);
-	if (!has) {
-		fputs("null", out);
-		return;
-	}
-	fprintf(out,
-		"{\"min\":%" PRId64 ",\"p50\":%" PRId64 ",\"p90\":%" PRId64 ",\"p99\":%" PRId64
-		",\"max\":%" PRId64 ",\"mean\":%.17g}",
-		d->min, d->p50, d->p90, d->p99, d->max, isfinite(d->mean) ? d->mean : 0.0);
-}
 
 int rtf_summary_chains_json(FILE *out, const struct rtf_taskset *set,
 			    const struct rtf_recset *rs)
@@ -62,26 +48,13 @@ int rtf_summary_chains_json(FILE *out, const struct rtf_taskset *set,
 			fprintf(out, ",\"misses\":%zu", r[c].misses);
 		else
 			fputs(",\"misses\":null", out);
-		dist(out, "age", &r[c].age, r[c].n > 0);
-		dist(out, "reaction", &r[c].reaction, r[c].n_reaction > 0);
+		rtf_summary_dist_json(out, "age", &r[c].age, r[c].n > 0);
+		rtf_summary_dist_json(out, "reaction", &r[c].reaction, r[c].n_reaction > 0);
 		fputc('}', out);
 	}
 	fputc('}', out);
 	rtf_chains_free(r, set->n_chains);
 	return ferror(out) ? -EIO : 0;
-}
-
-static void triple(char *buf, size_t len, const struct rtf_dist *d, bool has)
-{
-	if (!has) {
-		snprintf(buf, len, "-");
-		return;
-	}
-	char a[16], b[16], c[16];
-	rtf_duration_human(d->p50, a, sizeof(a));
-	rtf_duration_human(d->p99, b, sizeof(b));
-	rtf_duration_human(d->max, c, sizeof(c));
-	snprintf(buf, len, "%s/%s/%s", a, b, c);
 }
 
 void rtf_summary_chains_print(FILE *out, const struct rtf_taskset *set,
@@ -105,8 +78,8 @@ void rtf_summary_chains_print(FILE *out, const struct rtf_taskset *set,
 	for (unsigned c = 0; c < set->n_chains; c++) {
 		const struct rtf_chain *ch = &set->chains[c];
 		char a[64], re[64], miss[24] = "-", tasks[256];
-		triple(a, sizeof(a), &r[c].age, r[c].n > 0);
-		triple(re, sizeof(re), &r[c].reaction, r[c].n_reaction > 0);
+		rtf_summary_dist_triple(a, sizeof(a), &r[c].age, r[c].n > 0);
+		rtf_summary_dist_triple(re, sizeof(re), &r[c].reaction, r[c].n_reaction > 0);
 		if (ch->deadline_ns)
 			snprintf(miss, sizeof(miss), "%zu", r[c].misses);
 		size_t o = 0;
