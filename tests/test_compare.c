@@ -26,10 +26,15 @@ static const char *be(void)
 
 static int rtframe(const char *args)
 {
-	char cmd[8192];
-	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' %s%s", rtf_test_srcdir(), rtf_test_rtframe(),
-		 args, be());
-	return rtf_test_run(cmd, out, sizeof(out));
+	return rtf_test_cli(out, sizeof(out), "%s%s", args, be());
+}
+
+/* rtframe(args), which must exit 0 */
+static void rtframe_ok(const char *args)
+{
+	int rc = rtframe(args);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
 }
 
 static bool exists(const char *path)
@@ -50,6 +55,13 @@ static char *slurp(const char *path)
 	return buf;
 }
 
+/* The JSON file at path into o, or fail naming it. */
+static void json_file(const char *path, struct jm *o)
+{
+	if (!jm_parse(slurp(path), o))
+		rtf_test_fail(__FILE__, __LINE__, "%s is not JSON", path);
+}
+
 static int count_lines(const char *text)
 {
 	int n = 0;
@@ -68,6 +80,18 @@ static const char *const new_cols[] = {
 };
 #define N_NEW_COLS ((int)(sizeof(new_cols) / sizeof(new_cols[0])))
 
+/* In the CSV line [p, e), where its last n fields begin: at the comma before them, or
+ * at p when the line has no more than n. */
+static const char *fields_back(const char *p, const char *e, int n)
+{
+	const char *q = e;
+	for (int k = 0; k < n && q > p; k++)
+		do
+			q--;
+		while (q > p && *q != ',');
+	return q;
+}
+
 /* csv with the last N_NEW_COLS fields of every line cut off (what older readers
  * see), so the checks of the older columns hold as they were written. */
 static const char *csv_older(const char *csv)
@@ -78,11 +102,7 @@ static const char *csv_older(const char *csv)
 		const char *e = strchr(p, '\n');
 		if (!e)
 			e = p + strlen(p);
-		const char *cut = e;
-		for (int k = 0; k < N_NEW_COLS && cut > p; k++)
-			do
-				cut--;
-			while (cut > p && *cut != ',');
+		const char *cut = fields_back(p, e, N_NEW_COLS);
 		if (n + (size_t)(cut - p) + 2 >= sizeof(buf))
 			rtf_test_fail(__FILE__, __LINE__, "CSV too long");
 		memcpy(buf + n, p, (size_t)(cut - p));
@@ -144,9 +164,7 @@ RTF_TEST(compare_rm_edf_table_csv_json)
 	snprintf(args, sizeof(args),
 		 "compare tests/data/tcc/compare.yaml --schedulers rm,edf --duration 500ms "
 		 "--no-trace --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	/* the table: a header and a row per scheduler and task */
 	RTF_HAS_STR(out, "scheduler");
 	RTF_HAS_STR(out, "e_GCS,G");
@@ -186,8 +204,7 @@ RTF_TEST(compare_rm_edf_table_csv_json)
 	/* compare.json */
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm o;
-	if (!jm_parse(slurp(p), &o))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &o);
 	RTF_EQ_INT(jm_get(&o, "file_version")->num, 1);
 	struct jm *s = jm_get(&o, "schedulers");
 	RTF_ASSERT(s && s->t == JM_ARR);
@@ -251,14 +268,8 @@ static void csv_tail(const char *csv, const char *prefix, int n, char *buf, size
 	if (!p)
 		rtf_test_fail(__FILE__, __LINE__, "no CSV row starting %s", prefix);
 	p++;
-	const char *e = strchr(p, '\n');
-	while (e > p && *--e != ',') /* drop the metric column */
-		;
-	const char *q = e;
-	for (int k = 0; k < n && q > p; k++)
-		do
-			q--;
-		while (q > p && *q != ',');
+	const char *e = fields_back(p, strchr(p, '\n'), 1); /* drop the metric column */
+	const char *q = fields_back(p, e, n);
 	snprintf(buf, len, "%.*s", (int)(e - q - 1), q + 1);
 }
 
@@ -269,9 +280,7 @@ RTF_TEST(compare_predictions_next_to_measurements)
 	snprintf(args, sizeof(args),
 		 "compare tests/data/tcc/compare.yaml --schedulers rm,nice:0 --duration 300ms "
 		 "--no-trace --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "worst-case response time: RTA bound, simulated");
 	RTF_HAS_STR(out, "RTA bound");
 	RTF_HAS_STR(out, "measured <= RTA");
@@ -291,8 +300,7 @@ RTF_TEST(compare_predictions_next_to_measurements)
 
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm o;
-	if (!jm_parse(slurp(p), &o))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &o);
 	RTF_EQ_STR(jm_get(&o, "mode")->str, "run");
 	struct jm *s = jm_get(&o, "schedulers");
 	RTF_EQ_INT(s->n, 2);
@@ -342,9 +350,7 @@ RTF_TEST(compare_simulate_rm_bound_holds)
 	snprintf(args, sizeof(args),
 		 "compare configs/mixed-rm.yaml --schedulers rm,edf --simulate --set cpus=0 "
 		 "--duration 2s --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "simulated (every job at its wcet), not measured");
 	RTF_HAS_STR(out, "sim <= RTA");
 	/* the layout of a real comparison, with simulation run directories */
@@ -356,8 +362,7 @@ RTF_TEST(compare_simulate_rm_bound_holds)
 	}
 	snprintf(p, sizeof(p), "%s/edf/summary.json", dir);
 	struct jm sum;
-	if (!jm_parse(slurp(p), &sum))
-		rtf_test_fail(__FILE__, __LINE__, "edf/summary.json is not JSON");
+	json_file(p, &sum);
 	RTF_EQ_STR(jm_get(&sum, "mode")->str, "simulate");
 	RTF_ASSERT(jm_get(&sum, "simulation") != NULL);
 	jm_free(&sum);
@@ -382,8 +387,7 @@ RTF_TEST(compare_simulate_rm_bound_holds)
 
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm o;
-	if (!jm_parse(slurp(p), &o))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &o);
 	RTF_EQ_STR(jm_get(&o, "mode")->str, "simulate");
 	struct jm *s = jm_get(&o, "schedulers");
 	RTF_EQ_INT(s->n, 2);
@@ -436,9 +440,7 @@ RTF_TEST(compare_files_carry_interference_and_control)
 	snprintf(args, sizeof(args),
 		 "compare configs/closed-loop.yaml --schedulers rm,nice:0 --duration 1200ms "
 		 "--no-trace --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "foreign   jobs     kernel   jobs  misses\n");
 	snprintf(p, sizeof(p), "%s/compare.csv", dir);
 	static char csv[1 << 17];
@@ -446,8 +448,7 @@ RTF_TEST(compare_files_carry_interference_and_control)
 	has_new_cols(csv);
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm o;
-	if (!jm_parse(slurp(p), &o))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &o);
 	struct jm *s = jm_get(&o, "schedulers");
 	RTF_EQ_INT(s->n, 2);
 	static const char *const lab[] = { "rm", "nice:0" }, *const dirs[] = { "rm", "nice_0" };
@@ -458,8 +459,7 @@ RTF_TEST(compare_files_carry_interference_and_control)
 		RTF_EQ_STR(jm_get(v, "status")->str, "complete");
 		snprintf(p, sizeof(p), "%s/%s/summary.json", dir, dirs[k]);
 		struct jm sum;
-		if (!jm_parse(slurp(p), &sum))
-			rtf_test_fail(__FILE__, __LINE__, "%s is not JSON", p);
+		json_file(p, &sum);
 		char row[64];
 		/* control: the plant's numbers are the run's own */
 		struct jm *c = jm_get(jm_get(v, "control"), "plant");
@@ -586,20 +586,15 @@ RTF_TEST(compare_names_an_overrun_as_why_does)
 	snprintf(dir, sizeof(dir), "%s/cmp-overrun", rtf_test_tmpdir());
 	snprintf(args, sizeof(args), "compare '%s' --schedulers rm --no-trace --out '%s'", cfg,
 		 dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm cj;
-	if (!jm_parse(slurp(p), &cj))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &cj);
 	snprintf(p, sizeof(p), "%s/compare.csv", dir);
 	static char csv[1 << 17];
 	snprintf(csv, sizeof(csv), "%s", slurp(p));
 	snprintf(args, sizeof(args), "why '%s/rm' --json", dir);
-	rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "why: exit %d: %s", rc, out);
+	rtframe_ok(args);
 	struct jm wj;
 	if (!jm_parse(out, &wj))
 		rtf_test_fail(__FILE__, __LINE__, "why --json is not JSON: %s", out);
@@ -659,9 +654,7 @@ RTF_TEST(compare_metric_chooses_t_of_n)
 		snprintf(args, sizeof(args),
 			 "compare configs/overload.yaml --schedulers rm --simulate --duration 1s "
 			 "--metric %s --out '%s'", m[k], dir);
-		int rc = rtframe(args);
-		if (rc != 0)
-			rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+		rtframe_ok(args);
 		char want[64];
 		snprintf(want, sizeof(want), "T(n) = %s)", m[k]);
 		RTF_HAS_STR(out, want);
@@ -670,8 +663,7 @@ RTF_TEST(compare_metric_chooses_t_of_n)
 		RTF_HAS_STR(out, want);
 		snprintf(p, sizeof(p), "%s/compare.json", dir);
 		struct jm o;
-		if (!jm_parse(slurp(p), &o))
-			rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+		json_file(p, &o);
 		RTF_EQ_STR(jm_get(&o, "metric")->str, m[k]);
 		struct jm *tasks = jm_get(&jm_get(&o, "schedulers")->items[0], "tasks");
 		struct jm *logger = &tasks->items[2];
@@ -758,9 +750,7 @@ RTF_TEST(compare_plot_overlays)
 	snprintf(args, sizeof(args),
 		 "compare tests/data/tcc/compare.yaml --schedulers rm,nice:0 --duration 500ms "
 		 "--no-trace --plot --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	snprintf(p, sizeof(p), "%s/nice_0/instances.csv", dir);
 	RTF_ASSERT(exists(p));
 	const char *files[] = { "plant-overlay.svg", "load-overlay.svg", "plant.rm.dat",
@@ -779,9 +769,7 @@ RTF_TEST(sweep_fleet_is_linear)
 	snprintf(args, sizeof(args),
 		 "sweep tests/data/tcc/fleet.yaml --set tasks.plant.quadrotor.fleet=1,50,100,200 "
 		 "--duration 500ms --no-trace --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "task plant vs tasks.plant.quadrotor.fleet: linear");
 	snprintf(p, sizeof(p), "%s/v003-fleet_200/instances.csv", dir);
 	RTF_ASSERT(exists(p));
@@ -798,8 +786,7 @@ RTF_TEST(sweep_fleet_is_linear)
 	RTF_ASSERT(fld[0] != '\0'); /* a real run's misses are attributed */
 	snprintf(p, sizeof(p), "%s/sweep.json", dir);
 	struct jm o;
-	if (!jm_parse(slurp(p), &o))
-		rtf_test_fail(__FILE__, __LINE__, "sweep.json is not JSON");
+	json_file(p, &o);
 	RTF_EQ_INT(jm_get(&o, "file_version")->num, 1);
 	RTF_EQ_INT(jm_get(&o, "variants")->n, 4);
 	for (size_t k = 0; k < 4; k++) {
@@ -872,9 +859,7 @@ RTF_TEST(compare_varies_the_protocol)
 	snprintf(args, sizeof(args),
 		 "compare configs/priority-inversion.yaml --simulate "
 		 "--set resources.bus.protocol=none,inherit,ceiling --out '%s'", dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "under 3 protocols of resources.bus.protocol, scheduler rm");
 	RTF_HAS_STR(out, "\nprotocol   task ");
 	RTF_HAS_STR(out, "one simulation directory per protocol");
@@ -904,8 +889,7 @@ RTF_TEST(compare_varies_the_protocol)
 		   strchr(cei + 1, '\n') - strlen(",10000000,9000000,,exec"));
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm j;
-	if (!jm_parse(slurp(p), &j))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &j);
 	RTF_EQ_STR(jm_get(&j, "varied")->str, "resources.bus.protocol");
 	jm_free(&j);
 	RTF_HAS_STR(slurp(p), "{\"protocol\": \"ceiling\", \"scheduler\": \"rm\",");
@@ -929,9 +913,7 @@ RTF_TEST(compare_varies_the_protocol)
 	snprintf(args, sizeof(args),
 		 "compare configs/priority-inversion.yaml --simulate --schedulers dm "
 		 "--set resources.bus.protocol=none,inherit --out '%s'", dir);
-	rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	RTF_HAS_STR(out, "under 2 protocols of resources.bus.protocol, scheduler dm");
 }
 
@@ -990,9 +972,7 @@ RTF_TEST(compare_priority_levels_and_their_plots)
 	snprintf(args, sizeof(args),
 		 "compare configs/priorities.yaml --set tasks.plant.priority=%s --metric wall "
 		 "--duration 300ms --no-trace --plot --out '%s'", list, dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	char want[256];
 	snprintf(want, sizeof(want), "under %d priorities of tasks.plant.priority, scheduler nice "
 				     "(c = 1.5, T(n) = wall)", nl);
@@ -1003,8 +983,7 @@ RTF_TEST(compare_priority_levels_and_their_plots)
 	RTF_ASSERT(strncmp(slurp(p), "priority,task,jobs,", 19) == 0);
 	snprintf(p, sizeof(p), "%s/compare.json", dir);
 	struct jm j;
-	if (!jm_parse(slurp(p), &j))
-		rtf_test_fail(__FILE__, __LINE__, "compare.json is not JSON");
+	json_file(p, &j);
 	RTF_EQ_STR(jm_get(&j, "varied")->str, "tasks.plant.priority");
 	struct jm *first = &jm_get(&j, "schedulers")->items[0];
 	RTF_EQ_STR(jm_get(first, "priority")->str, "19");
@@ -1082,9 +1061,7 @@ RTF_TEST(sweep_help_example_runs)
 		 "sweep configs/mixed-rm.yaml --set scheduler=rm,edf "
 		 "--set tasks.filter.period=25ms,50ms,100ms --duration 100ms --no-trace --out '%s'",
 		 dir);
-	int rc = rtframe(args);
-	if (rc != 0)
-		rtf_test_fail(__FILE__, __LINE__, "exit %d: %s", rc, out);
+	rtframe_ok(args);
 	snprintf(p, sizeof(p), "%s/v005-scheduler_edf_period_100ms/instances.csv", dir);
 	RTF_ASSERT(exists(p));
 }
