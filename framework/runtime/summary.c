@@ -89,6 +89,43 @@ static int task_sums(const struct rtf_summary_meta *meta, const struct rtf_tasks
 	return 0;
 }
 
+/* The set's totals both outputs print. */
+struct totals {
+	uint64_t jobs, misses, skipped;
+	double util, mutil;
+	unsigned no_wcet;   /* tasks whose share of util is their measured one */
+};
+
+static struct totals totals_of(const struct rtf_taskset *set, const struct task_sum *ts)
+{
+	struct totals t = { 0 };
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		t.jobs += ts[i].jobs;
+		t.misses += ts[i].misses;
+		t.skipped += ts[i].skipped;
+		t.util += ts[i].util;
+		t.mutil += ts[i].mutil;
+		t.no_wcet += set->tasks[i].wcet_ns <= 0;
+	}
+	return t;
+}
+
+/* HRTS (Definition 1) of a task: 1 yes, 0 no, -1 without any release (null, "-"). */
+static int hrts_of(const struct task_sum *s)
+{
+	if (!s->has && !(s->counted && s->st.jobs) && s->skipped == 0 && !s->runaway)
+		return -1;
+	return s->misses == 0;
+}
+
+/* SRTS (Definition 2) of task t: 1 yes, 0 no, -1 without jobs (null, "-"). */
+static int srts_of(const struct task_sum *s, const struct rtf_task *t)
+{
+	if (!s->has)
+		return -1;
+	return s->st.exec.mean < (double)t->deadline_ns;
+}
+
 /* CPUs the set uses: every pinned CPU, plus the set's cpus when a task is unpinned. */
 static unsigned cpus_used(const struct rtf_taskset *set)
 {
@@ -173,17 +210,9 @@ int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
 		free(ts);
 		return rc;
 	}
-	uint64_t jobs = 0, misses = 0, skipped = 0;
-	double util = 0, mutil = 0;
-	unsigned no_wcet = 0; /* tasks whose share of util is their measured one */
-	for (unsigned i = 0; i < set->n_tasks; i++) {
-		jobs += ts[i].jobs;
-		misses += ts[i].misses;
-		skipped += ts[i].skipped;
-		util += ts[i].util;
-		mutil += ts[i].mutil;
-		no_wcet += set->tasks[i].wcet_ns <= 0;
-	}
+	struct totals tot = totals_of(set, ts);
+	uint64_t jobs = tot.jobs, misses = tot.misses, skipped = tot.skipped;
+	double util = tot.util, mutil = tot.mutil;
 	unsigned ncpu = cpus_used(set);
 	bool overloaded = is_overloaded(meta, ts, set->n_tasks, util, mutil, ncpu);
 
@@ -239,15 +268,9 @@ int rtf_summary_write_json(FILE *out, const struct rtf_summary_meta *meta,
 		rtf_summary_dist_json(out, "exec", &s->st.exec, s->has);
 		rtf_summary_dist_json(out, "response", &s->st.response, s->has);
 		rtf_summary_dist_json(out, "latency", &s->st.latency, s->has);
-		if (!s->has && !(s->counted && s->st.jobs) && s->skipped == 0 && !s->runaway)
-			fputs(",\"hrts\":null", out);
-		else
-			fprintf(out, ",\"hrts\":%s", s->misses == 0 ? "true" : "false");
-		if (!s->has)
-			fputs(",\"srts\":null", out);
-		else
-			fprintf(out, ",\"srts\":%s",
-				s->st.exec.mean < (double)t->deadline_ns ? "true" : "false");
+		static const char *const verdict[] = { "null", "false", "true" };
+		fprintf(out, ",\"hrts\":%s,\"srts\":%s", verdict[hrts_of(s) + 1],
+			verdict[srts_of(s, t) + 1]);
 		if (meta->task_extra_json && meta->task_extra_json[i])
 			fputs(meta->task_extra_json[i], out);
 		fputc('}', out);
@@ -282,17 +305,10 @@ void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 	char dur[16], el[16];
 	rtf_duration_human(meta->duration_ns, dur, sizeof(dur));
 	rtf_duration_human(meta->elapsed_ns, el, sizeof(el));
-	uint64_t jobs = 0, misses = 0, skipped = 0;
-	double util = 0, mutil = 0;
-	unsigned no_wcet = 0; /* tasks whose share of util is their measured one */
-	for (unsigned i = 0; i < set->n_tasks; i++) {
-		jobs += ts[i].jobs;
-		misses += ts[i].misses;
-		skipped += ts[i].skipped;
-		util += ts[i].util;
-		mutil += ts[i].mutil;
-		no_wcet += set->tasks[i].wcet_ns <= 0;
-	}
+	struct totals tot = totals_of(set, ts);
+	uint64_t jobs = tot.jobs, misses = tot.misses, skipped = tot.skipped;
+	double util = tot.util, mutil = tot.mutil;
+	unsigned no_wcet = tot.no_wcet;
 	unsigned ncpu = cpus_used(set);
 	/* a simulation has no threads at all: say so, not "SCHED_OTHER" as for a
 	 * --best-effort run */
@@ -334,13 +350,8 @@ void rtf_summary_print(FILE *out, const struct rtf_summary_meta *meta,
 		rtf_summary_dist_triple(e, sizeof(e), &s->st.exec, s->has);
 		rtf_summary_dist_triple(r, sizeof(r), &s->st.response, s->has);
 		rtf_summary_dist_triple(l, sizeof(l), &s->st.latency, s->has);
-		const char *h = !s->has && !(s->counted && s->st.jobs) && !s->skipped && !s->runaway
-					? "-"
-				: s->misses == 0 ? "yes"
-						 : "no";
-		const char *so = !s->has ? "-"
-			       : s->st.exec.mean < (double)set->tasks[i].deadline_ns ? "yes"
-										 : "no";
+		static const char *const verdict[] = { "-", "no", "yes" };
+		const char *h = verdict[hrts_of(s) + 1], *so = verdict[srts_of(s, &set->tasks[i]) + 1];
 		fprintf(out, "%-*.*s %7zu %6" PRIu64 " %6" PRIu64 "  %-22s %-22s %-22s %-4s %s\n", w,
 			w, set->tasks[i].name, s->jobs, s->misses,
 			s->skipped, e, r, l, h, so);
