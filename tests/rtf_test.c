@@ -442,11 +442,10 @@ const char *rtf_test_write_tmp(const char *name, const char *text)
 	return p;
 }
 
-/* The first line of /proc/PID/comm into comm ("" when it cannot be read). */
-static void proc_comm(int pid, char *comm, size_t len)
+void rtf_test_proc_comm(pid_t pid, char *comm, size_t len)
 {
 	char p[64];
-	snprintf(p, sizeof(p), "/proc/%d/comm", pid);
+	snprintf(p, sizeof(p), "/proc/%d/comm", (int)pid);
 	FILE *f = fopen(p, "r");
 	comm[0] = '\0';
 	if (f) {
@@ -476,7 +475,7 @@ int rtf_test_sessiond_pids(pid_t *pids, int max)
 		if (!o || !c || strncmp(o + 1, "lttng-sessiond)", 15) != 0 || c[2] == 'Z')
 			continue;
 		char comm[64];
-		proc_comm(atoi(c + 4), comm, sizeof(comm));
+		rtf_test_proc_comm(atoi(c + 4), comm, sizeof(comm));
 		if (strncmp(comm, "lttng-sessiond", 14) == 0)
 			continue; /* its run-as helper */
 		pids[n++] = atoi(e->d_name);

@@ -98,6 +98,9 @@ char *rtf_test_slurp(const char *path, size_t *len);
 /* Write text to a file named name in rtf_test_tmpdir() (the case fails when it
  * cannot); returns its path, valid until eight later calls. */
 const char *rtf_test_write_tmp(const char *name, const char *text);
+/* The first line of /proc/PID/comm (the process's name and a newline) into comm, ""
+ * when it cannot be read. */
+void rtf_test_proc_comm(pid_t pid, char *comm, size_t len);
 /* The pids of the running main lttng-sessiond processes (not zombies, not the
  * run-as helpers a daemon forks), up to max; returns how many. */
 int rtf_test_sessiond_pids(pid_t *pids, int max);

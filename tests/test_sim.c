@@ -546,16 +546,13 @@ static char out[1 << 16];
 /* a command line, its output into out */
 #define sh(...) rtf_test_runf(out, sizeof(out), __VA_ARGS__)
 
+/* The file at path (malloc'd), or fail naming it. */
 static char *slurp(const char *path)
 {
-	FILE *f = fopen(path, "r");
-	if (!f)
+	char *b = rtf_test_slurp(path, NULL);
+	if (!b)
 		rtf_test_fail(__FILE__, __LINE__, "cannot open %s", path);
-	static char buf[1 << 22];
-	size_t n = fread(buf, 1, sizeof(buf) - 1, f);
-	buf[n] = 0;
-	fclose(f);
-	return strdup(buf);
+	return b;
 }
 
 RTF_TEST(cli_simulate_refuses_what_check_and_run_refuse)

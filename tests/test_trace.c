@@ -126,14 +126,8 @@ static void suite_daemon_stop(void)
 		return;
 	pid_t pid = atoi(s);
 	free(s);
-	char comm[64] = "", p[64];
-	FMT(p, "/proc/%d/comm", (int)pid);
-	FILE *f = fopen(p, "r");
-	if (f) {
-		if (!fgets(comm, sizeof(comm), f))
-			comm[0] = '\0';
-		fclose(f);
-	}
+	char comm[64];
+	rtf_test_proc_comm(pid, comm, sizeof(comm));
 	if (pid > 0 && strncmp(comm, "lttng-sessiond", 14) == 0 && pid_alive(pid)) {
 		kill(pid, SIGTERM);
 		for (int i = 0; i < 500 && pid_alive(pid); i++)
