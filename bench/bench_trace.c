@@ -1,6 +1,6 @@
 /* bench_trace.c - what LTTng tracing costs, and how fast traces are read back.
  *
- *   bench_trace [--quick] [--only event|reader|run|kernel|kernel-run] [--events N]
+ *   bench_trace [--quick] [--only event|reader|run|kernel|kernel-added|kernel-run] [--events N]
  *               [--rtframe PATH] [--config FILE] [--duration D] [--pairs P]
  *
  * Three measurements, each printed as one JSON line on stdout (medians over
@@ -22,25 +22,34 @@
  *                 a job's f is taken, so this shows its indirect cost: cache,
  *                 consumer daemon interference). Needs root (real-time policies).
  *
- *   ktrace_job    what the kernel trace adds per job on the job path: the two
- *                 markers the release loop writes (job before s, end after f: two
- *                 write(2)s to the run's ftrace instance, recording) per job, CPU
- *                 time of the writing thread; the start-up cost (instance created,
- *                 configured, started) and the finish (trace.dat written, instance
- *                 removed) of a short recording; and the schedstat fallback
- *                 (--kernel-trace off): one pread of /proc/thread-self/schedstat and
- *                 one getrusage(RUSAGE_THREAD) per job, as the release loop does.
+ *   ktrace_job    what the kernel trace adds per job on the job path: the marker
+ *                 the release loop writes (one "job" line after f: one write(2) to the
+ *                 run's ftrace instance, recording) per job, CPU time of the writing
+ *                 thread; the start-up cost (instance created, configured, started)
+ *                 and the finish (trace.dat written, instance removed) of a short
+ *                 recording; and the schedstat fallback (--kernel-trace off): one
+ *                 pread of /proc/thread-self/schedstat and one getrusage(RUSAGE_THREAD)
+ *                 per job, as the release loop does after f (and each alone).
  *                 Needs root (tracefs).
  *   ktrace_marker_forms
  *                 the marker forms against each other, per job, each in a fresh
- *                 recording instance (payloads of a typical job): three_text (the
- *                 earlier release, start, end), two_text (job, end: what runs write),
- *                 two_short (the same with 5-byte prefixes), two_raw (trace_marker_raw,
- *                 binary payloads), one_text (the job marker alone: one write's cost)
- *                 and devnull_write (the same write(2) to /dev/null: the system
- *                 call's floor on this machine).
+ *                 recording instance (payloads of a typical job): three_text (release,
+ *                 start, end: runs of two rounds ago), two_text (job, end: the runs
+ *                 before this form), two_short (the same with 5-byte prefixes),
+ *                 two_raw (trace_marker_raw, binary payloads), one_text (the job
+ *                 marker with l, s, f after f: what runs write now) and devnull_write
+ *                 (a write(2) of the same length to /dev/null: the system call's floor
+ *                 on this machine).
+ *   ktrace_added  what the kernel trace adds to s - l and f - l of a job, measured in
+ *                 one periodic SCHED_FIFO 80 loop (1 ms, about 10 us of work) whose
+ *                 modes rotate every 25 jobs: off (the instance not recording), on
+ *                 (recording, the one marker after f), prev (recording, the two
+ *                 markers of the form before) and schedstat (the fallback's reads
+ *                 after f). response_added_p50_ns = p50(f - l) of a mode - of off.
+ *                 Needs root.
  *   ktrace_run    as trace_run, with the kernel trace on against off (LTTng off in
- *                 both); response_added_ns is what the markers add per job.
+ *                 both); response_added_ns is what the kernel trace (its events and
+ *                 the marker) adds to f - l per job.
  *
  * Not a test: nothing is asserted; numbers depend on the machine.
  */
@@ -183,6 +192,7 @@ static int form_job(int f, int fd, int raw_fd)
 	static const char rel[] = "rtframe release 0 12345 123450000000";
 	static const char sta[] = "rtframe start 0 12345";
 	static const char job[] = "rtframe job 0 12345 123450000000";
+	static const char one[] = "rtframe job 0 12345 123450000000 123450000035 123450000090";
 	static const char end[] = "rtframe end 0 12345";
 	static const char sjob[] = "rtf j 0 12345 123450000000";
 	static const char send[] = "rtf e 0 12345";
@@ -211,7 +221,7 @@ static int form_job(int f, int fd, int raw_fd)
 		break;
 	case FORM_ONE_TEXT:
 	case FORM_DEVNULL:
-		W(fd, job, sizeof(job) - 1);
+		W(fd, one, sizeof(one) - 1);
 		break;
 	}
 #undef W
@@ -291,10 +301,9 @@ static int bench_kernel(const char *tmp, bool quick)
 		rtf_ktrace_mark_t0(kt, t0);
 		/* as many jobs as fit the default buffer without loss */
 		int64_t jobs = n / 10, c = rtf_thread_cpu_ns();
-		for (int64_t k = 0; k < jobs; k++) { /* as the release loop writes them */
-			rtf_ktrace_mark_job(kt, 0, k, k * 1000000);
-			rtf_ktrace_mark_end(kt, 0, k);
-		}
+		for (int64_t k = 0; k < jobs; k++) /* as the release loop writes it */
+			rtf_ktrace_mark_job(kt, 0, k, k * 1000000, k * 1000000 + 35000,
+					    k * 1000000 + 90000);
 		job[r] = (double)(rtf_thread_cpu_ns() - c) / (double)jobs;
 		struct rtf_ktrace_stats st;
 		t0 = rtf_now_ns();
@@ -305,28 +314,190 @@ static int bench_kernel(const char *tmp, bool quick)
 		lost += st.lost;
 		unlink(path);
 	}
+	/* the schedstat fallback: both reads per job, then each alone */
+	double ss_pread[16], ss_rusage[16];
 	int fd = open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
 	for (int r = 0; r < reps && fd >= 0; r++) {
-		int64_t c = rtf_thread_cpu_ns();
-		for (int64_t k = 0; k < n; k++) {
-			char b[96];
-			ssize_t m = pread(fd, b, sizeof(b) - 1, 0);
-			if (m > 0)
-				b[m] = '\0';
-			struct rusage ru;
-			getrusage(RUSAGE_THREAD, &ru);
+		for (int which = 0; which < 3; which++) {
+			int64_t c = rtf_thread_cpu_ns();
+			for (int64_t k = 0; k < n; k++) {
+				if (which != 2) {
+					char b[96];
+					ssize_t m = pread(fd, b, sizeof(b) - 1, 0);
+					if (m > 0)
+						b[m] = '\0';
+				}
+				if (which != 1) {
+					struct rusage ru;
+					getrusage(RUSAGE_THREAD, &ru);
+				}
+			}
+			double v = (double)(rtf_thread_cpu_ns() - c) / (double)n;
+			(which == 0 ? ss : which == 1 ? ss_pread : ss_rusage)[r] = v;
 		}
-		ss[r] = (double)(rtf_thread_cpu_ns() - c) / (double)n;
 	}
 	if (fd >= 0)
 		close(fd);
 	printf("{\"bench\":\"ktrace_job\",\"reps\":%d,\"markers_ns_per_job_p50\":%.1f,"
 	       "\"start_ms_p50\":%.2f,\"finish_ms_p50\":%.2f,\"lost\":%" PRIu64
-	       ",\"schedstat_ns_per_job_p50\":%.1f,\"target_ns_per_job\":1000}\n",
+	       ",\"schedstat_ns_per_job_p50\":%.1f,\"schedstat_pread_ns_p50\":%.1f,"
+	       "\"getrusage_ns_p50\":%.1f,\"target_ns_per_job\":1000}\n",
 	       reps, median(job, reps), median(start_ms, reps), median(finish_ms, reps), lost,
-	       fd >= 0 ? median(ss, reps) : -1.0);
+	       fd >= 0 ? median(ss, reps) : -1.0, fd >= 0 ? median(ss_pread, reps) : -1.0,
+	       fd >= 0 ? median(ss_rusage, reps) : -1.0);
 	fflush(stdout);
 	return bench_marker_forms(quick, &one);
+}
+
+/* --- what the kernel trace adds to a job, interleaved (bench_kernel_added) ------ */
+
+/* Modes of the periodic loop, rotated every BLOCK jobs so that drift of the machine
+ * hits all alike: off (instance's tracing_on 0, no marker: what --kernel-trace off
+ * costs, less the schedstat reads), on (recording, the one "job" marker after f: what
+ * runs do), prev (recording, "job" before s and "end" after f: the form before this
+ * one) and schedstat (not recording; the pread and getrusage after f of the fallback).
+ * In the off and schedstat modes the instance's events still fire their probes into
+ * a disabled buffer: the probe call, tens of ns, stays in both sides. */
+enum { AM_OFF, AM_ON, AM_PREV, AM_SCHEDSTAT, AM_N };
+static const char *const am_names[AM_N] = { "off", "on", "prev", "schedstat" };
+
+static int cmp_i64(const void *a, const void *b)
+{
+	int64_t x = *(const int64_t *)a, y = *(const int64_t *)b;
+	return (x > y) - (x < y);
+}
+
+static int64_t pct_i64(int64_t *v, size_t n, int p)
+{
+	if (!n)
+		return -1;
+	qsort(v, n, sizeof(*v), cmp_i64);
+	size_t i = (size_t)((p * n + 99) / 100); /* nearest rank */
+	return v[i ? i - 1 : 0];
+}
+
+static volatile uint64_t spin_sink;
+static void spin(uint64_t iters)
+{
+	uint64_t x = 0;
+	for (uint64_t i = 0; i < iters; i++)
+		x += i * 2654435761u;
+	spin_sink = x;
+}
+
+static int bench_kernel_added(bool quick)
+{
+	const int64_t P = RTF_NS_PER_MS, BLOCK = 25;
+	const int64_t jobs = quick ? 4000 : 20000; /* over all modes */
+	cpu_set_t one;
+	CPU_ZERO(&one);
+	CPU_SET(sched_getcpu() >= 0 ? sched_getcpu() : 0, &one);
+	sched_setaffinity(0, sizeof(one), &one);
+	struct sched_param sp = { .sched_priority = 80 };
+	if (sched_setscheduler(0, SCHED_FIFO, &sp) < 0) {
+		fprintf(stderr, "bench_trace: kernel-added needs SCHED_FIFO (root): %s\n",
+			strerror(errno));
+		return -1;
+	}
+	/* about 10 us of work per job, a fixed number of iterations (not a clock) */
+	uint64_t iters = 1000;
+	for (;;) {
+		int64_t c = rtf_thread_cpu_ns();
+		spin(iters);
+		if (rtf_thread_cpu_ns() - c >= 10000)
+			break;
+		iters *= 2;
+	}
+	struct rtf_ktrace *kt = NULL;
+	struct rtf_diag d = { .msg = "" };
+	if (rtf_ktrace_start(&kt, &one, 0, &d) < 0) {
+		fprintf(stderr, "bench_trace: kernel trace: %s\n", d.msg);
+		return -1;
+	}
+	char p[4200];
+	snprintf(p, sizeof(p), "%s/tracing_on", rtf_ktrace_dir(kt));
+	int on_fd = open(p, O_WRONLY | O_CLOEXEC);
+	snprintf(p, sizeof(p), "%s/trace_marker", rtf_ktrace_dir(kt));
+	int mk_fd = open(p, O_WRONLY | O_CLOEXEC);
+	int ss_fd = open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
+	int64_t *rel[AM_N], *resp[AM_N];
+	size_t n[AM_N] = { 0 };
+	for (int m = 0; m < AM_N; m++) {
+		rel[m] = calloc((size_t)jobs, sizeof(int64_t));
+		resp[m] = calloc((size_t)jobs, sizeof(int64_t));
+	}
+	if (on_fd < 0 || mk_fd < 0 || ss_fd < 0 || !rel[AM_N - 1] || !resp[AM_N - 1]) {
+		fprintf(stderr, "bench_trace: kernel-added: cannot open the instance's files\n");
+		rtf_ktrace_destroy(kt);
+		return -1;
+	}
+	static const char prev_job[] = "rtframe job 0 12345 123450000000";
+	static const char prev_end[] = "rtframe end 0 12345";
+	int mode = -1;
+	const int64_t t0 = rtf_now_ns() + 10 * P;
+	rtf_ktrace_mark_t0(kt, t0);
+	for (int64_t k = 0; k < jobs; k++) {
+		int want = (int)((k / BLOCK) % AM_N);
+		if (want != mode) { /* between jobs, after the previous one's f */
+			bool rec = want == AM_ON || want == AM_PREV;
+			if (write(on_fd, rec ? "1" : "0", 1) != 1)
+				fprintf(stderr, "bench_trace: tracing_on: %s\n", strerror(errno));
+			mode = want;
+		}
+		const int64_t l = t0 + k * P;
+		struct timespec ts = { .tv_sec = l / RTF_NS_PER_S, .tv_nsec = l % RTF_NS_PER_S };
+		while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR)
+			;
+		if (mode == AM_PREV && write(mk_fd, prev_job, sizeof(prev_job) - 1) < 0)
+			spin_sink++;
+		const int64_t s = rtf_now_ns();
+		spin(iters);
+		const int64_t f = rtf_now_ns();
+		if (mode == AM_ON)
+			rtf_ktrace_mark_job(kt, 0, k, l - t0, s - t0, f - t0);
+		else if (mode == AM_PREV && write(mk_fd, prev_end, sizeof(prev_end) - 1) < 0)
+			spin_sink++;
+		else if (mode == AM_SCHEDSTAT) {
+			char b[96];
+			ssize_t r = pread(ss_fd, b, sizeof(b) - 1, 0);
+			struct rusage ru;
+			getrusage(RUSAGE_THREAD, &ru);
+			spin_sink += (uint64_t)r + (uint64_t)ru.ru_nivcsw;
+		}
+		if (k >= BLOCK * AM_N) { /* the first round warms up */
+			rel[mode][n[mode]] = s - l;
+			resp[mode][n[mode]++] = f - l;
+		}
+	}
+	sp.sched_priority = 0;
+	sched_setscheduler(0, SCHED_OTHER, &sp);
+	rtf_ktrace_destroy(kt); /* nothing written: the recording is not the point */
+	close(on_fd);
+	close(mk_fd);
+	close(ss_fd);
+	int64_t r50[AM_N], r99[AM_N], f50[AM_N], f99[AM_N];
+	for (int m = 0; m < AM_N; m++) {
+		r50[m] = pct_i64(rel[m], n[m], 50);
+		r99[m] = pct_i64(rel[m], n[m], 99);
+		f50[m] = pct_i64(resp[m], n[m], 50);
+		f99[m] = pct_i64(resp[m], n[m], 99);
+	}
+	printf("{\"bench\":\"ktrace_added\",\"period_ns\":%" PRId64 ",\"block\":%" PRId64
+	       ",\"work_ns\":10000", P, BLOCK);
+	for (int m = 0; m < AM_N; m++)
+		printf(",\"%s\":{\"jobs\":%zu,\"release_p50_ns\":%" PRId64 ",\"release_p99_ns\":%" PRId64
+		       ",\"response_p50_ns\":%" PRId64 ",\"response_p99_ns\":%" PRId64 "}",
+		       am_names[m], n[m], r50[m], r99[m], f50[m], f99[m]);
+	printf(",\"response_added_p50_ns\":{\"on\":%" PRId64 ",\"prev\":%" PRId64
+	       ",\"schedstat\":%" PRId64 "},\"target_ns_per_job\":1000}\n",
+	       f50[AM_ON] - f50[AM_OFF], f50[AM_PREV] - f50[AM_OFF],
+	       f50[AM_SCHEDSTAT] - f50[AM_OFF]);
+	fflush(stdout);
+	for (int m = 0; m < AM_N; m++) {
+		free(rel[m]);
+		free(resp[m]);
+	}
+	return 0;
 }
 
 static double run_cmd_s(char *const argv[])
@@ -523,7 +694,7 @@ int main(int argc, char **argv)
 		else if (strcmp(a, "--pairs") == 0 && v)
 			pairs = atoi(v), i++;
 		else {
-			fprintf(stderr, "usage: bench_trace [--quick] [--only event|reader|run|kernel|kernel-run] "
+			fprintf(stderr, "usage: bench_trace [--quick] [--only event|reader|run|kernel|kernel-added|kernel-run] "
 					"[--events N] [--rtframe PATH] [--config FILE] "
 					"[--duration D] [--pairs P]\n");
 			return 2;
@@ -560,6 +731,8 @@ int main(int argc, char **argv)
 		rc |= bench_run(t, quick, rtframe, config, duration, pairs, false) < 0;
 	if (!only || strcmp(only, "kernel") == 0)
 		rc |= bench_kernel(t, quick) < 0;
+	if (!only || strcmp(only, "kernel-added") == 0)
+		rc |= bench_kernel_added(quick) < 0;
 	if (!only || strcmp(only, "kernel-run") == 0)
 		rc |= bench_run(t, quick, rtframe, config, duration, pairs, true) < 0;
 	rm_tree(t);

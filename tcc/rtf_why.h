@@ -119,31 +119,33 @@ struct rtf_why {
 	size_t n_who;
 	struct rtf_why_interval *iv;
 	size_t n_iv;
-	size_t n_job_marks;     /* jobs the trace marks as started: "job" markers, or
-	                         * "start" markers in a trace of the three-marker form */
+	size_t n_job_marks;     /* jobs the trace marks as run: "job" markers, or "start"
+	                         * markers in a trace of the three-marker form */
 	size_t n_skip_marks;    /* "skip" markers (dropped jobs; none in the older form) */
 };
 
 /* One marker line of the kernel trace (the text of an ftrace print event), as the
- * runtime writes it (framework/runtime/rtf_ktrace.h). Both forms of a job's markers
- * are read: the current one ("job IDX K L" before s, "end IDX K" after f, "skip IDX K
- * L" for a dropped job) and the three-marker form of runs recorded before ("release
- * IDX K L" on waking, "start IDX K" before s, "end IDX K"). */
+ * runtime writes it (framework/runtime/rtf_ktrace.h). Every form of a job's markers is
+ * read: the current one ("job IDX K L S F" after f, one per job, "skip IDX K L" for a
+ * dropped job), the two-marker form ("job IDX K L" before s, "end IDX K" after f) and
+ * the three-marker form ("release IDX K L" on waking, "start IDX K" before s, "end IDX
+ * K"), of runs recorded before. */
 enum rtf_why_mark {
 	RTF_MARK_NONE = 0,      /* not an rtframe marker, or malformed */
 	RTF_MARK_T0,            /* t0: the run's origin, CLOCK_MONOTONIC ns */
 	RTF_MARK_TASK,          /* idx, name: the writing thread runs task idx */
 	RTF_MARK_RT,            /* tid, policy, prio, name: a real-time thread */
-	RTF_MARK_JOB,           /* idx, k, l: job k starts (l: its release since t0) */
+	RTF_MARK_JOB,           /* idx, k, l, s, f: job k ran (l, s, f since t0; s and f
+	                         * are -1 in the two-marker form, whose marker is at s) */
 	RTF_MARK_RELEASE,       /* idx, k, l: job k released (three-marker form) */
 	RTF_MARK_START,         /* idx, k: job k starts (three-marker form) */
-	RTF_MARK_END,           /* idx, k: job k ends */
+	RTF_MARK_END,           /* idx, k: job k ends (two- and three-marker forms) */
 	RTF_MARK_SKIP,          /* idx, k, l: job k was dropped */
 };
 struct rtf_why_marker {
 	enum rtf_why_mark kind;
 	unsigned idx;
-	int64_t k, l, t0;
+	int64_t k, l, s, f, t0; /* -1 where the line has none */
 	int tid, prio;
 	char policy[16];
 	char name[64];

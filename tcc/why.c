@@ -387,7 +387,8 @@ static void push_ts(struct an *a, int64_t **v, size_t *n, size_t *cap, int64_t t
 enum rtf_why_mark rtf_why_marker_parse(const char *line, struct rtf_why_marker *m)
 {
 	memset(m, 0, sizeof(*m));
-	long long x, y;
+	m->l = m->s = m->f = -1;
+	long long x, y, sv = -1, fv = -1;
 	unsigned idx;
 	char tail;
 	if (strncmp(line, "rtframe ", 8) != 0)
@@ -402,8 +403,12 @@ enum rtf_why_mark rtf_why_marker_parse(const char *line, struct rtf_why_marker *
 		m->kind = RTF_MARK_TASK;
 	} else if (sscanf(p, "rt %d %15s %d %63s", &m->tid, m->policy, &m->prio, m->name) == 4) {
 		m->kind = RTF_MARK_RT; /* COMM may hold spaces: the first word is kept */
+	} else if (sscanf(p, "job %u %lld %lld %lld %lld %c", &idx, &x, &y, &sv, &fv, &tail) ==
+		   5) {
+		m->kind = RTF_MARK_JOB; /* after f, one per job */
 	} else if (sscanf(p, "job %u %lld %lld %c", &idx, &x, &y, &tail) == 3) {
-		m->kind = RTF_MARK_JOB;
+		m->kind = RTF_MARK_JOB; /* before s, the two-marker form */
+		sv = fv = -1;
 	} else if (sscanf(p, "release %u %lld %lld %c", &idx, &x, &y, &tail) == 3) {
 		m->kind = RTF_MARK_RELEASE;
 	} else if (sscanf(p, "skip %u %lld %lld %c", &idx, &x, &y, &tail) == 3) {
@@ -414,12 +419,15 @@ enum rtf_why_mark rtf_why_marker_parse(const char *line, struct rtf_why_marker *
 		m->kind = RTF_MARK_END;
 	} else {
 		memset(m, 0, sizeof(*m));
+		m->l = m->s = m->f = -1;
 		return RTF_MARK_NONE;
 	}
 	if (m->kind >= RTF_MARK_JOB) {
 		m->idx = idx;
 		m->k = x;
 		m->l = m->kind == RTF_MARK_START || m->kind == RTF_MARK_END ? -1 : y;
+		m->s = sv;
+		m->f = fv;
 	}
 	return m->kind;
 }

@@ -154,15 +154,25 @@ RTF_TEST(recorded_trace_parts_add_up)
 	rtf_why_free(&w);
 }
 
-/* Both forms of the job markers, and lines that are not rtframe's */
-RTF_TEST(marker_lines_of_both_forms_parse)
+/* Every form of the job markers, and lines that are not rtframe's */
+RTF_TEST(marker_lines_of_every_form_parse)
 {
 	struct rtf_why_marker m;
-	/* the current form: job (at s, with l), end, skip */
+	/* the current form: job (after f, with l, s, f), skip */
+	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42 420000000 420000035 420000090", &m),
+		   RTF_MARK_JOB);
+	RTF_EQ_INT(m.idx, 1);
+	RTF_EQ_INT(m.k, 42);
+	RTF_EQ_INT(m.l, 420000000);
+	RTF_EQ_INT(m.s, 420000035);
+	RTF_EQ_INT(m.f, 420000090);
+	/* the two-marker form of runs recorded before: job (at s, with l), end */
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42 420000000", &m), RTF_MARK_JOB);
 	RTF_EQ_INT(m.idx, 1);
 	RTF_EQ_INT(m.k, 42);
 	RTF_EQ_INT(m.l, 420000000);
+	RTF_EQ_INT(m.s, -1);
+	RTF_EQ_INT(m.f, -1);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe end 1 42", &m), RTF_MARK_END);
 	RTF_EQ_INT(m.idx, 1);
 	RTF_EQ_INT(m.k, 42);
@@ -193,6 +203,8 @@ RTF_TEST(marker_lines_of_both_forms_parse)
 	/* not ours, cut short, or with trailing text */
 	RTF_EQ_INT(rtf_why_marker_parse("hello world", &m), RTF_MARK_NONE);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42", &m), RTF_MARK_NONE);
+	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42 1 2", &m), RTF_MARK_NONE);
+	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42 1 2 3 4", &m), RTF_MARK_NONE);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe end 1", &m), RTF_MARK_NONE);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe start 0 3 extra", &m), RTF_MARK_NONE);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe jobs 1 2 3", &m), RTF_MARK_NONE);
@@ -307,17 +319,40 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	/* the current form: one "job" marker per job that ran (with instances.csv's row) */
 	RTF_EQ_INT(w.n_job_marks, w.rs.n);
 	check_holders_named(&w);
-	rtf_why_free(&w);
 	char cmd[1024];
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
 		 "grep -c -e 'sched_switch:.*==> hi:' -e 'rtframe job 0 '", dir);
 	rtf_test_run(cmd, out, sizeof(out));
 	RTF_CMP_INT(atoi(out), >=, 2 * 55);
+	/* each job's marker carries its l, s and f: the same as its instances.csv row */
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep -c -e 'rtframe end 1 '", dir);
+		 "grep -o 'rtframe job .*'", dir);
+	FILE *pp = popen(cmd, "r");
+	RTF_ASSERT(pp);
+	char line[256];
+	size_t marks = 0, same = 0;
+	while (fgets(line, sizeof(line), pp)) {
+		line[strcspn(line, "\n")] = '\0';
+		struct rtf_why_marker m;
+		RTF_EQ_INT(rtf_why_marker_parse(line, &m), RTF_MARK_JOB);
+		marks++;
+		for (size_t i = 0; i < w.rs.n; i++) {
+			const struct rtf_record *rc = &w.rs.rec[i];
+			if (rc->task == m.idx && rc->job == m.k && rc->arrival_ns == m.l &&
+			    rc->start_ns == m.s && rc->end_ns == m.f)
+				same++;
+		}
+	}
+	pclose(pp);
+	RTF_EQ_INT(marks, w.rs.n);
+	RTF_EQ_INT(same, w.rs.n);
+	rtf_why_free(&w);
+	/* and no marker of the two- or three-marker forms */
+	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
+		 "grep -c -e 'rtframe end ' -e 'rtframe job [0-9]* [0-9]* [0-9]*$'", dir);
 	rtf_test_run(cmd, out, sizeof(out));
-	RTF_CMP_INT(atoi(out), >=, 18);
-	/* and no marker of the three-marker form */
+	RTF_EQ_INT(atoi(out), 0);
+	/* nor of the three-marker form */
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
 		 "grep -c -e 'rtframe release ' -e 'rtframe start '", dir);
 	rtf_test_run(cmd, out, sizeof(out));
@@ -327,8 +362,8 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	RTF_ASSERT(!instance_exists(inst));
 }
 
-/* A dropped job (on_overrun: skip) never runs: it has a "skip" marker instead of
- * "job" and "end", one per job summary.json counts as skipped. */
+/* A dropped job (on_overrun: skip) never runs: it has a "skip" marker instead of a
+ * "job" marker, one per job summary.json counts as skipped. */
 RTF_TEST(skipped_jobs_get_a_skip_marker)
 {
 	static const char y[] = "name: why-skip\n"

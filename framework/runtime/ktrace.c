@@ -126,10 +126,12 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 	mark(kt, &m);
 }
 
-/* "rtframe job IDX K L": one marker where the release and start markers were two
- * (they were written back to back, the release on waking and the start just before
- * s): the timestamp is the start, L the release */
-void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l)
+/* "rtframe job IDX K L S F": a job's one marker, written just after f (so it adds
+ * nothing to c, f - s or f - l), carrying its release l, start s and end f (ns since
+ * t0). Runs recorded before wrote "job IDX K L" just before s and "end IDX K" after f
+ * (and, before that, "release", "start", "end"): rtframe why reads every form. */
+void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
+			 int64_t f)
 {
 	struct mbuf m = { .n = 0 };
 	m_str(&m, "rtframe job ");
@@ -138,6 +140,10 @@ void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t
 	m_i64(&m, k);
 	m_str(&m, " ");
 	m_i64(&m, l);
+	m_str(&m, " ");
+	m_i64(&m, s);
+	m_str(&m, " ");
+	m_i64(&m, f);
 	mark(kt, &m);
 }
 
@@ -150,16 +156,6 @@ void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_
 	m_i64(&m, k);
 	m_str(&m, " ");
 	m_i64(&m, l);
-	mark(kt, &m);
-}
-
-void rtf_ktrace_mark_end(struct rtf_ktrace *kt, unsigned idx, int64_t k)
-{
-	struct mbuf m = { .n = 0 };
-	m_str(&m, "rtframe end ");
-	m_i64(&m, idx);
-	m_str(&m, " ");
-	m_i64(&m, k);
 	mark(kt, &m);
 }
 
@@ -341,8 +337,17 @@ int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_
 				  "cannot limit ftrace instance %s to the run's CPUs", kt->name);
 		goto fail;
 	}
+	bool waking = false;
 	for (size_t i = 0; i < N_EVENTS; i++) {
-		if (tracefs_event_enable(kt->inst, events[i][0], events[i][1]) < 0 && i == 0) {
+		/* sched_wakeup only where the kernel has no sched_waking: rtframe why reads
+		 * either as the wake-up, and one event fewer on every wake-up path is about
+		 * a third of what recording adds to a job's release (bench_trace) */
+		if (strcmp(events[i][1], "sched_wakeup") == 0 && waking)
+			continue;
+		int en = tracefs_event_enable(kt->inst, events[i][0], events[i][1]);
+		if (strcmp(events[i][1], "sched_waking") == 0)
+			waking = en == 0;
+		if (en < 0 && i == 0) {
 			rc = rtf_diag_set(diag, -(errno ? errno : EIO), NULL, 0,
 					  "cannot enable sched:sched_switch in %s", kt->name);
 			goto fail;
@@ -726,9 +731,9 @@ const char *rtf_ktrace_dir(const struct rtf_ktrace *kt) { return ""; }
 int rtf_ktrace_sweep_dead(FILE *msg) { return 0; }
 void rtf_ktrace_mark_t0(struct rtf_ktrace *kt, int64_t t0) { }
 void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name) { }
-void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l) { }
+void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
+			 int64_t f) { }
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l) { }
-void rtf_ktrace_mark_end(struct rtf_ktrace *kt, unsigned idx, int64_t k) { }
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag)
 {

@@ -5,21 +5,24 @@
  * by dead rtframe processes, creates its own instance "instances/rtframe-PID" (never the
  * global buffer), limits it to the run's CPUs, sizes its buffers, sets the clock to
  * CLOCK_MONOTONIC (so kernel timestamps and instance records share one timeline), and
- * enables sched_switch, sched_waking, sched_wakeup, sched_migrate_task,
- * irq_handler_entry/exit and softirq_entry/exit (those the kernel has).
+ * enables sched_switch, sched_waking (sched_wakeup only where there is no sched_waking),
+ * sched_migrate_task, irq_handler_entry/exit and softirq_entry/exit (those the kernel
+ * has).
  *
  * Markers: rtf_ktrace_mark_*() write one line into the instance's trace_marker. They
  * are async-signal-safe, allocate nothing, take no lock and cost one write(2); the job
- * path calls them, two per job. Lines (what `rtframe why` reads back, see
- * tcc/rtf_why.h, which also reads the older form: "release IDX K L" on waking and
- * "start IDX K" before s, three markers per job):
+ * path calls one per job, after f, so that it adds nothing to c, f - s or f - l. Lines
+ * (what `rtframe why` reads back, see tcc/rtf_why.h, which also reads the forms of
+ * runs recorded before: "job IDX K L" before s and "end IDX K" after f, two per job;
+ * and earlier "release IDX K L" on waking, "start IDX K" before s and "end IDX K"):
  *     rtframe t0 T0_MONO_NS             the run's timeline origin (a task's thread)
  *     rtframe task IDX NAME             a task's thread (common_pid is its tid)
- *     rtframe job IDX K L_NS            job K of task IDX starts (s, the marker's time),
- *                                       released at l (L_NS: ns since t0)
- *     rtframe end IDX K                 job K ends (f)
+ *     rtframe job IDX K L S F           job K of task IDX, released at l, started at
+ *                                       s, ended at f (ns since t0); the marker's own
+ *                                       time is just after f
  *     rtframe skip IDX K L_NS           job K released at l was dropped (never ran)
  *     rtframe rt TID POLICY PRIO COMM   a real-time thread of the machine (at the end)
+ * The job's start is on the kernel's timeline anyway: the sched_switch to its thread.
  * The text form (not trace_marker_raw) so trace-cmd report and KernelShark show the
  * lines as they are; bench_trace --only kernel measures the forms against each other.
  *
@@ -81,8 +84,9 @@ int rtf_ktrace_sweep_dead(FILE *msg);
 /* Marker writers (NULL kt: nothing). Any thread, async-signal-safe. */
 void rtf_ktrace_mark_t0(struct rtf_ktrace *kt, int64_t t0_mono_ns);
 void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name);
-void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l_rel_ns);
-void rtf_ktrace_mark_end(struct rtf_ktrace *kt, unsigned idx, int64_t k);
+/* l, s, f: ns since t0 (as in instances.csv) */
+void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
+			 int64_t f);
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l_rel_ns);
 /* Stop recording, note the machine's real-time threads, write the trace. */
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,

@@ -21,11 +21,11 @@
  * A dropped job is counted (skipped, and dropped when after the end), traced with
  * rtf_trace_skip, and is a miss; it has no row in instances.csv, since it never ran.
  *
- * Kernel trace (r->kt): markers "job" (just before s, carrying l) and "end" (just
- * after f) go into the run's ftrace instance, one write(2) each; a dropped job gets
- * "skip" (carrying l) instead. Runs recorded before had three per job ("release" on
- * waking, "start" before s, "end"): the release is folded into the start to save
- * one write(2) inside s - l; rtframe why reads both forms.
+ * Kernel trace (r->kt): one marker per job, "job" carrying l, s and f, written into
+ * the run's ftrace instance just after f (one write(2), about 1 us of CPU here, that
+ * adds nothing to c, f - s or f - l); a dropped job gets "skip" (carrying l) instead.
+ * Runs recorded before wrote two per job ("job" before s, "end" after f), and earlier
+ * three ("release" on waking, "start" before s, "end"); rtframe why reads every form.
  * Without it (r->sched_cols), after f the thread reads its schedstat run_delay and its
  * involuntary context switches (getrusage RUSAGE_THREAD): the job's wait_ns and
  * preemptions are the increase since the previous job's end (or the set-up).
@@ -266,8 +266,6 @@ static void release_loop(struct run_task *rt)
 		};
 		atomic_store_explicit(&rt->cur_job, k, memory_order_relaxed);
 		atomic_store_explicit(&rt->phase, RTF_PH_JOB, memory_order_relaxed);
-		/* release and start in one marker, before s: out of c and f - s */
-		rtf_ktrace_mark_job(r->kt, rt->idx, k, l - t0);
 		rtf__origin_take(rt); /* the chains' input stamps, before s (origin.c) */
 		const int64_t s = rtf_now_ns();
 		const int64_t c0 = rtf_thread_cpu_ns();
@@ -279,7 +277,7 @@ static void release_loop(struct run_task *rt)
 		rtf__origin_give(rt, s - t0, origin); /* the output stamps, after f */
 		const int cpu = sched_getcpu();
 		atomic_store_explicit(&rt->phase, RTF_PH_LOOP, memory_order_relaxed);
-		rtf_ktrace_mark_end(r->kt, rt->idx, k); /* after f: out of c and f - s */
+		rtf_ktrace_mark_job(r->kt, rt->idx, k, l - t0, s - t0, f - t0); /* after f */
 		int64_t wait_ns = -1, preempt = -1;
 		if (r->sched_cols) {
 			int64_t d1, v1;
