@@ -825,7 +825,7 @@ class Bench:
         return lines, None
 
     def step_trace(self):
-        s = self.new_step("trace", 3, "Tracing cost (traced vs --no-trace)")
+        s = self.new_step("trace", 3, "Tracing cost (LTTng traced vs --no-trace; kernel trace)")
         pairs = 1 if self.quick else 6
         dur = 2 if self.quick else 5
         s.settings = {"config": "bench/configs/trace-cost.yaml", "duration_s": dur,
@@ -901,6 +901,79 @@ class Bench:
         s.notes.append("The job event is emitted after a job's end time f is taken, so "
                        "exec and response show only tracing's indirect cost; the raw "
                        "per-event figure (bench/bench_trace.c) is the direct one.")
+        self.kernel_trace_cost(s, target)
+
+    def kernel_trace_cost(self, s, target):
+        """The kernel trace (ftrace instance, one marker per job after f) and the
+        schedstat fallback: what each adds to a job's f - l, measured in one periodic
+        loop whose modes rotate every 25 jobs (bench_trace --only kernel-added, run
+        `reps` times, median of each figure), and their CPU cost per job."""
+        if not self.root:
+            s.skip("kernel trace", "added response time per job", "needs root (tracefs)")
+            return
+        reps = 1 if self.quick else 3
+        added = []
+        for i in range(reps):
+            lines, err = self.bench_trace(["--only", "kernel-added"], timeout=180)
+            if err:
+                s.skip("kernel trace", "added response time per job", err)
+                return
+            added.append(lines[0])
+        s.raw["bench_trace_kernel_added"] = added
+
+        def mode_med(mode, key):
+            return med([x[mode][key] for x in added])
+        for mode, case, tgt in (("on", "kernel trace (ftrace instance, marker after f)", target),
+                                ("prev", "kernel trace, the previous markers (one before s)",
+                                 None),
+                                ("schedstat", "schedstat counters (--kernel-trace off)", target)):
+            d_resp = med([x[mode]["response_p50_ns"] - x["off"]["response_p50_ns"]
+                          for x in added])
+            d_rel = med([x[mode]["release_p50_ns"] - x["off"]["release_p50_ns"]
+                         for x in added])
+            note = "release latency p50 %+d ns; %d loop%s of %d jobs per mode, 1 ms, " \
+                   "SCHED_FIFO 80" % (d_rel, reps, "s" if reps > 1 else "", added[0][mode]["jobs"])
+            if reps > 1:
+                v = [x[mode]["response_p50_ns"] - x["off"]["response_p50_ns"] for x in added]
+                note += ", per loop %d..%d ns" % (min(v), max(v))
+            s.row(case, "added response time per job (p50, vs not recording)", d_resp, "ns",
+                  target=tgt, met=(d_resp <= 1000) if tgt else None, note=note)
+        s.row("kernel trace on vs not recording", "response time p50 (1 ms loop, 10 us of work)",
+              mode_med("on", "response_p50_ns") / 1e3, "us", "not recording",
+              mode_med("off", "response_p50_ns") / 1e3)
+        lines, err = self.bench_trace(["--only", "kernel"], timeout=180)
+        if err:
+            s.skip("kernel trace", "CPU time per job", err)
+            return
+        k = next((x for x in lines if x.get("bench") == "ktrace_job"), None)
+        forms = next((x for x in lines if x.get("bench") == "ktrace_marker_forms"), None)
+        s.raw["bench_trace_kernel"] = lines
+        if k:
+            s.row("kernel trace", "CPU time of the job's thread per job (the marker)",
+                  k.get("markers_ns_per_job_p50"), "ns",
+                  note="after f; lost %s" % k.get("lost"))
+            s.row("schedstat counters", "CPU time of the job's thread per job",
+                  k.get("schedstat_ns_per_job_p50"), "ns",
+                  note="after f: pread of schedstat %.0f ns + getrusage %.0f ns" % (
+                      k.get("schedstat_pread_ns_p50") or 0, k.get("getrusage_ns_p50") or 0))
+            s.row("kernel trace", "start-up (instance created, configured, started)",
+                  k.get("start_ms_p50"), "ms")
+            s.row("kernel trace", "finish (trace.dat written, instance removed)",
+                  k.get("finish_ms_p50"), "ms")
+        if forms:
+            s.row("marker forms", "CPU time per job: one line after f (now) / two (before) / "
+                  "three (earlier) / write(2) to /dev/null",
+                  "%.0f / %.0f / %.0f / %.0f ns" % (
+                      forms.get("one_text_ns_per_job_p50", 0),
+                      forms.get("two_text_ns_per_job_p50", 0),
+                      forms.get("three_text_ns_per_job_p50", 0),
+                      forms.get("devnull_write_ns_per_job_p50", 0)), "")
+        s.notes.append("Kernel trace: the loop rotates four modes every 25 jobs (not "
+                       "recording; recording with the one marker after f, as runs do; "
+                       "recording with the two markers of the previous form; not recording "
+                       "with the schedstat reads after f); added = p50(f - l) of a mode "
+                       "minus that of not recording. Recording adds the kernel's own "
+                       "events on the wake-up path (sched_waking, sched_switch) to s - l.")
 
     # ------------------------------------------------------------ 4. plant
     def step_plant(self):
