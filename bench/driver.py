@@ -489,10 +489,11 @@ class Bench:
         s.settings = {"periods_us": [1000, 25000], "duration_s": dur, "reps_per_side": reps,
                       "priority": 80, "policy": "SCHED_FIFO", "cpu": self.cpu,
                       "rtframe": "bench/configs/release.yaml (load, exec 10us, fifo 80), "
-                                 "traced (the default)",
+                                 "traced (the default: LTTng and the kernel trace), and "
+                                 "untraced (--no-trace --kernel-trace off)",
                       "cyclictest": "-m -p 80 -i PERIOD -D DUR -q -a CPU --mainaffinity "
                                     "OTHER -v -N (every sample, in ns)",
-                      "order": "A B A B A B (rtframe, cyclictest)"}
+                      "order": "A C B A C B A C B (rtframe traced, untraced, cyclictest)"}
         target = "p99 ratio <= 1.0"
         if not self.root:
             s.skip("1 ms, 25 ms", "release latency", "needs root (SCHED_FIFO 80, mlockall)")
@@ -502,19 +503,26 @@ class Bench:
             s.notes.append("cyclictest not installed (Debian package rt-tests)")
         for period in (1000, 25000):
             case = "%g ms" % (period / 1000)
-            A, B, errs = [], [], []
+            A, B, C, errs = [], [], [], []
             for i in range(reps):
-                r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
-                    "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
-                    "--set", "tasks.tick.cpu=%d" % self.cpu])
-                if r.rc != 0:
-                    errs.append("rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                # A: as a user runs it (LTTng and the kernel trace on); C: neither
+                failed = False
+                for side, extra in ((A, []), (C, ["--no-trace", "--kernel-trace", "off"])):
+                    r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
+                        "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
+                        "--set", "tasks.tick.cpu=%d" % self.cpu] + extra)
+                    if r.rc != 0:
+                        errs.append("rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                        failed = True
+                        break
+                    lat = [x["start_ns"] - x["arrival_ns"] for x in self.instances(d)]
+                    sm = self.summary(d)
+                    side.append({"n": len(lat), "p50": pct(lat, 50), "p99": pct(lat, 99),
+                                 "max": max(lat),
+                                 "cpu_dma_latency_zero": sm.get("cpu_dma_latency_zero"),
+                                 "memory_locked": sm.get("memory_locked")})
+                if failed:
                     break
-                lat = [x["start_ns"] - x["arrival_ns"] for x in self.instances(d)]
-                sm = self.summary(d)
-                A.append({"n": len(lat), "p50": pct(lat, 50), "p99": pct(lat, 99),
-                          "max": max(lat), "cpu_dma_latency_zero": sm.get("cpu_dma_latency_zero"),
-                          "memory_locked": sm.get("memory_locked")})
                 if ct:
                     cmd = [ct, "-m", "-p", "80", "-i", str(period), "-D", str(dur), "-q",
                            "-a", str(self.cpu), "-v", "-N"]
@@ -529,7 +537,7 @@ class Bench:
                         ct = None
                     else:
                         B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99), "max": max(v)})
-            s.raw[case] = {"rtframe": A, "cyclictest": B}
+            s.raw[case] = {"rtframe": A, "cyclictest": B, "rtframe_untraced": C}
             if not A:
                 s.skip(case, "release latency", errs[0] if errs else "no run")
                 continue
@@ -540,6 +548,11 @@ class Bench:
                 s.row(case, "release latency %s" % q, a, "us", "cyclictest", b,
                       target if q == "p99" else None,
                       (rt <= 1.0) if (q == "p99" and rt is not None) else None)
+            for q in ("p50", "p99"):
+                if C:
+                    s.row(case, "release latency %s, untraced (--no-trace --kernel-trace off)"
+                          % q, med([x[q] for x in C]) / 1e3, "us", "cyclictest",
+                          med([x[q] for x in B]) / 1e3 if B else None)
             if len(A) > 1:
                 def rng(runs):
                     v = [x["p99"] / 1e3 for x in runs]
