@@ -320,10 +320,23 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	RTF_EQ_INT(w.n_job_marks, w.rs.n);
 	check_holders_named(&w);
 	char cmd[1024];
+	/* every job of hi released after its previous job's end found the thread asleep,
+	 * so trace-cmd lists at least one switch to it per such job (hi is task 0) */
+	size_t woke = 0;
+	int64_t prev_f = -1;
+	for (size_t i = 0; i < w.rs.n; i++) {
+		const struct rtf_record *rc = &w.rs.rec[i];
+		if (rc->task != 0)
+			continue;
+		if (rc->arrival_ns > prev_f)
+			woke++;
+		prev_f = rc->end_ns;
+	}
+	RTF_CMP_INT(woke, >=, 30);
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep -c -e 'sched_switch:.*==> hi:' -e 'rtframe job 0 '", dir);
+		 "grep -c -e 'sched_switch:.*==> hi:'", dir);
 	rtf_test_run(cmd, out, sizeof(out));
-	RTF_CMP_INT(atoi(out), >=, 2 * 55);
+	RTF_CMP_INT(atoi(out), >=, woke);
 	/* each job's marker carries its l, s and f: the same as its instances.csv row */
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
 		 "grep -o 'rtframe job .*'", dir);
