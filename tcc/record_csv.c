@@ -4,7 +4,7 @@
  * eight digits, each group two digits at a time from a table; task names copied
  * with their precomputed lengths; no printf per field), and each full buffer is
  * handed to stdio in one fwrite, which for a buffer this large is one write(2) of
- * it; a regular file is handed to writeback every 8 MiB on the way. The bytes are exactly those of
+ * it; a regular file is handed to writeback every 2 MiB on the way. The bytes are exactly those of
  * rtf_record_csv_write() ("%s,%" PRId64 ... ",%d\n") for every record, header first,
  * with ",wait_ns,preemptions" appended to the header and every line when the set
  * has those columns (rs->sched_cols).
@@ -96,7 +96,7 @@ static inline char *put_i64(char *p, int64_t v)
  * writeback every WRITEBACK_BYTES (sync_file_range without waiting), so the disk
  * writes while the rest is formatted and the caller's fsync finds little left. A
  * hint only: the bytes written and the errors reported are the same without it. */
-#define WRITEBACK_BYTES ((size_t)8 << 20)
+#define WRITEBACK_BYTES ((size_t)2 << 20)
 
 static int writeback_fd(FILE *out)
 {

@@ -13,9 +13,11 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "rtf_config.h"
 #include "rtf_multirun.h"
 #include "run_priv.h"
 #include "rtf_rundir.h"
+#include "rtf_simrun.h"
 #include "rtf_test.h"
 
 static char *path_in(const char *name)
@@ -430,6 +432,93 @@ RTF_TEST(multirun_times_beyond_int64_ns)
 	RTF_EQ_STR(rtf_mr_human(1e25, b, sizeof(b)), "1e+16s");
 	RTF_EQ_STR(rtf_mr_human(1500.0, b, sizeof(b)), "1.50us");
 	RTF_EQ_STR(rtf_mr_human(NAN, b, sizeof(b)), "-");
+}
+
+/* A simulation large enough (80000 jobs) that rtf_simrun_write writes its
+ * instances.csv on a thread, flushed by a second one, while it computes the
+ * summary: the result in dir. */
+static void sim_large(struct rtf_simrun *sr, struct rtf_taskset **set)
+{
+	char *yaml = path_in("large.yaml");
+	write_file(yaml, "name: large\nduration: 40s\nscheduler: rm\ntasks:\n"
+		   "  - {name: fast, kind: load, period: 1ms, wcet: 100us, load: {exec: 1us}}\n"
+		   "  - {name: slow, kind: load, period: 1ms, wcet: 300us, load: {exec: 1us}}\n");
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_config_load(yaml, NULL, 0, set, &d), 0);
+	const struct rtf_sched_ops *ops = NULL;
+	RTF_EQ_INT(rtf_simrun_assign(*set, 10, 89, &ops, &d), 0);
+	rtf_simrun_init(sr);
+	struct rtf_sim_opts so = { .seed = 1 };
+	RTF_EQ_INT(rtf_simrun_exec(sr, *set, ops, &so, &d), 0);
+	RTF_EQ_INT(sr->rs.n, 80000);
+}
+
+/* Its instances.csv is byte for byte the one-piece writer's, and complete. */
+RTF_TEST(large_simulation_csv_is_the_writers_bytes)
+{
+	struct rtf_simrun sr;
+	struct rtf_taskset *set = NULL;
+	sim_large(&sr, &set);
+	char *want = NULL;
+	size_t want_len = 0;
+	FILE *m = open_memstream(&want, &want_len);
+	RTF_ASSERT(m != NULL);
+	RTF_EQ_INT(rtf_recset_write_csv(&sr.rs, m), 0);
+	RTF_EQ_INT(fclose(m), 0);
+	struct rtf_rundir rd;
+	struct rtf_diag d = { .msg = "" };
+	char *dir = path_in("large");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	RTF_EQ_INT(rtf_simrun_write(&sr, &rd, set, &d), 0);
+	rtf_rundir_close(&rd);
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/instances.csv", dir);
+	FILE *f = fopen(p, "r");
+	RTF_ASSERT(f != NULL);
+	char *got = malloc(want_len + 1);
+	RTF_ASSERT(got != NULL);
+	size_t got_len = fread(got, 1, want_len + 1, f);
+	fclose(f);
+	RTF_EQ_INT(got_len, want_len);
+	RTF_ASSERT(memcmp(got, want, want_len) == 0);
+	snprintf(p, sizeof(p), "%s/summary.json", dir);
+	RTF_HAS_STR(read_file(p), "\"mode\":\"simulate\"");
+	free(got);
+	free(want);
+	rtf_simrun_fini(&sr);
+	rtf_taskset_free(set);
+}
+
+/* A write error on that thread (a file-size limit, like a full disk) fails the
+ * write with its message and leaves neither instances.csv nor summary.json. */
+RTF_TEST(large_simulation_write_error_leaves_nothing_complete)
+{
+	struct rtf_simrun sr;
+	struct rtf_taskset *set = NULL;
+	sim_large(&sr, &set);
+	signal(SIGXFSZ, SIG_IGN);
+	struct rtf_rundir rd;
+	struct rtf_diag d = { .msg = "" };
+	char *dir = path_in("large-full");
+	RTF_EQ_INT(rtf_rundir_create(&rd, dir, false, &d), 0);
+	struct rlimit rl = { 1 << 20, 1 << 20 };
+	RTF_EQ_INT(setrlimit(RLIMIT_FSIZE, &rl), 0);
+	RTF_ASSERT(rtf_simrun_write(&sr, &rd, set, &d) < 0);
+	RTF_HAS_STR(d.msg, "instances.csv: cannot write");
+	rtf_rundir_close(&rd);
+	const char *gone[] = { "instances.csv", "instances.csv.tmp", "summary.json",
+			       "summary.json.tmp" };
+	char p[PATH_MAX];
+	for (size_t i = 0; i < sizeof(gone) / sizeof(gone[0]); i++) {
+		snprintf(p, sizeof(p), "%s/%s", dir, gone[i]);
+		if (exists(p))
+			rtf_test_fail(__FILE__, __LINE__, "%s exists after the failed write",
+				      gone[i]);
+	}
+	snprintf(p, sizeof(p), "%s/config.yaml", dir);
+	RTF_ASSERT(exists(p));
+	rtf_simrun_fini(&sr);
+	rtf_taskset_free(set);
 }
 
 int main(int argc, char **argv)

@@ -3,14 +3,19 @@
  * Moved out of cmd_simulate.c so that `rtframe compare --simulate` writes exactly
  * what `rtframe simulate` writes. Guarantees: the records are in the order of a
  * real run's instances.csv (by task as declared, then job); each output file goes
- * through rtf_rundir (written to .tmp, renamed when complete); nothing is written
- * by rtf_simrun_exec, so bad input found by the simulator leaves no files.
+ * through rtf_rundir (written to .tmp, fsync'd, renamed when complete), and they
+ * are committed in the same order as when written one after the other, the
+ * summary last, although a large instances.csv is written on a thread while the
+ * summary is computed; nothing is written by rtf_simrun_exec, so bad input found
+ * by the simulator leaves no files.
  */
 #include "rtf_simrun.h"
 
 #include <errno.h>
 #include <inttypes.h>
 #include <limits.h>
+#include <pthread.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -210,61 +215,150 @@ static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
 	return rtf_rundir_commit(rd, f, "config.yaml", diag);
 }
 
+/* instances.csv is formatted and written on a thread of its own while this
+ * thread computes summary.json.tmp from the same records (both only read them);
+ * a second helper (the syncer) flushes the file to the disk as it grows. The
+ * files appear as they did one after the other: the summary's commit, and
+ * everything after instances.csv in the sequence, waits for instances.csv, and a
+ * failed instances.csv stops there with its own error. A small file is written
+ * here, before the summary, as before. */
+#define CSV_THREAD_MIN 65536    /* records; fewer are written without helpers */
+
+/* The syncer: fdatasync of the file again and again while it is being written, so
+ * that what is written reaches stable storage as it goes and the commit's fsync
+ * finds almost nothing left (on a virtual disk the host writes its cache out when
+ * asked: a 50 MB file's one fsync at the end took 45-50 ms, with the syncer 1-5
+ * ms). The durability is the commit's fsync as before; an error seen here (which
+ * that fsync may then not report again) fails the file too. */
+#define CSV_SYNC_PAUSE_NS 2000000
+
+struct csv_job {
+	const struct rtf_recset *rs;
+	struct rtf_rundir *rd;
+	FILE *f;
+	pthread_t th, sync_th;
+	bool running, syncing;
+	atomic_bool stop_sync;
+	int rc;
+	int sync_err;           /* the first error the syncer saw (errno), 0 none */
+};
+
+static void *csv_main(void *arg)
+{
+	struct csv_job *j = arg;
+	j->rc = rtf_recset_write_csv(j->rs, j->f);
+	return NULL;
+}
+
+static void *csv_syncer(void *arg)
+{
+	struct csv_job *j = arg;
+	const int fd = fileno(j->f);
+	while (!atomic_load(&j->stop_sync)) {
+		if (fdatasync(fd) != 0 && errno != EINTR) {
+			if (errno != EINVAL && errno != EROFS) /* as rtf_rundir_commit */
+				j->sync_err = errno;
+			break;
+		}
+		struct timespec pause = { 0, CSV_SYNC_PAUSE_NS };
+		nanosleep(&pause, NULL);
+	}
+	return NULL;
+}
+
+/* Open instances.csv and start writing it (on a thread for a large file). */
+static int csv_start(struct csv_job *j, struct rtf_diag *diag)
+{
+	if (!(j->f = rtf_rundir_fopen(j->rd, "instances.csv", diag)))
+		return -EIO;
+	if (j->rs->n >= CSV_THREAD_MIN) {
+		atomic_init(&j->stop_sync, false);
+		j->syncing = pthread_create(&j->sync_th, NULL, csv_syncer, j) == 0;
+		j->running = pthread_create(&j->th, NULL, csv_main, j) == 0;
+	}
+	if (!j->running)
+		csv_main(j);
+	return 0;
+}
+
+/* Wait for instances.csv, then commit it: 0, or <0 with diag (the .tmp removed). */
+static int csv_finish(struct csv_job *j, struct rtf_diag *diag)
+{
+	if (j->running) {
+		pthread_join(j->th, NULL);
+		j->running = false;
+	}
+	int rc = j->rc;
+	if (j->syncing) {
+		atomic_store(&j->stop_sync, true);
+		pthread_join(j->sync_th, NULL);
+		j->syncing = false;
+		if (rc == 0 && j->sync_err)
+			rc = -j->sync_err;
+	}
+	if (rc < 0) {
+		rtf_rundir_abort(j->rd, j->f, "instances.csv");
+		return rtf_diag_set(diag, rc, NULL, 0, "%s/instances.csv: cannot write: %s",
+				    j->rd->path, strerror(-rc));
+	}
+	return rtf_rundir_commit(j->rd, j->f, "instances.csv", diag);
+}
+
+static int write_critical(const struct rtf_simrun *sr, struct rtf_rundir *rd,
+			  const struct rtf_taskset *set, struct rtf_diag *diag)
+{
+	FILE *f = rtf_rundir_fopen(rd, "critical.csv", diag);
+	if (!f)
+		return -EIO;
+	fprintf(f, "task,job,resource,request_ns,acquire_ns,release_ns\n");
+	for (unsigned i = 0; i < set->n_tasks; i++) /* by task, then order */
+		for (size_t k = 0; k < sr->crit.n; k++) {
+			const struct rtf_sim_crit_rec *c = &sr->crit.rec[k];
+			if (c->task != i || c->release_ns < 0)
+				continue;
+			fprintf(f, "%s,%" PRId64 ",%s,%" PRId64 ",%" PRId64 ",%" PRId64 "\n",
+				set->tasks[i].name, c->job, set->resources[c->res].name,
+				c->request_ns, c->acquire_ns, c->release_ns);
+		}
+	if (ferror(f)) {
+		rtf_rundir_abort(rd, f, "critical.csv");
+		return rtf_diag_set(diag, -EIO, NULL, 0, "%s/critical.csv: cannot write", rd->path);
+	}
+	return rtf_rundir_commit(rd, f, "critical.csv", diag);
+}
+
 int rtf_simrun_write(const struct rtf_simrun *sr, struct rtf_rundir *rd,
 		     const struct rtf_taskset *set, struct rtf_diag *diag)
 {
 	int wrc = write_config(rd, set, diag);
-	FILE *f = NULL;
-	if (wrc == 0 && !sr->no_records) {
-		f = rtf_rundir_fopen(rd, "instances.csv", diag);
-		if (!f)
-			wrc = -EIO;
-		else if ((wrc = rtf_recset_write_csv(&sr->rs, f)) < 0) {
-			rtf_rundir_abort(rd, f, "instances.csv");
-			rtf_diag_set(diag, wrc, NULL, 0, "%s/instances.csv: cannot write: %s",
-				     rd->path, strerror(-wrc));
-		} else {
-			wrc = rtf_rundir_commit(rd, f, "instances.csv", diag);
-		}
+	struct csv_job csv = { .rs = &sr->rs, .rd = rd };
+	bool csv_open = false;
+	if (wrc == 0 && !sr->no_records)
+		csv_open = (wrc = csv_start(&csv, diag)) == 0;
+	/* summary.json.tmp meanwhile */
+	FILE *sf = NULL;
+	int src = 0;
+	struct rtf_diag sdiag = { .msg = "" };
+	if (wrc == 0) {
+		if (!(sf = rtf_rundir_fopen(rd, "summary.json", &sdiag)))
+			src = -EIO;
+		else if ((src = rtf_summary_write_json(sf, &sr->meta, set, &sr->rs)) < 0)
+			rtf_diag_set(&sdiag, src, NULL, 0, "%s/summary.json: cannot write: %s",
+				     rd->path, rtf_strerror(src));
 	}
-	if (wrc == 0 && set->n_resources) {
-		f = rtf_rundir_fopen(rd, "critical.csv", diag);
-		if (!f) {
-			wrc = -EIO;
-		} else {
-			fprintf(f, "task,job,resource,request_ns,acquire_ns,release_ns\n");
-			for (unsigned i = 0; i < set->n_tasks; i++) /* by task, then order */
-				for (size_t k = 0; k < sr->crit.n; k++) {
-					const struct rtf_sim_crit_rec *c = &sr->crit.rec[k];
-					if (c->task != i || c->release_ns < 0)
-						continue;
-					fprintf(f, "%s,%" PRId64 ",%s,%" PRId64 ",%" PRId64 ",%" PRId64 "\n",
-						set->tasks[i].name, c->job,
-						set->resources[c->res].name, c->request_ns,
-						c->acquire_ns, c->release_ns);
-				}
-			if (ferror(f)) {
-				rtf_rundir_abort(rd, f, "critical.csv");
-				wrc = rtf_diag_set(diag, -EIO, NULL, 0,
-						   "%s/critical.csv: cannot write", rd->path);
-			} else {
-				wrc = rtf_rundir_commit(rd, f, "critical.csv", diag);
-			}
-		}
-	}
+	if (csv_open)
+		wrc = csv_finish(&csv, diag);
+	if (wrc == 0 && set->n_resources)
+		wrc = write_critical(sr, rd, set, diag);
 	if (wrc == 0)
 		wrc = rtf_chains_write_rundir(rd, set, &sr->rs, diag);
-	if (wrc == 0) {
-		f = rtf_rundir_fopen(rd, "summary.json", diag);
-		if (!f)
-			wrc = -EIO;
-		else if ((wrc = rtf_summary_write_json(f, &sr->meta, set, &sr->rs)) < 0) {
-			rtf_rundir_abort(rd, f, "summary.json");
-			rtf_diag_set(diag, wrc, NULL, 0, "%s/summary.json: cannot write: %s",
-				     rd->path, rtf_strerror(wrc));
-		} else {
-			wrc = rtf_rundir_commit(rd, f, "summary.json", diag);
-		}
+	if (wrc == 0 && src < 0) {
+		*diag = sdiag;
+		wrc = src;
 	}
+	if (sf && (wrc < 0 || src < 0))
+		rtf_rundir_abort(rd, sf, "summary.json");
+	else if (sf)
+		wrc = rtf_rundir_commit(rd, sf, "summary.json", diag);
 	return wrc;
 }
