@@ -146,7 +146,7 @@ static void heap_up(struct heap *h, unsigned i)
 	h->a[i] = v;
 }
 
-static void heap_down(struct heap *h, unsigned i)
+static inline __attribute__((always_inline)) void heap_down(struct heap *h, unsigned i)
 {
 	struct hent v = h->a[i];
 	for (;;) {
@@ -958,28 +958,35 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	res->task = s->st;
 
 	const int64_t horizon = o->horizon_ns > 0 ? o->horizon_ns : INF;
+	/* fixed for the run: kept in locals, so the loop does not reload them after
+	 * every store into the task and slot arrays */
+	const bool stop_miss = o->stop_at_first_miss, stop_idle = o->stop_at_idle;
+	const int dynamic = s->dynamic, zl = s->zl;
+	const unsigned m = s->m, n = s->n;
+	struct slot *const sl = s->sl;
+	struct stask *const tk = s->tk;
 	int64_t now = 0;
 	int busy = 0;
 	for (;;) {
 		/* the next event instant */
 		int64_t t = s->rel.n ? s->rel.a[0].key : INF;
-		for (unsigned c = 0; c < s->m; c++)
-			if (s->sl[c].run >= 0 && s->sl[c].finish < t)
-				t = s->sl[c].finish;
-		if (s->dynamic) {
+		for (unsigned c = 0; c < m; c++)
+			if (sl[c].run >= 0 && sl[c].finish < t)
+				t = sl[c].finish;
+		if (dynamic) {
 			int64_t x = next_crossing(s, now);
 			if (x < t)
 				t = x;
 		}
-		if (s->zl) {
+		if (zl) {
 			int64_t x = next_zero_laxity(s);
 			if (x < t)
 				t = x;
 		}
-		if (o->stop_at_first_miss) /* an unfinished job at its deadline has missed */
-			for (unsigned i = 0; i < s->n; i++)
-				if (s->tk[i].state != ST_IDLE && s->tk[i].job.deadline_ns < t)
-					t = s->tk[i].job.deadline_ns;
+		if (stop_miss) /* an unfinished job at its deadline has missed */
+			for (unsigned i = 0; i < n; i++)
+				if (tk[i].state != ST_IDLE && tk[i].job.deadline_ns < t)
+					t = tk[i].job.deadline_ns;
 		if (t == INF)
 			break;
 		if (t > horizon) {
@@ -989,28 +996,28 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 		}
 		now = t;
 		res->events++;
-		for (unsigned c = 0; c < s->m; c++)
-			if (s->sl[c].run >= 0 && s->sl[c].finish == now)
+		for (unsigned c = 0; c < m; c++)
+			if (sl[c].run >= 0 && sl[c].finish == now)
 				complete(s, c, now);
 		release_due(s, now);
-		if (o->stop_at_first_miss) {
+		if (stop_miss) {
 			if (res->misses)
 				break;
 			int late = 0; /* completions at now are done, so these are unfinished */
-			for (unsigned i = 0; i < s->n; i++)
-				late |= s->tk[i].state != ST_IDLE && s->tk[i].job.deadline_ns <= now;
+			for (unsigned i = 0; i < n; i++)
+				late |= tk[i].state != ST_IDLE && tk[i].job.deadline_ns <= now;
 			if (late)
 				break;
 		}
-		if (s->dynamic)
+		if (dynamic)
 			refresh_keys(s, now);
-		if (s->zl)
+		if (zl)
 			promote_zero_laxity(s, now);
 		decide(s, now);
-		if (o->stop_at_idle) {
+		if (stop_idle) {
 			int idle = 1;
-			for (unsigned c = 0; c < s->m && idle; c++)
-				idle = s->sl[c].run < 0;
+			for (unsigned c = 0; c < m && idle; c++)
+				idle = sl[c].run < 0;
 			if (!idle)
 				busy = 1;
 			else if (busy)
