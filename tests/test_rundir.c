@@ -424,6 +424,38 @@ RTF_TEST(cli_force_with_a_rejected_input_keeps_the_previous_run)
 	free(before);
 }
 
+/* simulate makes its run directory while it simulates; bad input the simulator
+ * finds (here --etm uniform on tasks without bcet) still leaves no directory, and
+ * with --force the previous run as it was. */
+RTF_TEST(cli_simulate_bad_input_leaves_no_directory_and_the_previous_run)
+{
+	char *fresh = path_in("simbad-new"), *prev = path_in("simbad-prev");
+	char cmd[8192], out[8192], p[PATH_MAX];
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' simulate configs/mixed-rm.yaml --out '%s' "
+		 "--etm uniform --quiet", getenv("RTF_SOURCE_ROOT"), rtf_test_rtframe(), fresh);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	RTF_HAS_STR(out, "needs bcet");
+	RTF_ASSERT(!exists(fresh));
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' simulate configs/mixed-rm.yaml --out '%s' --quiet",
+		 getenv("RTF_SOURCE_ROOT"), rtf_test_rtframe(), prev);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 0);
+	snprintf(p, sizeof(p), "%s/summary.json", prev);
+	char *before = strdup(read_file(p));
+	snprintf(cmd, sizeof(cmd), "cd '%s' && '%s' simulate configs/mixed-rm.yaml --out '%s' "
+		 "--force --etm uniform --quiet", getenv("RTF_SOURCE_ROOT"), rtf_test_rtframe(),
+		 prev);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	RTF_EQ_STR(read_file(p), before);
+	const char *kept[] = { "instances.csv", "config.yaml" };
+	for (size_t i = 0; i < 2; i++) {
+		snprintf(p, sizeof(p), "%s/%s", prev, kept[i]);
+		RTF_ASSERT(exists(p));
+	}
+	snprintf(p, sizeof(p), "%s/" RTF_RUNDIR_OLD, prev);
+	RTF_ASSERT(!exists(p));
+	free(before);
+}
+
 /* The tables' times (compare, sweep): beyond int64 ns (a pWCET of an unbounded tail,
  * 1e25 ns) in seconds, not the wrapped -9223372037s; no value "-". */
 RTF_TEST(multirun_times_beyond_int64_ns)

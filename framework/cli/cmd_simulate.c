@@ -12,9 +12,11 @@
  */
 #include <errno.h>
 #include <inttypes.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -142,6 +144,52 @@ static int open_rundir(struct rtf_rundir *rd, const char *out, bool force,
 			    base);
 }
 
+/* The run directory and its config.yaml made on a helper thread while the set is
+ * simulated (both only read the set; config.yaml is the resolved set, known before
+ * the simulation). The outcome is that of doing it afterwards: a simulation that
+ * fails discards the directory again (rtf_rundir_discard: what it created is
+ * removed, a --force'd old run put back) and its error is the one reported, and the
+ * directory's own error comes only after a simulation that succeeded. Only when the
+ * directory's parent exists already, so a failure never leaves a parent behind. */
+struct early_dir {
+	struct rtf_rundir *rd;
+	const char *out;
+	bool force;
+	const struct rtf_taskset *set;
+	pthread_t th;
+	int open_rc, config_rc; /* open_rundir's, then rtf_simrun_write_config's */
+	struct rtf_diag diag;
+};
+
+static void *early_main(void *arg)
+{
+	struct early_dir *e = arg;
+	e->diag = (struct rtf_diag){ .msg = "" };
+	e->config_rc = 0;
+	e->open_rc = open_rundir(e->rd, e->out, e->force, e->set, &e->diag);
+	if (e->open_rc == 0)
+		e->config_rc = rtf_simrun_write_config(e->rd, e->set, &e->diag);
+	return NULL;
+}
+
+/* Does the directory the run directory goes into exist? */
+static bool parent_exists(const char *out)
+{
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s", out ? out : "runs/x");
+	for (size_t n = strlen(p); n > 1 && p[n - 1] == '/'; n--)
+		p[n - 1] = '\0';
+	char *slash = strrchr(p, '/');
+	if (!slash)
+		return true; /* the working directory */
+	if (slash == p)
+		slash[1] = '\0';
+	else
+		*slash = '\0';
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
 /* The options of simulate_main, each checked as it is parsed. */
 struct sim_cli {
 	const char *out, *etm_spec;
@@ -253,17 +301,37 @@ static int simulate_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 	struct rtf_sim_opts so = { .duration_ns = set->duration_ns, .seed = seed, .etm = etm,
 				   .trace = trace_path ? &trace : NULL };
 	sr.no_records = no_records;
-	if ((lrc = rtf_simrun_exec(&sr, set, ops, &so, &diag)) < 0) {
+	struct early_dir early = { .rd = &rd, .out = out, .force = force, .set = set };
+	bool early_on = parent_exists(out) &&
+			pthread_create(&early.th, NULL, early_main, &early) == 0;
+	lrc = rtf_simrun_exec(&sr, set, ops, &so, &diag);
+	if (early_on)
+		pthread_join(early.th, NULL);
+	if (lrc < 0) {
+		if (early_on && early.open_rc == 0)
+			rtf_rundir_discard(&rd);
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}
 
 	/* the run directory */
-	if ((lrc = open_rundir(&rd, out, force, set, &diag)) < 0) {
+	if (early_on && early.open_rc < 0) {
+		diag = early.diag;
+		rc = rtf_cli_bad_input(&diag, early.open_rc);
+		goto out;
+	}
+	if (!early_on && (lrc = open_rundir(&rd, out, force, set, &diag)) < 0) {
 		rc = rtf_cli_bad_input(&diag, lrc);
 		goto out;
 	}
-	int wrc = rtf_simrun_write(&sr, &rd, set, &diag);
+	int wrc = 0;
+	if (early_on && early.config_rc < 0) {
+		diag = early.diag;
+		wrc = early.config_rc;
+	} else {
+		sr.config_written = early_on;
+		wrc = rtf_simrun_write(&sr, &rd, set, &diag);
+	}
 	if (wrc < 0) {
 		fprintf(stderr, "rtframe: %s\n", diag.msg[0] ? diag.msg : rtf_strerror(wrc));
 		rc = RTF_EXIT_FAIL;

@@ -30,6 +30,8 @@ struct rtf_simrun {
 	double wall_s;                 /* wall-clock seconds the simulation took */
 	bool no_records;               /* set before exec: keep no records (summary only,
 	                                * no instances.csv; simulate --no-records) */
+	bool config_written;           /* config.yaml is in the run directory already
+	                                * (rtf_simrun_write_config): write skips it */
 	struct rtf_summary_meta meta;  /* for rtf_summary_print / rtf_summary_write_json */
 	/* private */
 	struct rtf_sim *sim;
@@ -58,6 +60,10 @@ int rtf_simrun_exec(struct rtf_simrun *sr, const struct rtf_taskset *set,
  * <0 with diag when a file could not be written (a failure, exit 1). */
 int rtf_simrun_write(const struct rtf_simrun *sr, struct rtf_rundir *rd,
 		     const struct rtf_taskset *set, struct rtf_diag *diag);
+/* config.yaml alone, as rtf_simrun_write writes it first (only reads set, so it may
+ * run while the set is simulated); then set config_written. 0 or <0 with diag. */
+int rtf_simrun_write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
+			    struct rtf_diag *diag);
 void rtf_simrun_fini(struct rtf_simrun *sr);
 
 #endif

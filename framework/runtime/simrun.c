@@ -215,6 +215,12 @@ static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
 	return rtf_rundir_commit(rd, f, "config.yaml", diag);
 }
 
+int rtf_simrun_write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
+			    struct rtf_diag *diag)
+{
+	return write_config(rd, set, diag);
+}
+
 /* instances.csv is formatted and written on a thread of its own while this
  * thread computes summary.json.tmp from the same records (both only read them);
  * a second helper (the syncer) flushes the file to the disk as it grows. The
@@ -330,7 +336,7 @@ static int write_critical(const struct rtf_simrun *sr, struct rtf_rundir *rd,
 int rtf_simrun_write(const struct rtf_simrun *sr, struct rtf_rundir *rd,
 		     const struct rtf_taskset *set, struct rtf_diag *diag)
 {
-	int wrc = write_config(rd, set, diag);
+	int wrc = sr->config_written ? 0 : write_config(rd, set, diag);
 	struct csv_job csv = { .rs = &sr->rs, .rd = rd };
 	bool csv_open = false;
 	if (wrc == 0 && !sr->no_records)
