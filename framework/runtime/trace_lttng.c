@@ -28,14 +28,20 @@
  *   4. starts it, then waits (bounded) until this process has registered with the
  *      daemon and its rtframe tracepoints are enabled (LTTng-UST's listener thread
  *      registers asynchronously), so the first job events are not lost;
- *   5. proves the channel records: emits rtframe:session_check, stops (stopping
- *      waits for the data to be flushed), reads the trace back with the
- *      babeltrace2 reader and requires the event there, then starts again. A
- *      channel that silently records nothing (seen with hardware perf-counter
- *      contexts in VMs) is an error, not an empty trace.
+ *   5. only when --trace-context asked for a context that may leave the channel
+ *      recording nothing (the perf counters: seen with hardware counters in VMs),
+ *      proves the channel records before the run: emits rtframe:session_check,
+ *      stops (stopping waits for the data to be flushed), reads the trace back
+ *      with the babeltrace2 reader and requires the event there, then starts
+ *      again, so such a channel is an error before the run, not an empty trace.
+ *      Without such a context the proof comes at the end (rtf_trace_end's count
+ *      of the job events), which catches the same failure without the
+ *      stop-read-start round trip (about 5 ms, and 200 ms whenever the daemon's
+ *      stop waits a flush period) in every run's set-up.
  * rtf_trace_end(): stops (flushes), reads the channel's discarded-event and
  * lost-packet counts, checks that the trace holds as many rtframe:job events as
- * were emitted, destroys the session, makes the trace files 0644 / folders 0755,
+ * were emitted (a channel that recorded none of them is reported as recording
+ * nothing), destroys the session, makes the trace files 0644 / folders 0755,
  * and stops the daemon it started (left running, and said so, when another
  * session appeared on it meanwhile). Every failure or loss is reported: begin
  * fails with a diag; end marks stats->complete = false with a one-line warning.
@@ -432,7 +438,8 @@ static int context_parse(const char *name, struct lttng_event_context *ctx)
 		enum lttng_event_context_type type;
 		uint32_t perf_type;
 		uint64_t perf_config;
-	} tab[] = {
+	} tab[] = { /* every LTTNG_EVENT_CONTEXT_PERF_* may leave the channel recording
+		     * nothing (see context_may_record_nothing) */
 		{ "vpid", LTTNG_EVENT_CONTEXT_VPID, 0, 0 },
 		{ "vtid", LTTNG_EVENT_CONTEXT_VTID, 0, 0 },
 		{ "procname", LTTNG_EVENT_CONTEXT_PROCNAME, 0, 0 },
@@ -460,6 +467,23 @@ static int context_parse(const char *name, struct lttng_event_context *ctx)
 		return 0;
 	}
 	return -EINVAL;
+}
+
+/* Whether one of the contexts of the comma-separated list may leave the channel
+ * recording nothing in this process: a perf counter the machine cannot provide (a
+ * hardware counter in a VM) makes LTTng-UST fail the channel's set-up in the
+ * process, which then records nothing and says nothing. */
+static bool context_may_record_nothing(const char *list)
+{
+	char buf[512], *save = NULL;
+	snprintf(buf, sizeof(buf), "%s", list ? list : "");
+	for (char *c = strtok_r(buf, ",", &save); c; c = strtok_r(NULL, ",", &save)) {
+		struct lttng_event_context ctx;
+		if (context_parse(c, &ctx) == 0 &&
+		    ctx.ctx == LTTNG_EVENT_CONTEXT_PERF_THREAD_COUNTER)
+			return true;
+	}
+	return false;
 }
 
 static int add_context(struct rtf_trace_session *s, const char *name, struct rtf_diag *diag)
@@ -777,7 +801,9 @@ static int trace_begin(const struct rtf_taskset *set, const char *dir,
 		goto fail;
 	}
 	s->started = true;
-	if ((rc = wait_registered(s, diag)) < 0 || (rc = check_records(s, diag)) < 0)
+	if ((rc = wait_registered(s, diag)) < 0 ||
+	    (context_may_record_nothing(opts ? opts->extra_contexts : NULL) &&
+	     (rc = check_records(s, diag)) < 0))
 		goto fail;
 
 	__atomic_store_n(&g_other_count, 0, __ATOMIC_RELAXED);
@@ -880,6 +906,10 @@ int rtf_trace_end(struct rtf_trace_session *s, struct rtf_trace_stats *stats)
 		if (rtf_trace_count(s->dir, "rtframe:job", &info, &rd) < 0) {
 			st->complete = false;
 			add_warning(st, "the trace cannot be read back: %s", rd.msg);
+		} else if (info.counted == 0 && emitted > 0) {
+			st->complete = false;
+			add_warning(st, "LTTng channel %s recorded nothing: the trace holds none of "
+				    "the %" PRIu64 " job events emitted", CHANNEL, emitted);
 		} else if (info.counted != emitted) {
 			st->complete = false;
 			add_warning(st, "the trace holds %" PRIu64 " of %" PRIu64 " job events",
