@@ -401,18 +401,29 @@ static uint64_t pow2_at_least(double x)
 /* Per-CPU buffer = 16 sub-buffers. It must absorb what one CPU can produce while
  * the consumer daemon lags, with a factor 2 of margin: one second of the whole
  * set's events (all tasks may share one CPU), or the whole run when that is less.
- * Floors: 64 KiB sub-buffers, and 1 MiB above 1000 events/s (measured on this
- * machine: 512 KiB x 4 lost events at high rates, 1 MiB x 16 lost none).
+ * Floor: 64 KiB sub-buffers (1 MiB per CPU, what every set below 4096 events/s
+ * gets). Measured basis (a 2-core VM; one thread emitting job events, so one CPU's
+ * buffer takes them all): 1 MiB per CPU lost no event at sustained rates of
+ * 7 k, 46 k, 100 k and about 300 k events/s (groups of 10-64 events between
+ * sleeps, 2-9 s each), i.e. 70 times the highest rate it is given; it lost
+ * events only in an unpaced burst (50 k events at about 3 M events/s, 7 k of them
+ * discarded, while bursts of 20 k and 200 k lost none), a rate no job set
+ * reaches. Real runs: bench/configs/tasks100.yaml (5 s) and trace-cost.yaml
+ * (10 s, 1950 events/s) discarded none. The earlier floor of 1 MiB
+ * sub-buffers above 1000 events/s (16 MiB per CPU) came from the default
+ * channel (4 x 512 KiB) losing at high rates, which this rule's 16 sub-buffers
+ * sized from the rate do not; it made a 100-task set at 2929 events/s lock 32 MiB
+ * of buffers where 2 MiB holds 3.5 s of its events.
  * Ceiling: 16 MiB sub-buffers. */
+#define SUBBUF_FLOOR (UINT64_C(64) << 10)
 static void size_channel(double rate, int64_t duration_ns, uint64_t *subbuf, uint64_t *num)
 {
 	double dur_s = duration_ns > 0 ? (double)duration_ns / 1e9 : 60.0;
 	double window = rate * EV_BYTES * 1.0, whole = rate * EV_BYTES * (dur_s + 1.0);
 	double need = 2.0 * (window < whole ? window : whole);
 	uint64_t sb = pow2_at_least(need / 16.0);
-	uint64_t floor = rate > 1000.0 ? UINT64_C(1) << 20 : UINT64_C(64) << 10;
-	if (sb < floor)
-		sb = floor;
+	if (sb < SUBBUF_FLOOR)
+		sb = SUBBUF_FLOOR;
 	if (sb > UINT64_C(16) << 20)
 		sb = UINT64_C(16) << 20;
 	*subbuf = sb;
