@@ -644,6 +644,90 @@ class Bench:
         r.first_job_ns = min(starts) * 1000 if starts else None
         return r
 
+    @staticmethod
+    def sessiond_pids():
+        """The live lttng-sessiond processes of the machine (any user), from /proc."""
+        pids = []
+        for e in os.listdir("/proc"):
+            if not e.isdigit():
+                continue
+            try:
+                with open("/proc/%s/stat" % e) as f:
+                    st = f.read()
+            except OSError:
+                continue
+            name = st[st.find("(") + 1:st.rfind(")")]
+            if name == "lttng-sessiond" and st[st.rfind(")") + 2:][:1] != "Z":
+                pids.append(int(e))
+        return pids
+
+    @staticmethod
+    def stop_pid(pid, timeout=10.0):
+        """SIGTERM to one process the driver started (by pid), SIGKILL after timeout."""
+        try:
+            os.kill(pid, signal.SIGTERM)
+        except ProcessLookupError:
+            return
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            try:
+                with open("/proc/%d/stat" % pid) as f:
+                    st = f.read()
+                if st[st.rfind(")") + 2:][:1] == "Z":
+                    return
+            except OSError:
+                return
+            time.sleep(0.01)
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+
+    def sessiond_start(self):
+        """Start an lttng-sessiond of the driver's own (--no-kernel, as rtframe starts
+        one); its pid, or None (with the reason in self.sessiond_err)."""
+        prog = shutil.which("lttng-sessiond")
+        self.sessiond_err = None
+        if not prog:
+            self.sessiond_err = "lttng-sessiond not installed"
+            return None
+        pidfile = os.path.join(self.work, self.tag("sessiond") + ".pid")
+        r = run([prog, "--daemonize", "--no-kernel", "--pidfile=" + pidfile], self.work,
+                os.path.basename(pidfile)[:-4], timeout=30)
+        try:
+            with open(pidfile) as f:
+                return int(f.read().split()[0])
+        except (OSError, ValueError, IndexError):
+            self.sessiond_err = "lttng-sessiond --daemonize: exit %d: %s" % (r.rc, r.last_err())
+            return None
+
+    def first_traced_runs(self, s, reps, extra):
+        """Traced runs on a machine where no session daemon runs (rtframe starts its own
+        and stops it at the end): (set-up times, wall times, daemons left running)."""
+        setup, wall, left = [], [], []
+        for i in range(reps):
+            r, d = self.rtframe_run(self.cfg("two-task-fifo.yaml"), "two-first", extra)
+            if r.rc != 0:
+                s.notes.append("first traced run: rtframe run exit %d: %s" % (r.rc, r.last_err()))
+                break
+            first = min(x["start_ns"] for x in self.instances(d))
+            setup.append((self.summary(d)["t0_monotonic_ns"] + first - r.start_ns) / 1e9)
+            wall.append(r.wall_s)
+            mine = "--pidfile=%s/" % os.path.realpath(d)
+            for pid in self.sessiond_pids():
+                try:
+                    with open("/proc/%d/cmdline" % pid, "rb") as f:
+                        args = f.read().decode(errors="replace").split("\0")
+                except OSError:
+                    continue
+                if not any(a.startswith(mine) for a in args):
+                    continue  # not the daemon of this run: never touched
+                # the daemon this run started and left: stopped (by its pid) so that
+                # the next run starts from none again, and reported
+                left.append(pid)
+                self.stop_pid(pid)
+        return setup, wall, left
+
     def step_rtapp(self):
         s = self.new_step("rtapp", 2, "Two-task set vs rt-app")
         reps = 1 if self.quick else 3
@@ -688,6 +772,42 @@ class Bench:
 
         setup = {"rtframe": [], "rtframe_notrace": [], "rtapp": []}
         rss = {"rtframe": [], "rtapp": []}
+
+        # the first traced run on a machine without a session daemon, then a daemon
+        # of the driver's own for every other traced run ("daemon alive"); a daemon
+        # the driver did not start is never stopped: then the first-run case is skipped
+        first_extra = ["--duration", "1s", "--set", "tasks.plant.cpu=%d" % self.cpu,
+                       "--set", "tasks.load.cpu=%d" % self.cpu]
+        foreign = self.sessiond_pids()
+        first_run = None
+        if foreign:
+            first_run = "an lttng-sessiond the driver did not start is running (pid %s); the " \
+                    "case needs a machine where none runs" % ", ".join(map(str, foreign))
+        else:
+            first_run = self.first_traced_runs(s, 1 if self.quick else 3, first_extra)
+        own_sessiond = None if foreign else self.sessiond_start()
+        if own_sessiond:
+            # one untimed traced run: the daemon's first channel spawns its consumer
+            # daemon (about 0.1 s), which then stays, as on a machine whose daemon
+            # has served a session before
+            self.rtframe_run(self.cfg("two-task-fifo.yaml"), "two-warm", first_extra)
+        if not foreign and own_sessiond is None:
+            s.notes.append("no session daemon of the driver's own (%s): each traced run "
+                           "starts its own" % self.sessiond_err)
+        s.settings["session_daemon"] = (
+            "foreign, already running (pid %s)" % ", ".join(map(str, foreign)) if foreign else
+            "started by the driver for this step (pid %s; one untimed traced run first, "
+            "which spawns its consumer daemon), stopped at its end" % own_sessiond
+            if own_sessiond else "none: each traced run started its own")
+        try:
+            self.step_rtapp_runs(s, reps, dur, have_rtapp, calib, setup, setup_default, rss,
+                                 first_run)
+        finally:
+            if own_sessiond:
+                self.stop_pid(own_sessiond)
+
+    def step_rtapp_runs(self, s, reps, dur, have_rtapp, calib, setup, setup_default, rss,
+                        first_run):
         for policy, conf in (("SCHED_FIFO", "two-task-fifo.yaml"),
                              ("SCHED_DEADLINE", "two-task-edf.yaml")):
             extra = ["--duration", "%ds" % dur]
@@ -766,6 +886,23 @@ class Bench:
               target="<= 0.1 s", met=(v <= 0.1) if v is not None else None)
         s.row("set-up", "rtframe --no-trace; rt-app default calibration",
               med(setup["rtframe_notrace"]), "s", "rt-app", med(setup_default))
+        case = "first traced run, no session daemon running"
+        if isinstance(first_run, str):
+            s.skip("set-up", case, first_run)
+        elif not first_run[0]:
+            s.skip("set-up", case, "no run succeeded")
+        else:
+            fs, fw, left = first_run
+            s.raw["first_traced_run"] = {"setup_s": fs, "wall_s": fw, "left_running": left}
+            fv = med(fs)
+            extra = fv - v if v is not None else None
+            s.row("set-up", case + ": start of command to first job", fv, "s",
+                  "daemon alive", v, show_ratio=False,
+                  target="<= 1.5 s extra, no daemon left running",
+                  met=(extra is not None and extra <= 1.5 and not left),
+                  note="%s extra; whole command %.2f s; daemons left running: %s" % (
+                      "%.3f s" % extra if extra is not None else "?", med(fw),
+                      ", ".join(map(str, left)) if left else "none"))
         s.row("memory", "peak RSS of the run", med(rss["rtframe"]), "MiB", "rt-app",
               med(rss["rtapp"]))
         self.rtapp_rss_mib = med(rss["rtapp"])  # the peer of step 7's rows
