@@ -499,6 +499,43 @@ RTF_TEST(channel_that_records_nothing_is_an_error)
 	RTF_HAS_STR(out, "unknown LTTng context 'no-such-context'");
 }
 
+RTF_TEST(channel_that_recorded_nothing_is_flagged_at_the_end)
+{
+	/* Without a perf-counter context there is no record check before the run: a
+	 * channel that records none of the job events (here its events are disabled
+	 * once the session has begun) must be flagged by the end's count, the trace
+	 * incomplete. */
+	suite_daemon_start();
+	const char *dir = path_in_tmp("nothing");
+	char cmd[8400], log[4200], gate[4200], path[4300], sess[64];
+	FMT(log, "%s.log", dir);
+	FMT(gate, "%s.gate", dir);
+	FMT(cmd, "exec '%s' '%s' --tasks 2 --jobs 20 --gate '%s'", probe(), dir, gate);
+	pid_t p = spawn_bg(cmd, log);
+	FMT(path, "%s.ready", gate);
+	for (int i = 0; i < 6000 && access(path, F_OK) != 0 && waitpid(p, NULL, WNOHANG) == 0; i++)
+		usleep(10000);
+	if (access(path, F_OK) != 0) {
+		kill(p, SIGKILL);
+		wait_status(p);
+		char *l = rtf_test_slurp(log, NULL);
+		rtf_test_fail(__FILE__, __LINE__, "the probe did not begin its session: %s", l);
+	}
+	FMT(sess, "rtframe-%d-0", (int)p);
+	lttng_cmd("lttng disable-event -u -s %s -c rtframe 'rtframe:*'%s", sess, "");
+	FMT(path, "%s.go", gate);
+	FILE *f = fopen(path, "w");
+	RTF_ASSERT(f && fclose(f) == 0);
+	int rc = wait_status(p);
+	char *l = rtf_test_slurp(log, NULL);
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "trace_probe exit %d: %s", rc, l);
+	RTF_HAS_STR(l, "\"complete\":false");
+	RTF_HAS_STR(l, "recorded nothing");
+	RTF_HAS_STR(l, "none of the 40 job events");
+	free(l);
+}
+
 /* ---- the session daemon -------------------------------------------------------- */
 
 RTF_TEST(tracing_again_into_the_same_directory_replaces_the_trace)
@@ -672,6 +709,14 @@ RTF_TEST(garbage_in_a_stream_never_crashes)
 		if (rc != 0 && rc != 2)
 			rtf_test_fail(__FILE__, __LINE__, "round %d: export exit %d: %s", round, rc,
 				      out);
+		if (rc == 2 && strstr(out, "did not finish decoding")) {
+			/* libbabeltrace2 spun until the reader's decode limit (30 s) ended it:
+			 * a refusal too, but a second such round would outlast this case's
+			 * alarm (which junk offsets do so depends on the trace's bytes) */
+			printf("  round %d: the decoding hit the reader's time limit; the "
+			       "remaining rounds are skipped\n", round);
+			break;
+		}
 		if (rc == 0) { /* what export accepts, its own CSV reader accepts */
 			char csvp[4400];
 			FMT(csvp, "%s.csv", bad);
@@ -745,12 +790,17 @@ RTF_TEST(truncated_trace_is_incomplete_and_exits_2)
 			RTF_HAS_STR(out, bad);
 			RTF_ASSERT(!exists(csv));
 			if (strstr(out, "incomplete trace")) {
-				RTF_HAS_STR(out, "of the 1200 jobs"); /* the numbers */
+				/* the numbers: against run_end's count, or, when the cut took
+				 * run_end with it, the job events that are left */
+				if (!strstr(out, "no rtframe:run_end event"))
+					RTF_HAS_STR(out, "of the 1200 jobs");
+				else
+					RTF_HAS_STR(out, " job events read");
 				refused++;
 			}
 		}
 	}
-	(void)refused; /* here every event sits in one stream: cuts leave all or nothing */
+	(void)refused; /* one stream holds every event: a cut leaves all, nothing or a first packet */
 	/* a trace that lost its last packets (here: 50 job events never written, as
 	 * when a stream is cut at a packet boundary) still decodes cleanly */
 	const char *shortdir = path_in_tmp("short");

@@ -3,7 +3,7 @@
  *
  *   trace_probe TRACE_DIR [--tasks K] [--jobs N] [--csv FILE] [--contexts LIST]
  *               [--external] [--hold-ms MS] [--gap-us US] [--rate R] [--lose L]
- *               [--name SET]
+ *               [--name SET] [--gate PATH]
  *
  * Begins a session on TRACE_DIR for a synthetic set of K tasks ("t0".."tK-1"),
  * emits run_begin, K task events and N jobs per task (deterministic l, s, f, c, d,
@@ -13,7 +13,10 @@
  * sleeps after begin and before the first job (a window to kill the session
  * daemon in); --gap-us sleeps between jobs; --rate gives the tracer a
  * (false) event rate to size its channel from; --lose L leaves the last L job
- * events out of the trace while run_end still counts them (a trace cut short). Prints one JSON line with the
+ * events out of the trace while run_end still counts them (a trace cut short);
+ * --gate PATH creates PATH.ready once the session has begun and waits (at most
+ * 60 s) until PATH.go exists before the first event (the test changes the
+ * session in between, with no timing involved). Prints one JSON line with the
  * trace stats on stdout. Exit: 0 done, 1 rtf_trace_begin failed (diag on stderr),
  * 2 usage. It is a separate program because LTTng-UST registers a process once,
  * when rtf_trace_begin first loads the provider module, which a forked test case
@@ -42,7 +45,7 @@ static void sleep_us(long us)
 int main(int argc, char **argv)
 {
 	long lose = 0;
-	const char *dir = NULL, *csv = NULL, *contexts = NULL, *name = "probe";
+	const char *dir = NULL, *csv = NULL, *contexts = NULL, *name = "probe", *gate = NULL;
 	unsigned n_tasks = 2;
 	long jobs = 100, hold_ms = 0, gap_us = 0;
 	double rate = -1;
@@ -67,6 +70,8 @@ int main(int argc, char **argv)
 			rate = atof(v), i++;
 		else if (strcmp(a, "--lose") == 0 && v)
 			lose = atol(argv[++i]);
+		else if (strcmp(a, "--gate") == 0 && v)
+			gate = v, i++;
 		else if (strcmp(a, "--external") == 0)
 			external = true;
 		else if (a[0] != '-' && !dir)
@@ -108,6 +113,18 @@ int main(int argc, char **argv)
 	}
 	if (hold_ms > 0)
 		sleep_us(hold_ms * 1000);
+	if (gate) {
+		char ready[4200], go[4200];
+		snprintf(ready, sizeof(ready), "%s.ready", gate);
+		snprintf(go, sizeof(go), "%s.go", gate);
+		FILE *f = fopen(ready, "w");
+		if (!f || fclose(f) != 0) {
+			fprintf(stderr, "trace_probe: cannot create %s\n", ready);
+			return 1;
+		}
+		for (int i = 0; i < 6000 && access(go, F_OK) != 0; i++)
+			sleep_us(10000);
+	}
 
 	struct rtf_recset rs;
 	rtf_recset_init(&rs);
