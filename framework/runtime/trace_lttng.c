@@ -28,7 +28,7 @@
  *   4. starts it, then waits (bounded) until this process has registered with the
  *      daemon and its rtframe tracepoints are enabled (LTTng-UST's listener thread
  *      registers asynchronously), so the first job events are not lost;
- *   5. only when --trace-context asked for a context that may leave the channel
+ *   5. only when the options' extra contexts name one that may leave the channel
  *      recording nothing (the perf counters: seen with hardware counters in VMs),
  *      proves the channel records before the run: emits rtframe:session_check,
  *      stops (stopping waits for the data to be flushed), reads the trace back
