@@ -29,6 +29,7 @@ void rtf_recset_free(struct rtf_recset *rs)
 		free(rs->tasks[i]);
 	free(rs->tasks);
 	free(rs->rec);
+	free(rs->jrec);
 	rtf_recset_init(rs);
 }
 

@@ -7,7 +7,8 @@
  * it; a regular file is handed to writeback every 2 MiB on the way. The bytes are exactly those of
  * rtf_record_csv_write() ("%s,%" PRId64 ... ",%d\n") for every record, header first,
  * with ",wait_ns,preemptions" appended to the header and every line when the set
- * has those columns (rs->sched_cols).
+ * has those columns (rs->sched_cols). Compact records (rs->jrec) give the same
+ * lines as the full records with the same eight fields.
  * Guarantee: 0 when every byte reached out (flushed), else -errno (short writes
  * included); on error the output may hold a prefix of the CSV.
  */
@@ -118,6 +119,29 @@ static int flush_buf(FILE *out, const char *buf, size_t n)
 	return 0;
 }
 
+/* The eight fixed columns of a line (name,job,l,s,f,c,d,cpu), no newline. */
+static inline char *put_head(char *p, char *const *tasks, const size_t *len,
+			     const struct rtf_jobrec *r)
+{
+	size_t n = len[r->task];
+	memcpy(p, tasks[r->task], n);
+	p += n;
+	*p++ = ',';
+	p = put_i64(p, r->job);
+	*p++ = ',';
+	p = put_i64(p, r->arrival_ns);
+	*p++ = ',';
+	p = put_i64(p, r->start_ns);
+	*p++ = ',';
+	p = put_i64(p, r->end_ns);
+	*p++ = ',';
+	p = put_i64(p, r->exec_ns);
+	*p++ = ',';
+	p = put_i64(p, r->deadline_ns);
+	*p++ = ',';
+	return put_i64(p, r->cpu);
+}
+
 int rtf_recset_write_csv(const struct rtf_recset *rs, FILE *out)
 {
 	size_t *len = calloc(rs->n_tasks ? rs->n_tasks : 1, sizeof(*len));
@@ -165,24 +189,15 @@ int rtf_recset_write_csv(const struct rtf_recset *rs, FILE *out)
 				unhinted = 0;
 			}
 		}
+		if (rs->jrec) {
+			p = put_head(p, rs->tasks, len, &rs->jrec[i]);
+			*p++ = '\n';
+			continue;
+		}
 		const struct rtf_record *r = &rs->rec[i];
-		size_t n = len[r->task];
-		memcpy(p, rs->tasks[r->task], n);
-		p += n;
-		*p++ = ',';
-		p = put_i64(p, r->job);
-		*p++ = ',';
-		p = put_i64(p, r->arrival_ns);
-		*p++ = ',';
-		p = put_i64(p, r->start_ns);
-		*p++ = ',';
-		p = put_i64(p, r->end_ns);
-		*p++ = ',';
-		p = put_i64(p, r->exec_ns);
-		*p++ = ',';
-		p = put_i64(p, r->deadline_ns);
-		*p++ = ',';
-		p = put_i64(p, r->cpu);
+		struct rtf_jobrec head;
+		memcpy(&head, r, sizeof(head)); /* its first fields, the same layout */
+		p = put_head(p, rs->tasks, len, &head);
 		if (rs->sched_cols) {
 			*p++ = ',';
 			p = put_i64(p, r->wait_ns);

@@ -59,6 +59,26 @@ struct rtf_record {
 						* read only below rtf_recset.n_origin */
 };
 
+/* A compact record: the first eight fields of struct rtf_record (the CSV's eight
+ * fixed columns), laid out as there (checked below), 56 bytes instead of 104. What
+ * the simulator keeps when asked (rtf_sim_opts.compact): it measures neither
+ * wait_ns/preemptions nor origin stamps. */
+struct rtf_jobrec {
+	uint32_t task;
+	int32_t cpu;
+	int64_t job, arrival_ns, start_ns, end_ns, exec_ns, deadline_ns;
+};
+
+_Static_assert(offsetof(struct rtf_record, deadline_ns) == offsetof(struct rtf_jobrec, deadline_ns) &&
+		       offsetof(struct rtf_record, job) == offsetof(struct rtf_jobrec, job) &&
+		       offsetof(struct rtf_record, arrival_ns) == offsetof(struct rtf_jobrec, arrival_ns) &&
+		       offsetof(struct rtf_record, start_ns) == offsetof(struct rtf_jobrec, start_ns) &&
+		       offsetof(struct rtf_record, end_ns) == offsetof(struct rtf_jobrec, end_ns) &&
+		       offsetof(struct rtf_record, exec_ns) == offsetof(struct rtf_jobrec, exec_ns) &&
+		       offsetof(struct rtf_record, cpu) == offsetof(struct rtf_jobrec, cpu) &&
+		       sizeof(struct rtf_jobrec) == offsetof(struct rtf_record, wait_ns),
+	       "struct rtf_jobrec is the head of struct rtf_record");
+
 static inline int rtf_record_missed(const struct rtf_record *r)
 {
 	return r->end_ns > r->deadline_ns;
@@ -88,6 +108,10 @@ struct rtf_recset {
 	unsigned n_origin;      /* records carry origin_ns[0..n_origin) (the first chains
 				 * of the set, measured by a run); 0: none, the CSV has no
 				 * origin_ns column */
+	struct rtf_jobrec *jrec; /* non-NULL: the n records are here, compact, and rec is
+				  * unused (only the simulator makes such a set, when asked:
+				  * rtf_sim_opts.compact). Read by rtf_recset_write_csv and
+				  * rtf_recset_stats_all; everything else needs rec */
 };
 
 void rtf_recset_init(struct rtf_recset *rs);

@@ -7,7 +7,8 @@
  * each task's records are contiguous (instances.csv order: a run's, a simulation's)
  * it gathers one task at a time into buffers the size of the largest task; else all
  * tasks at once into buffers the size of the set. The values and their order per
- * task are the same either way. rtf__sort_i64() sorts int64 values
+ * task are the same either way, and the same from compact records (rs->jrec) as
+ * from full ones. rtf__sort_i64() sorts int64 values
  * ascending: for large arrays one pass finds them already sorted or gives their
  * range, then an LSD radix sort of value - min (11-bit digits, only as many as the
  * range needs; a digit all values share is skipped); qsort for small arrays; the
@@ -92,8 +93,23 @@ void rtf__sort_i64(int64_t *v, size_t n)
 	free(cnt);
 }
 
+/* Record i's task, and its eight fixed fields, whether rs holds full records or
+ * compact ones (rs->jrec; struct rtf_jobrec is the full record's head). */
+static inline uint32_t task_at(const struct rtf_recset *rs, size_t i)
+{
+	return rs->jrec ? rs->jrec[i].task : rs->rec[i].task;
+}
+
+static inline void head_at(const struct rtf_recset *rs, size_t i, struct rtf_jobrec *h)
+{
+	if (rs->jrec)
+		*h = rs->jrec[i];
+	else
+		memcpy(h, &rs->rec[i], sizeof(*h));
+}
+
 /* One record of task s: its exec, response and latency at *ex, *resp, *lat. */
-static inline void take(struct rtf_task_stats *s, int *has, const struct rtf_record *x,
+static inline void take(struct rtf_task_stats *s, int *has, const struct rtf_jobrec *x,
 			int64_t *ex, int64_t *resp, int64_t *lat)
 {
 	if (!*has) {
@@ -103,7 +119,7 @@ static inline void take(struct rtf_task_stats *s, int *has, const struct rtf_rec
 	*ex = x->exec_ns;
 	*resp = x->end_ns - x->arrival_ns;
 	*lat = x->start_ns - x->arrival_ns;
-	s->misses += (size_t)rtf_record_missed(x);
+	s->misses += (size_t)(x->end_ns > x->deadline_ns); /* rtf_record_missed */
 }
 
 static void task_dists(struct rtf_task_stats *s, size_t n, int64_t *ex, int64_t *resp,
@@ -135,13 +151,13 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 	 * task at a time needs buffers for the largest task only */
 	size_t runs = 0, present = 0, most = 0;
 	for (size_t i = 0; i < rs->n; i++) {
-		uint32_t t = rs->rec[i].task;
+		uint32_t t = task_at(rs, i);
 		if (t >= nt)
 			continue;
 		present += count[t]++ == 0;
 		if (count[t] > most)
 			most = count[t];
-		runs += i == 0 || rs->rec[i - 1].task != t;
+		runs += i == 0 || task_at(rs, i - 1) != t;
 	}
 	const bool grouped = runs == present;
 	const size_t room = grouped ? most : rs->n;
@@ -155,14 +171,22 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 	int64_t *ex = buf, *resp = buf ? buf + room : NULL, *lat = buf ? buf + 2 * room : NULL;
 	if (grouped) {
 		for (size_t i = 0; i < rs->n;) {
-			uint32_t t = rs->rec[i].task;
+			uint32_t t = task_at(rs, i);
 			if (t >= nt) {
 				i++;
 				continue;
 			}
 			size_t n = count[t]; /* the whole run of task t */
-			for (size_t j = 0; j < n; j++)
-				take(&st[t], &has[t], &rs->rec[i + j], ex + j, resp + j, lat + j);
+			if (rs->jrec) {
+				for (size_t j = 0; j < n; j++)
+					take(&st[t], &has[t], &rs->jrec[i + j], ex + j, resp + j, lat + j);
+			} else {
+				for (size_t j = 0; j < n; j++) {
+					struct rtf_jobrec h;
+					head_at(rs, i + j, &h);
+					take(&st[t], &has[t], &h, ex + j, resp + j, lat + j);
+				}
+			}
 			task_dists(&st[t], n, ex, resp, lat);
 			i += n;
 		}
@@ -174,11 +198,12 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 			off += count[t];
 		}
 		for (size_t i = 0; i < rs->n; i++) {
-			const struct rtf_record *r = &rs->rec[i];
-			if (r->task >= nt)
+			struct rtf_jobrec r;
+			head_at(rs, i, &r);
+			if (r.task >= nt)
 				continue;
-			size_t j = at[r->task]++;
-			take(&st[r->task], &has[r->task], r, ex + j, resp + j, lat + j);
+			size_t j = at[r.task]++;
+			take(&st[r.task], &has[r.task], &r, ex + j, resp + j, lat + j);
 		}
 		for (unsigned t = 0; t < nt; t++) {
 			size_t n = count[t], b = at[t] - n;

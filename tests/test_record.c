@@ -328,7 +328,8 @@ RTF_TEST(sort_i64_equals_qsort)
 
 /* rtf_recset_stats_all equals rtf_task_stats task by task, with the records
  * interleaved (gathered for all tasks at once) and grouped by task (one task at a
- * time), for small tasks and ones large enough for the radix sort. */
+ * time), for small tasks and ones large enough for the radix sort; compact records
+ * (rs->jrec) give the same statistics and the same instances.csv bytes. */
 RTF_TEST(stats_all_matches_task_stats_in_both_orders)
 {
 	static const unsigned jobs[] = { 3, 9000, 0, 5000 };
@@ -380,6 +381,53 @@ RTF_TEST(stats_all_matches_task_stats_in_both_orders)
 			RTF_EQ_INT(all[t].hrts, one.hrts);
 			RTF_EQ_INT(all[t].srts, one.srts);
 		}
+		/* the same records compact (rs->jrec, as the simulator keeps them): the
+		 * same statistics and the same CSV bytes */
+		struct rtf_recset cs;
+		rtf_recset_init(&cs);
+		for (unsigned t = 0; t < nt; t++)
+			RTF_EQ_INT(rtf_recset_task(&cs, rs.tasks[t]), (int)t);
+		cs.jrec = malloc(rs.n * sizeof(*cs.jrec));
+		RTF_ASSERT(cs.jrec);
+		for (size_t i = 0; i < rs.n; i++) {
+			const struct rtf_record *r = &rs.rec[i];
+			cs.jrec[i] = (struct rtf_jobrec){ .task = r->task, .cpu = r->cpu,
+							  .job = r->job, .arrival_ns = r->arrival_ns,
+							  .start_ns = r->start_ns, .end_ns = r->end_ns,
+							  .exec_ns = r->exec_ns,
+							  .deadline_ns = r->deadline_ns };
+			if (i % 7 == 0)
+				cs.jrec[i].cpu = rs.rec[i].cpu = (int32_t)(i % 3) - 1;
+		}
+		cs.n = rs.n;
+		struct rtf_task_stats call[4];
+		int chas[4];
+		RTF_EQ_INT(rtf_recset_stats_all(&cs, call, chas), 0);
+		for (unsigned t = 0; t < nt; t++) {
+			RTF_EQ_INT(chas[t], has[t]);
+			if (!has[t])
+				continue;
+			RTF_EQ_STR(call[t].task, all[t].task);
+			RTF_EQ_INT(call[t].jobs, all[t].jobs);
+			RTF_EQ_INT(call[t].misses, all[t].misses);
+			RTF_EQ_INT(call[t].rel_deadline_ns, all[t].rel_deadline_ns);
+			same_dist(&call[t].exec, &all[t].exec);
+			same_dist(&call[t].response, &all[t].response);
+			same_dist(&call[t].latency, &all[t].latency);
+		}
+		char *full = NULL, *compact = NULL;
+		size_t nfull = 0, ncompact = 0;
+		FILE *f = open_memstream(&full, &nfull), *g = open_memstream(&compact, &ncompact);
+		RTF_ASSERT(f && g);
+		RTF_EQ_INT(rtf_recset_write_csv(&rs, f), 0);
+		RTF_EQ_INT(rtf_recset_write_csv(&cs, g), 0);
+		fclose(f);
+		fclose(g);
+		RTF_EQ_INT(ncompact, nfull);
+		RTF_ASSERT(nfull > 0 && memcmp(full, compact, nfull) == 0);
+		free(full);
+		free(compact);
+		rtf_recset_free(&cs);
 		rtf_recset_free(&rs);
 	}
 }

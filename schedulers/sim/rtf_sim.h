@@ -99,6 +99,10 @@ struct rtf_sim_opts {
 	                         * run's instances.csv) instead of completion order; the
 	                         * same records. Honoured by the event engine when no stop_at
 	                         * option is set; check the order before relying on it */
+	bool compact;           /* with records_by_task honoured: the records go to
+	                         * rs->jrec (struct rtf_jobrec, 56 bytes) instead of
+	                         * rs->rec (104); the same values. Else ignored (rs->jrec
+	                         * stays NULL) */
 };
 
 struct rtf_sim_task_stats {

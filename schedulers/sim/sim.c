@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rtf_core.h"
 #include "rtf_wide.h" /* 64x64 -> 128-bit products */
 
 #define INF INT64_MAX
@@ -120,6 +121,7 @@ struct rtf_sim {
 	int64_t dur;            /* releases happen before this time */
 	int rec_err;            /* records could not grow */
 	int by_task;            /* records go to their task's room (records_by_task) */
+	struct rtf_jobrec *jrec; /* by_task and compact: that room is rs->jrec */
 };
 
 /* ---- heaps ------------------------------------------------------------------ */
@@ -414,7 +416,21 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 		if (s->res->first_miss_ns < 0)
 			s->res->first_miss_ns = t->job.deadline_ns;
 	}
-	if (s->rs) {
+	if (s->jrec) { /* compact, by task (below) */
+		if (t->rec_at < t->rec_end)
+			s->jrec[t->rec_at++] = (struct rtf_jobrec){
+				.task = (uint32_t)t->rec_task,
+				.cpu = sl->cpu,
+				.job = t->job.k,
+				.arrival_ns = t->job.release_ns,
+				.start_ns = t->start_ns,
+				.end_ns = now,
+				.exec_ns = t->job.exec_ns,
+				.deadline_ns = t->job.deadline_ns,
+			};
+		else
+			s->rec_err = -EOVERFLOW;
+	} else if (s->rs) {
 		struct rtf_record r = {
 			.task = (uint32_t)t->rec_task,
 			.cpu = sl->cpu,
@@ -863,6 +879,16 @@ static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int
 	}
 	if ((o->stop_at_idle || o->stop_at_first_miss) && total > 4096)
 		total = 4096; /* it usually stops long before; grows if not */
+	bool own_index = true; /* record task i is the set's task i (fresh rs) */
+	for (unsigned i = 0; i < set->n_tasks; i++)
+		own_index &= s->tk[i].rec_task == (int)i;
+	if (s->by_task && o->compact && own_index) {
+		if (!(s->jrec = malloc((total ? total : 1) * sizeof(*s->jrec))))
+			return -ENOMEM;
+		rtf__advise_huge(s->jrec, total * sizeof(*s->jrec));
+		s->rs->jrec = s->jrec;
+		return 0;
+	}
 	return rtf_recset_reserve(s->rs, total);
 }
 
@@ -873,7 +899,9 @@ static void compact_by_task(struct rtf_sim *s)
 	for (unsigned i = 0; i < s->n; i++) {
 		const struct stask *t = &s->tk[i];
 		size_t cnt = t->rec_at - at;
-		if (cnt && n != at)
+		if (cnt && n != at && s->jrec)
+			memmove(&s->jrec[n], &s->jrec[at], cnt * sizeof(*s->jrec));
+		else if (cnt && n != at)
 			memmove(&s->rs->rec[n], &s->rs->rec[at], cnt * sizeof(*s->rs->rec));
 		n += cnt;
 		at = t->rec_end;
@@ -952,6 +980,7 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	s->dur = dur;
 	s->rec_err = 0;
 	s->by_task = 0;
+	s->jrec = NULL;
 	if (rs && (rc = reserve_records(s, set, dur, o)) < 0)
 		return rc;
 	res->n_tasks = set->n_tasks;
