@@ -25,7 +25,9 @@
 #include "rtf_taskset.h"
 
 struct rtf_simrun {
-	struct rtf_recset rs;          /* every completed job, in instances.csv order */
+	struct rtf_recset rs;          /* every completed job, in instances.csv order;
+	                                * compact (rs.jrec, rs.rec unused) when the set has
+	                                * no chains and the event engine ran it */
 	struct rtf_sim_result res;     /* totals; res.task per task, valid until free */
 	double wall_s;                 /* wall-clock seconds the simulation took */
 	bool no_records;               /* set before exec: keep no records (summary only,
