@@ -399,6 +399,15 @@ struct exec {
 	struct rtf_env *env;    /* NULL when it could not be allocated */
 	char kt_why[1100];      /* why the kernel trace is not recorded */
 	char kt_name[32];       /* its instance */
+	/* the kernel trace's instance is set up on a thread of its own (kt_start_main)
+	 * while the LTTng session begins and the memory is made resident: its tracefs
+	 * writes wait on the kernel (resizing and clearing the ring buffers, about 45 ms
+	 * here), not on a CPU. kt_join() takes its result before anything uses r->kt. */
+	pthread_t kt_thr;
+	bool kt_started;
+	int kt_rc;
+	cpu_set_t kt_cpus;
+	struct rtf_diag kt_diag;
 	struct rtf_ktrace_stats kst;
 	const char *stopped_in; /* the start-up step a stop signal ended, NULL none */
 	char session[64];       /* the LTTng session's name, for the live file */
@@ -654,6 +663,45 @@ static enum exec_next kinds_init(struct exec *x)
 
 /* 3. the leftovers of dead runs swept, memory locked, kinds, record buffers
  * (prefaulted), cpu_dma_latency */
+static void run_cpus_of(const struct rtf_taskset *set, cpu_set_t *cpus);
+
+static void *kt_start_main(void *p)
+{
+	struct exec *x = p;
+	x->kt_rc = rtf_ktrace_start(&x->r->kt, &x->kt_cpus, 0, &x->kt_diag);
+	return NULL;
+}
+
+/* Start the kernel trace's set-up (unless --kernel-trace off); the stop signals stay
+ * with the main thread. Where no thread can be made, it is done in kt_join(). */
+static void kt_begin(struct exec *x)
+{
+	if ((enum rtf_ktrace_mode)x->opts->kernel_trace == RTF_KTRACE_OFF)
+		return;
+	static bool cleanup_registered;
+	if (!cleanup_registered)
+		cleanup_registered = atexit(rtf_ktrace_emergency_cleanup) == 0;
+	run_cpus_of(x->set, &x->kt_cpus);
+	x->kt_diag.msg[0] = '\0';
+	sigset_t block, old;
+	sigemptyset(&block);
+	for (size_t i = 0; i < N_STOP_SIGNALS; i++)
+		sigaddset(&block, stop_signals[i]);
+	pthread_sigmask(SIG_BLOCK, &block, &old);
+	x->kt_started = pthread_create(&x->kt_thr, NULL, kt_start_main, x) == 0;
+	pthread_sigmask(SIG_SETMASK, &old, NULL);
+}
+
+/* The kernel trace's set-up result: r->kt, x->kt_rc and x->kt_diag are the thread's
+ * (or, when no thread was made, this call's) from here on. Idempotent. */
+static void kt_join(struct exec *x)
+{
+	if (x->kt_started) {
+		pthread_join(x->kt_thr, NULL);
+		x->kt_started = false;
+	}
+}
+
 static enum exec_next step_setup(struct exec *x)
 {
 	struct run *r = x->r;
@@ -661,6 +709,7 @@ static enum exec_next step_setup(struct exec *x)
 	rtf_trace_sweep_dead(stderr);
 	rtf_ktrace_sweep_dead(stderr);
 	rtf_cpuset_sweep_dead(stderr);
+	kt_begin(x);
 	/* the LTTng-UST provider module (rtf_tp_ops.h), loaded before the memory is
 	 * locked: under mlockall liblttng-ust's start-up takes 2-3 times longer. The
 	 * environment check passed in step_scheduler; a module that cannot be loaded
@@ -814,11 +863,12 @@ static enum exec_next step_kernel_trace_begin(struct exec *x)
 	if (mode == RTF_KTRACE_OFF) {
 		snprintf(x->kt_why, sizeof(x->kt_why), "--kernel-trace off");
 	} else {
-		static bool cleanup_registered;
-		if (!cleanup_registered)
-			cleanup_registered = atexit(rtf_ktrace_emergency_cleanup) == 0;
-		struct rtf_diag kd = { .msg = "" };
-		int krc = rtf_ktrace_start(&x->r->kt, &cpus, 0, &kd);
+		bool threaded = x->kt_started;
+		kt_join(x); /* begun in step_setup (kt_begin) */
+		if (!threaded && !x->r->kt) /* no thread could be made: here, then */
+			kt_start_main(x);
+		const struct rtf_diag kd = x->kt_diag;
+		int krc = x->kt_rc;
 		if (krc < 0 && mode == RTF_KTRACE_ON) {
 			x->rc = rtf_diag_set(x->diag, krc, NULL, 0,
 					     "kernel trace could not start: %s (use --kernel-trace "
@@ -1102,6 +1152,7 @@ static void step_wait(struct exec *x)
 static enum exec_next step_stopped(struct exec *x)
 {
 	struct run *r = x->r;
+	kt_join(x); /* a stop before step_kernel_trace_begin: its instance is removed next */
 	int64_t now = rtf_now_ns();
 	r->t0 = r->end = now;
 	x->t_done = now;
@@ -1580,6 +1631,7 @@ static enum exec_next step_results(struct exec *x)
 static int exec_finish(struct exec *x, enum exec_next how)
 {
 	struct run *r = x->r;
+	kt_join(x); /* a run that failed before step_kernel_trace_begin */
 	rtf_run_stream_stop(r); /* before any record buffer is freed; no-op when stopped */
 	if (r->domains) {
 		/* every task thread is joined or abandoned by now */

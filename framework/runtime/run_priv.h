@@ -44,8 +44,12 @@
  * those mappings resident, ending early when *stop becomes non-zero. */
 int rtf_run_mlock(void);
 void rtf_run_prefault(const volatile int *stop);
-/* Lead time between choosing t0 and the first possible release. */
-#define RTF_RUN_LEAD_NS (50 * RTF_NS_PER_MS)
+/* Lead time between choosing t0 and the first possible release. t0 is chosen once
+ * every task thread is set up and waits at the gate, so the lead only covers each
+ * thread's wake-up from the gate to its first sleep (microseconds each under a
+ * real-time policy; a thread that is late just starts its first job late, which its
+ * s - l shows). It was 50 ms, a fifth of an untraced run's start-up. */
+#define RTF_RUN_LEAD_NS (20 * RTF_NS_PER_MS)
 /* Watchdog grace after the end of the run plus one period: max(this, longest period). */
 #define RTF_RUN_GRACE_NS (200 * RTF_NS_PER_MS)
 /* The records streamed to the run directory while the run runs (stream.c), and the
