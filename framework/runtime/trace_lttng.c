@@ -652,7 +652,7 @@ static int session_track_self(struct rtf_trace_session *s, struct rtf_diag *diag
 }
 
 /* The discard-mode channel sized for the set's event rate, the rtframe:* events
- * and the contexts (vpid, vtid, procname, then --trace-context's). */
+ * and the contexts (vpid, vtid, procname, then rtf_trace_opts.extra_contexts). */
 static int session_enable(struct rtf_trace_session *s, const struct rtf_taskset *set,
 			  const struct rtf_trace_opts *opts, struct rtf_diag *diag)
 {
