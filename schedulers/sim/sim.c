@@ -416,31 +416,24 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 		if (s->res->first_miss_ns < 0)
 			s->res->first_miss_ns = t->job.deadline_ns;
 	}
+	const struct rtf_jobrec j = {
+		.task = (uint32_t)t->rec_task,
+		.cpu = sl->cpu,
+		.job = t->job.k,
+		.arrival_ns = t->job.release_ns,
+		.start_ns = t->start_ns,
+		.end_ns = now,
+		.exec_ns = t->job.exec_ns,
+		.deadline_ns = t->job.deadline_ns,
+	};
 	if (s->jrec) { /* compact, by task (below) */
 		if (t->rec_at < t->rec_end)
-			s->jrec[t->rec_at++] = (struct rtf_jobrec){
-				.task = (uint32_t)t->rec_task,
-				.cpu = sl->cpu,
-				.job = t->job.k,
-				.arrival_ns = t->job.release_ns,
-				.start_ns = t->start_ns,
-				.end_ns = now,
-				.exec_ns = t->job.exec_ns,
-				.deadline_ns = t->job.deadline_ns,
-			};
+			s->jrec[t->rec_at++] = j;
 		else
 			s->rec_err = -EOVERFLOW;
 	} else if (s->rs) {
-		struct rtf_record r = {
-			.task = (uint32_t)t->rec_task,
-			.cpu = sl->cpu,
-			.job = t->job.k,
-			.arrival_ns = t->job.release_ns,
-			.start_ns = t->start_ns,
-			.end_ns = now,
-			.exec_ns = t->job.exec_ns,
-			.deadline_ns = t->job.deadline_ns,
-		};
+		struct rtf_record r = { 0 }; /* its head is a struct rtf_jobrec (rtf_record.h) */
+		memcpy(&r, &j, sizeof(j));
 		/* room for every release up to the horizon was reserved; only a run that
 		 * stops early (stop_at_idle, a miss) reserves less and grows by doubling.
 		 * By task, each task has room for exactly its releases, and a completed
