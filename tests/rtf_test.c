@@ -373,15 +373,21 @@ const char *rtf_test_tmpdir(void)
 	return dir;
 }
 
+/* fmt formatted into a new string; fails the case when out of memory */
+static char *vformat(const char *fmt, va_list ap)
+{
+	char *str = NULL;
+	if (vasprintf(&str, fmt, ap) < 0)
+		rtf_test_fail(__FILE__, __LINE__, "out of memory formatting a command");
+	return str;
+}
+
 int rtf_test_runf(char *out, size_t cap, const char *fmt, ...)
 {
-	char *cmd = NULL;
 	va_list ap;
 	va_start(ap, fmt);
-	int n = vasprintf(&cmd, fmt, ap);
+	char *cmd = vformat(fmt, ap);
 	va_end(ap);
-	if (n < 0)
-		rtf_test_fail(__FILE__, __LINE__, "out of memory formatting a command");
 	int rc = rtf_test_run(cmd, out, cap);
 	free(cmd);
 	return rc;
@@ -389,13 +395,10 @@ int rtf_test_runf(char *out, size_t cap, const char *fmt, ...)
 
 int rtf_test_cli(char *out, size_t cap, const char *fmt, ...)
 {
-	char *args = NULL;
 	va_list ap;
 	va_start(ap, fmt);
-	int n = vasprintf(&args, fmt, ap);
+	char *args = vformat(fmt, ap);
 	va_end(ap);
-	if (n < 0)
-		rtf_test_fail(__FILE__, __LINE__, "out of memory formatting a command");
 	int rc = rtf_test_runf(out, cap, "cd '%s' && '%s' %s", rtf_test_srcdir(), rtf_test_rtframe(),
 			       args);
 	free(args);
