@@ -135,9 +135,13 @@ static inline int hent_less(const struct hent *x, const struct hent *y)
 	return x->idx < y->idx;
 }
 
-static void heap_up(struct heap *h, unsigned i)
+/* The sifts take the entry being placed as a value, not from the array: an entry
+ * just stored field by field and read back whole at once cannot be forwarded from
+ * the store buffer, and that stall was the most expensive instruction of a release
+ * and of a completion. */
+static inline __attribute__((always_inline)) void heap_sift_up(struct heap *h, unsigned i,
+							       struct hent v)
 {
-	struct hent v = h->a[i];
 	while (i) {
 		unsigned p = (i - 1) / 2;
 		if (!hent_less(&v, &h->a[p]))
@@ -148,9 +152,9 @@ static void heap_up(struct heap *h, unsigned i)
 	h->a[i] = v;
 }
 
-static inline __attribute__((always_inline)) void heap_down(struct heap *h, unsigned i)
+static inline __attribute__((always_inline)) void heap_sift_down(struct heap *h, unsigned i,
+								 struct hent v)
 {
-	struct hent v = h->a[i];
 	for (;;) {
 		unsigned c = 2 * i + 1;
 		if (c >= h->n)
@@ -167,22 +171,27 @@ static inline __attribute__((always_inline)) void heap_down(struct heap *h, unsi
 
 static inline void heap_push(struct heap *h, int64_t key, int64_t sec, uint32_t idx)
 {
-	h->a[h->n] = (struct hent){ .key = key, .sec = sec, .idx = idx };
-	heap_up(h, h->n++);
+	heap_sift_up(h, h->n++, (struct hent){ .key = key, .sec = sec, .idx = idx });
 }
 
 static inline void heap_pop(struct heap *h)
 {
-	if (--h->n) {
-		h->a[0] = h->a[h->n];
-		heap_down(h, 0);
-	}
+	if (--h->n)
+		heap_sift_down(h, 0, h->a[h->n]);
+}
+
+/* The least entry's key becomes key (a larger one): it moves down to its place. */
+static inline void heap_rekey_top(struct heap *h, int64_t key)
+{
+	struct hent v = h->a[0];
+	v.key = key;
+	heap_sift_down(h, 0, v);
 }
 
 static void heap_heapify(struct heap *h)
 {
 	for (unsigned i = h->n / 2; i-- > 0;)
-		heap_down(h, i);
+		heap_sift_down(h, i, h->a[i]);
 }
 
 /* Total order of jobs: (key, sec, index), as in the heaps. */
@@ -496,8 +505,7 @@ static void release_due(struct rtf_sim *s, int64_t now)
 		if (next >= s->dur) {
 			heap_pop(&s->rel);
 		} else {
-			s->rel.a[0].key = next;
-			heap_down(&s->rel, 0);
+			heap_rekey_top(&s->rel, next);
 		}
 	}
 	if (nd == 1) { /* one group: its members are in task order already */
