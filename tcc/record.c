@@ -30,6 +30,7 @@ void rtf_recset_free(struct rtf_recset *rs)
 	free(rs->tasks);
 	free(rs->rec);
 	free(rs->jrec);
+	free(rs->jtask);
 	rtf_recset_init(rs);
 }
 

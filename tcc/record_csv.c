@@ -121,7 +121,7 @@ static int flush_buf(FILE *out, const char *buf, size_t n)
 
 /* The eight fixed columns of a line (name,job,l,s,f,c,d,cpu), no newline. */
 static inline char *put_head(char *p, char *const *tasks, const size_t *len,
-			     const struct rtf_jobrec *r)
+			     const struct rtf_jobhead *r)
 {
 	size_t n = len[r->task];
 	memcpy(p, tasks[r->task], n);
@@ -190,12 +190,14 @@ int rtf_recset_write_csv(const struct rtf_recset *rs, FILE *out)
 			}
 		}
 		if (rs->jrec) {
-			p = put_head(p, rs->tasks, len, &rs->jrec[i]);
+			struct rtf_jobhead head;
+			rtf_jobrec_unpack(&rs->jrec[i], rs->jtask, &head);
+			p = put_head(p, rs->tasks, len, &head);
 			*p++ = '\n';
 			continue;
 		}
 		const struct rtf_record *r = &rs->rec[i];
-		struct rtf_jobrec head;
+		struct rtf_jobhead head;
 		memcpy(&head, r, sizeof(head)); /* its first fields, the same layout */
 		p = put_head(p, rs->tasks, len, &head);
 		if (rs->sched_cols) {

@@ -59,25 +59,72 @@ struct rtf_record {
 						* read only below rtf_recset.n_origin */
 };
 
-/* A compact record: the first eight fields of struct rtf_record (the CSV's eight
- * fixed columns), laid out as there (checked below), 56 bytes instead of 104. What
- * the simulator keeps when asked (rtf_sim_opts.compact): it measures neither
- * wait_ns/preemptions nor origin stamps. */
-struct rtf_jobrec {
+/* The eight fixed fields of a record (the CSV's eight fixed columns), laid out as
+ * the head of struct rtf_record (checked below): what a compact record unpacks to. */
+struct rtf_jobhead {
 	uint32_t task;
 	int32_t cpu;
 	int64_t job, arrival_ns, start_ns, end_ns, exec_ns, deadline_ns;
 };
 
-_Static_assert(offsetof(struct rtf_record, deadline_ns) == offsetof(struct rtf_jobrec, deadline_ns) &&
-		       offsetof(struct rtf_record, job) == offsetof(struct rtf_jobrec, job) &&
-		       offsetof(struct rtf_record, arrival_ns) == offsetof(struct rtf_jobrec, arrival_ns) &&
-		       offsetof(struct rtf_record, start_ns) == offsetof(struct rtf_jobrec, start_ns) &&
-		       offsetof(struct rtf_record, end_ns) == offsetof(struct rtf_jobrec, end_ns) &&
-		       offsetof(struct rtf_record, exec_ns) == offsetof(struct rtf_jobrec, exec_ns) &&
-		       offsetof(struct rtf_record, cpu) == offsetof(struct rtf_jobrec, cpu) &&
-		       sizeof(struct rtf_jobrec) == offsetof(struct rtf_record, wait_ns),
-	       "struct rtf_jobrec is the head of struct rtf_record");
+_Static_assert(offsetof(struct rtf_record, deadline_ns) == offsetof(struct rtf_jobhead, deadline_ns) &&
+		       offsetof(struct rtf_record, job) == offsetof(struct rtf_jobhead, job) &&
+		       offsetof(struct rtf_record, arrival_ns) == offsetof(struct rtf_jobhead, arrival_ns) &&
+		       offsetof(struct rtf_record, start_ns) == offsetof(struct rtf_jobhead, start_ns) &&
+		       offsetof(struct rtf_record, end_ns) == offsetof(struct rtf_jobhead, end_ns) &&
+		       offsetof(struct rtf_record, exec_ns) == offsetof(struct rtf_jobhead, exec_ns) &&
+		       offsetof(struct rtf_record, cpu) == offsetof(struct rtf_jobhead, cpu) &&
+		       sizeof(struct rtf_jobhead) == offsetof(struct rtf_record, wait_ns),
+	       "struct rtf_jobhead is the head of struct rtf_record");
+
+/* A strictly periodic task of a compact set: job k arrives at l = off + k T and its
+ * absolute deadline is d = l + D. */
+struct rtf_jobrec_task {
+	int64_t off_ns, period_ns, rel_deadline_ns;
+};
+
+/* A compact record, 20 bytes instead of 104: what the simulator keeps when asked
+ * (rtf_sim_opts.compact) for jobs of strictly periodic tasks, which it measures
+ * neither wait_ns/preemptions nor origin stamps for. Arrival and deadline come from
+ * the task (rtf_recset.jtask), the times as offsets: s = l + lat_ns, f = s + run_ns.
+ * Only values that fit are packed (rtf_jobrec_pack); a simulator that meets one that
+ * does not keeps full records instead. */
+struct rtf_jobrec {
+	uint32_t job;           /* k */
+	uint32_t lat_ns;        /* s - l */
+	uint32_t run_ns;        /* f - s */
+	uint32_t exec_ns;       /* c */
+	uint16_t task;          /* index into rtf_recset.tasks and .jtask */
+	int16_t cpu;            /* -1 unknown */
+};
+
+/* Pack job k of task (arrival l, start s, end f, execution c, cpu): false when a
+ * value does not fit (k or a time offset of 2^32 or more, a negative one, a task
+ * index of 2^16 or more). */
+static inline bool rtf_jobrec_pack(struct rtf_jobrec *o, uint32_t task, int32_t cpu,
+				   int64_t k, int64_t l, int64_t s, int64_t f, int64_t c)
+{
+	const uint64_t lim = UINT32_MAX;
+	if ((uint64_t)k > lim || (uint64_t)(s - l) > lim || s < l || (uint64_t)(f - s) > lim ||
+	    f < s || (uint64_t)c > lim || c < 0 || task > UINT16_MAX || cpu < INT16_MIN ||
+	    cpu > INT16_MAX)
+		return false;
+	*o = (struct rtf_jobrec){ .job = (uint32_t)k, .lat_ns = (uint32_t)(s - l),
+				  .run_ns = (uint32_t)(f - s), .exec_ns = (uint32_t)c,
+				  .task = (uint16_t)task, .cpu = (int16_t)cpu };
+	return true;
+}
+
+static inline void rtf_jobrec_unpack(const struct rtf_jobrec *r, const struct rtf_jobrec_task *jt,
+				     struct rtf_jobhead *h)
+{
+	const struct rtf_jobrec_task *t = &jt[r->task];
+	const int64_t l = t->off_ns + (int64_t)r->job * t->period_ns;
+	*h = (struct rtf_jobhead){ .task = r->task, .cpu = r->cpu, .job = r->job,
+				   .arrival_ns = l, .start_ns = l + r->lat_ns,
+				   .end_ns = l + r->lat_ns + r->run_ns, .exec_ns = r->exec_ns,
+				   .deadline_ns = l + t->rel_deadline_ns };
+}
 
 static inline int rtf_record_missed(const struct rtf_record *r)
 {
@@ -112,6 +159,7 @@ struct rtf_recset {
 				  * unused (only the simulator makes such a set, when asked:
 				  * rtf_sim_opts.compact). Read by rtf_recset_write_csv and
 				  * rtf_recset_stats_all; everything else needs rec */
+	struct rtf_jobrec_task *jtask; /* with jrec: per task, its arrivals and deadlines */
 };
 
 void rtf_recset_init(struct rtf_recset *rs);

@@ -388,16 +388,17 @@ RTF_TEST(stats_all_matches_task_stats_in_both_orders)
 		for (unsigned t = 0; t < nt; t++)
 			RTF_EQ_INT(rtf_recset_task(&cs, rs.tasks[t]), (int)t);
 		cs.jrec = malloc(rs.n * sizeof(*cs.jrec));
-		RTF_ASSERT(cs.jrec);
+		cs.jtask = malloc(nt * sizeof(*cs.jtask));
+		RTF_ASSERT(cs.jrec && cs.jtask);
+		for (unsigned t = 0; t < nt; t++) /* the records' l = k 1000, d = l + 900 */
+			cs.jtask[t] = (struct rtf_jobrec_task){ .off_ns = 0, .period_ns = 1000,
+								.rel_deadline_ns = 900 };
 		for (size_t i = 0; i < rs.n; i++) {
 			const struct rtf_record *r = &rs.rec[i];
-			cs.jrec[i] = (struct rtf_jobrec){ .task = r->task, .cpu = r->cpu,
-							  .job = r->job, .arrival_ns = r->arrival_ns,
-							  .start_ns = r->start_ns, .end_ns = r->end_ns,
-							  .exec_ns = r->exec_ns,
-							  .deadline_ns = r->deadline_ns };
 			if (i % 7 == 0)
-				cs.jrec[i].cpu = rs.rec[i].cpu = (int32_t)(i % 3) - 1;
+				rs.rec[i].cpu = (int32_t)(i % 3) - 1;
+			RTF_ASSERT(rtf_jobrec_pack(&cs.jrec[i], r->task, r->cpu, r->job, r->arrival_ns,
+						   r->start_ns, r->end_ns, r->exec_ns));
 		}
 		cs.n = rs.n;
 		struct rtf_task_stats call[4];

@@ -313,6 +313,98 @@ RTF_TEST(records_by_task_same_records_sorted)
 	RTF_EQ_INT(cases, 6);
 }
 
+/* The whole CSV of rs, as rtf_recset_write_csv writes it (free it). */
+static char *csv_of(const struct rtf_recset *rs, size_t *len)
+{
+	char *buf = NULL;
+	FILE *f = open_memstream(&buf, len);
+	RTF_ASSERT(f);
+	RTF_EQ_INT(rtf_recset_write_csv(rs, f), 0);
+	fclose(f);
+	return buf;
+}
+
+/* Compact records (20 bytes, rs->jrec) hold what full ones hold: the same CSV bytes
+ * and the same statistics on the sets above (gaps from skipped jobs, two CPUs,
+ * uniform execution times, a phase), and a set whose responses grow past 2^32 ns
+ * (4.3 s) widens them to full records on the way, with the same records still. */
+RTF_TEST(compact_records_hold_the_same_values)
+{
+	static const char *const scheds[] = { "rm", "edf", "llf" };
+	int cases = 0, widened = 0;
+	for (unsigned k = 0; k < 4; k++)
+		for (unsigned ncpu = 1; ncpu <= 2; ncpu++) {
+			struct fx f;
+			const bool overload = k == 3;
+			double C[] = { 3, 3, 1 }, T[] = { 6, 4, 5 }, Co[] = { 3 }, To[] = { 2 };
+			if (overload) /* one task, U = 1.5: job k starts at 3k, response k + 3 ms */
+				fx_build(&f, 1, Co, To, NULL, 1, ncpu == 1 ? 15000 : 60);
+			else
+				fx_build(&f, 3, C, T, NULL, ncpu, 61);
+			struct rtf_sim_opts of = { .records_by_task = true }, oc = of;
+			oc.compact = true;
+			if (!overload) {
+				f.tasks[0].on_overrun = RTF_OVERRUN_SKIP;
+				f.tasks[2].offset_ns = 1 * MS;
+				f.tasks[1].bcet_ns = 1 * MS;
+				f.tasks[0].bcet_ns = f.tasks[0].wcet_ns / 2;
+				f.tasks[2].bcet_ns = f.tasks[2].wcet_ns / 2;
+				of.etm = oc.etm = ncpu == 2 ? RTF_ETM_UNIFORM : RTF_ETM_WCET;
+			}
+			struct rtf_recset rf, rc;
+			struct rtf_sim_result resf, resc;
+			struct rtf_sim *simf = fx_simulate(&f, scheds[k % 3], &of, &rf, &resf);
+			struct rtf_sim *simc = fx_simulate(&f, scheds[k % 3], &oc, &rc, &resc);
+			RTF_ASSERT(rf.jrec == NULL && rf.n > 0);
+			RTF_EQ_INT(rc.n, rf.n);
+			RTF_EQ_INT(resc.records_by_task, true);
+			const bool long_resp = overload && ncpu == 1; /* ends past 4.3 s late */
+			if (long_resp) {
+				RTF_ASSERT(rc.jrec == NULL && rc.jtask == NULL); /* widened */
+				for (size_t i = 0; i < rf.n; i++)
+					RTF_EQ_INT(memcmp(&rc.rec[i], &rf.rec[i], sizeof(rf.rec[i])), 0);
+				widened++;
+			} else {
+				RTF_ASSERT(rc.jrec && rc.jtask);
+				for (size_t i = 0; i < rf.n; i++) {
+					struct rtf_jobhead h;
+					rtf_jobrec_unpack(&rc.jrec[i], rc.jtask, &h);
+					RTF_EQ_INT(memcmp(&h, &rf.rec[i], sizeof(h)), 0);
+				}
+			}
+			size_t nf, nc;
+			char *cf = csv_of(&rf, &nf), *cc = csv_of(&rc, &nc);
+			RTF_EQ_INT(nc, nf);
+			RTF_EQ_INT(memcmp(cf, cc, nf), 0);
+			free(cf);
+			free(cc);
+			struct rtf_task_stats sf[3], sc[3];
+			int hf[3], hc[3];
+			RTF_EQ_INT(rtf_recset_stats_all(&rf, sf, hf), 0);
+			RTF_EQ_INT(rtf_recset_stats_all(&rc, sc, hc), 0);
+			for (unsigned t = 0; t < rf.n_tasks; t++) {
+				RTF_EQ_INT(hc[t], hf[t]);
+				RTF_EQ_INT(sc[t].jobs, sf[t].jobs);
+				RTF_EQ_INT(sc[t].misses, sf[t].misses);
+				RTF_EQ_INT(sc[t].rel_deadline_ns, sf[t].rel_deadline_ns);
+				RTF_EQ_INT(sc[t].response.max, sf[t].response.max);
+				RTF_EQ_INT(sc[t].response.p99, sf[t].response.p99);
+				RTF_EQ_INT(sc[t].latency.p50, sf[t].latency.p50);
+				RTF_EQ_INT(sc[t].exec.min, sf[t].exec.min);
+				RTF_ASSERT(sc[t].exec.mean == sf[t].exec.mean);
+			}
+			if (long_resp)
+				RTF_CMP_INT(sf[0].response.max, >, (int64_t)UINT32_MAX);
+			cases++;
+			rtf_recset_free(&rf);
+			rtf_recset_free(&rc);
+			rtf_sim_destroy(simf);
+			rtf_sim_destroy(simc);
+		}
+	RTF_EQ_INT(cases, 8);
+	RTF_EQ_INT(widened, 1);
+}
+
 static void exec_times(struct fx *f, uint64_t seed, int64_t *out, size_t n_out, unsigned task)
 {
 	struct rtf_sim_opts o = { .etm = RTF_ETM_UNIFORM, .seed = seed };

@@ -26,8 +26,9 @@
 
 struct rtf_simrun {
 	struct rtf_recset rs;          /* every completed job, in instances.csv order;
-	                                * compact (rs.jrec, rs.rec unused) when the set has
-	                                * no chains and the event engine ran it */
+	                                * compact (rs.jrec and rs.jtask, rs.rec unused) when
+	                                * the set has no chains, the event engine ran it and
+	                                * every value fit a compact record */
 	struct rtf_sim_result res;     /* totals; res.task per task, valid until free */
 	double wall_s;                 /* wall-clock seconds the simulation took */
 	bool no_records;               /* set before exec: keep no records (summary only,

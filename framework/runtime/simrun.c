@@ -137,7 +137,7 @@ int rtf_simrun_exec(struct rtf_simrun *sr, const struct rtf_taskset *set,
 	clock_gettime(CLOCK_MONOTONIC, &w0);
 	struct rtf_sim_opts o = *so;
 	o.records_by_task = true; /* as instances.csv: no sort afterwards */
-	/* compact records (56 bytes a job instead of 104: less memory to fault in and
+	/* compact records (20 bytes a job instead of 104: less memory to fault in and
 	 * to read again) when only instances.csv and the summary's statistics read
 	 * them; the chains' computation needs full records */
 	o.compact = set->n_chains == 0;

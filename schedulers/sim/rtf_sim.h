@@ -100,9 +100,11 @@ struct rtf_sim_opts {
 	                         * same records. Honoured by the event engine when no stop_at
 	                         * option is set; check the order before relying on it */
 	bool compact;           /* with records_by_task honoured: the records go to
-	                         * rs->jrec (struct rtf_jobrec, 56 bytes) instead of
-	                         * rs->rec (104); the same values. Else ignored (rs->jrec
-	                         * stays NULL) */
+	                         * rs->jrec (struct rtf_jobrec, 20 bytes, with rs->jtask)
+	                         * instead of rs->rec (104); the same values. Should a
+	                         * value not fit one (a response of 2^32 ns or more,
+	                         * say), all go to rs->rec. Else ignored (rs->jrec stays
+	                         * NULL) */
 };
 
 struct rtf_sim_task_stats {

@@ -405,6 +405,30 @@ static void activate(struct rtf_sim *s, uint32_t i, int64_t k, int64_t now)
 	heap_push(heap_of(s, t), t->key, t->sec, i);
 }
 
+/* A value did not fit a compact record (rtf_jobrec_pack): the records kept so far
+ * become full records in the same rooms, and so does every later one. */
+static int widen_records(struct rtf_sim *s)
+{
+	const size_t total = s->n ? s->tk[s->n - 1].rec_end : 0;
+	if (rtf_recset_reserve(s->rs, total) < 0)
+		return -ENOMEM;
+	size_t room = 0; /* task i's room starts where task i - 1's ends */
+	for (unsigned i = 0; i < s->n; i++) {
+		for (size_t r = room; r < s->tk[i].rec_at; r++) {
+			struct rtf_jobhead h;
+			rtf_jobrec_unpack(&s->jrec[r], s->rs->jtask, &h);
+			s->rs->rec[r] = (struct rtf_record){ 0 };
+			memcpy(&s->rs->rec[r], &h, sizeof(h));
+		}
+		room = s->tk[i].rec_end;
+	}
+	free(s->jrec);
+	free(s->rs->jtask);
+	s->jrec = s->rs->jrec = NULL;
+	s->rs->jtask = NULL;
+	return 0;
+}
+
 static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 {
 	struct slot *sl = &s->sl[c];
@@ -425,24 +449,22 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 		if (s->res->first_miss_ns < 0)
 			s->res->first_miss_ns = t->job.deadline_ns;
 	}
-	const struct rtf_jobrec j = {
-		.task = (uint32_t)t->rec_task,
-		.cpu = sl->cpu,
-		.job = t->job.k,
-		.arrival_ns = t->job.release_ns,
-		.start_ns = t->start_ns,
-		.end_ns = now,
-		.exec_ns = t->job.exec_ns,
-		.deadline_ns = t->job.deadline_ns,
-	};
-	if (s->jrec) { /* compact, by task (below) */
-		if (t->rec_at < t->rec_end)
-			s->jrec[t->rec_at++] = j;
-		else
-			s->rec_err = -EOVERFLOW;
-	} else if (s->rs) {
-		struct rtf_record r = { 0 }; /* its head is a struct rtf_jobrec (rtf_record.h) */
-		memcpy(&r, &j, sizeof(j));
+	if (s->jrec && t->rec_at < t->rec_end &&
+	    rtf_jobrec_pack(&s->jrec[t->rec_at], (uint32_t)t->rec_task, sl->cpu, t->job.k,
+			    t->job.release_ns, t->start_ns, now, t->job.exec_ns)) {
+		t->rec_at++; /* compact, by task (below) */
+	} else if (s->rs && (!s->jrec || t->rec_at >= t->rec_end || widen_records(s) == 0)) {
+		/* its head is a struct rtf_jobhead (rtf_record.h), the rest unmeasured */
+		const struct rtf_record r = {
+			.task = (uint32_t)t->rec_task,
+			.cpu = sl->cpu,
+			.job = t->job.k,
+			.arrival_ns = t->job.release_ns,
+			.start_ns = t->start_ns,
+			.end_ns = now,
+			.exec_ns = t->job.exec_ns,
+			.deadline_ns = t->job.deadline_ns,
+		};
 		/* room for every release up to the horizon was reserved; only a run that
 		 * stops early (stop_at_idle, a miss) reserves less and grows by doubling.
 		 * By task, each task has room for exactly its releases, and a completed
@@ -457,6 +479,8 @@ static void complete(struct rtf_sim *s, unsigned c, int64_t now)
 		} else {
 			s->rs->rec[s->rs->n++] = r;
 		}
+	} else if (s->rs) {
+		s->rec_err = -ENOMEM; /* widening failed */
 	}
 	rtf_sched_on_complete(s->ops, &t->job, now);
 	/* The next pending job, as the runtime's release loop decides (run_thread.c):
@@ -883,9 +907,17 @@ static int reserve_records(struct rtf_sim *s, const struct rtf_taskset *set, int
 	bool own_index = true; /* record task i is the set's task i (fresh rs) */
 	for (unsigned i = 0; i < set->n_tasks; i++)
 		own_index &= s->tk[i].rec_task == (int)i;
-	if (s->by_task && o->compact && own_index) {
-		if (!(s->jrec = malloc((total ? total : 1) * sizeof(*s->jrec))))
+	if (s->by_task && o->compact && own_index && set->n_tasks <= UINT16_MAX + 1u) {
+		s->rs->jtask = malloc((set->n_tasks ? set->n_tasks : 1) * sizeof(*s->rs->jtask));
+		if (!s->rs->jtask || !(s->jrec = malloc((total ? total : 1) * sizeof(*s->jrec)))) {
+			free(s->rs->jtask);
+			s->rs->jtask = NULL;
 			return -ENOMEM;
+		}
+		for (unsigned i = 0; i < set->n_tasks; i++) /* activate(): l = off + k T, d = l + D */
+			s->rs->jtask[i] = (struct rtf_jobrec_task){ .off_ns = s->tk[i].off,
+								    .period_ns = s->tk[i].T,
+								    .rel_deadline_ns = s->tk[i].D };
 		rtf__advise_huge(s->jrec, total * sizeof(*s->jrec));
 		s->rs->jrec = s->jrec;
 		return 0;
