@@ -433,6 +433,86 @@ RTF_TEST(stats_all_matches_task_stats_in_both_orders)
 	}
 }
 
+/* A large set to a regular file is written in two parts at once (record_csv.c): the
+ * same bytes as one pass to a memory stream, after what the stream already held and
+ * with its position at the end (so the next write follows), from full and compact
+ * records, with values of every width (0, negative, around powers of ten, 19
+ * digits); a file open for appending is written in one pass, the same bytes. */
+RTF_TEST(large_csv_in_two_parts_same_bytes)
+{
+	const size_t n = (1u << 18) + 4099; /* above the two-part threshold */
+	struct rtf_recset rs, cs;
+	rtf_recset_init(&rs);
+	rtf_recset_init(&cs);
+	RTF_EQ_INT(rtf_recset_task(&rs, "first"), 0);
+	RTF_EQ_INT(rtf_recset_task(&rs, "b"), 1);
+	RTF_EQ_INT(rtf_recset_task(&cs, "first"), 0);
+	RTF_EQ_INT(rtf_recset_task(&cs, "b"), 1);
+	RTF_EQ_INT(rtf_recset_reserve(&rs, n), 0);
+	cs.jrec = malloc(n * sizeof(*cs.jrec));
+	cs.jtask = malloc(2 * sizeof(*cs.jtask));
+	RTF_ASSERT(cs.jrec && cs.jtask);
+	static const int64_t T[2] = { 999, 1000003 }, off[2] = { 0, 7 };
+	for (unsigned t = 0; t < 2; t++)
+		cs.jtask[t] = (struct rtf_jobrec_task){ .off_ns = off[t], .period_ns = T[t],
+							.rel_deadline_ns = T[t] - 1 };
+	uint64_t x = 99;
+	for (size_t i = 0; i < n; i++) {
+		unsigned t = i < n / 3 ? 0 : 1; /* the cut falls inside task b */
+		int64_t k = (int64_t)(t ? i - n / 3 : i), l = off[t] + k * T[t];
+		static const int64_t mag[] = { 1, 9, 10, 99, 100, 9999, 10000, 99999999,
+					       100000000, 999999999 };
+		int64_t lat = mag[lcg(&x) % 10] - 1, run = mag[lcg(&x) % 10];
+		int64_t c = (i % 11 == 0) ? 0 : run;
+		int32_t cpu = (int32_t)(lcg(&x) % 4) - 1;
+		rs.rec[rs.n++] = (struct rtf_record){ .task = t, .cpu = cpu, .job = k,
+						      .arrival_ns = l, .start_ns = l + lat,
+						      .end_ns = l + lat + run, .exec_ns = c,
+						      .deadline_ns = l + T[t] - 1 };
+		RTF_ASSERT(rtf_jobrec_pack(&cs.jrec[i], t, cpu, k, l, l + lat, l + lat + run, c));
+	}
+	cs.n = n;
+	/* and one record of 19-digit times: full records only */
+	rs.rec[n - 1].end_ns = rs.rec[n - 1].deadline_ns = INT64_MAX / 2;
+	char *one = NULL;
+	size_t n_one = 0;
+	FILE *m = open_memstream(&one, &n_one);
+	RTF_ASSERT(m);
+	RTF_EQ_INT(rtf_recset_write_csv(&rs, m), 0);
+	fclose(m);
+	for (int variant = 0; variant < 3; variant++) {
+		const struct rtf_recset *w = variant == 1 ? &cs : &rs;
+		char path[1024];
+		snprintf(path, sizeof(path), "%s/two-parts-%d.csv", rtf_test_tmpdir(), variant);
+		unlink(path);
+		FILE *f = fopen(path, variant == 2 ? "a" : "w");
+		RTF_ASSERT(f);
+		fputs("before\n", f); /* still in the stream's buffer */
+		RTF_EQ_INT(rtf_recset_write_csv(w, f), 0);
+		fputs("after\n", f);
+		RTF_EQ_INT(fclose(f), 0);
+		size_t got_n = 0;
+		char *got = rtf_test_slurp(path, &got_n);
+		RTF_ASSERT(got);
+		/* compact records cannot hold the 19-digit line: compare up to it */
+		const char *last = one + n_one - 1;
+		while (last > one && last[-1] != '\n')
+			last--;
+		size_t body = variant == 1 ? (size_t)(last - one) : n_one;
+		RTF_CMP_INT(got_n, >, 7 + body);
+		RTF_EQ_INT(memcmp(got, "before\n", 7), 0);
+		RTF_EQ_INT(memcmp(got + 7, one, body), 0);
+		if (variant != 1) {
+			RTF_EQ_INT(got_n, 7 + n_one + 6);
+			RTF_EQ_STR(got + 7 + n_one, "after\n");
+		}
+		free(got);
+	}
+	free(one);
+	rtf_recset_free(&rs);
+	rtf_recset_free(&cs);
+}
+
 RTF_TEST(sort_by_task_then_job)
 {
 	const char *p = write_tmp("so.csv", HDR "z,5,50,50,51,1,59,0\n"
