@@ -33,6 +33,23 @@ lttng_ust_dep = dependency('lttng-ust', version : '>= 2.13', required : get_opti
 lttng_ctl_dep = dependency('lttng-ctl', required : get_option('lttng'))
 bt2_dep = dependency('babeltrace2', required : get_option('lttng'))
 have_lttng = lttng_ust_dep.found() and lttng_ctl_dep.found()
+# liblttng-ctl is not linked but loaded when a command first controls a session
+# (framework/runtime/lttng_ctl_lazy.c), by its soname: read from the library file
+# the build would link (framework/core/elf_soname.py), else the soname of every
+# liblttng-ctl since LTTng 2.0 (liblttng-ctl.so.0, bookworm's liblttng-ctl0)
+lttng_ctl_soname = 'liblttng-ctl.so.0'
+if have_lttng
+  elf_soname = find_program('python3')
+  soname_run = run_command(elf_soname, files('framework/core/elf_soname.py'),
+    lttng_ctl_dep.get_variable(pkgconfig : 'libdir', default_value : '/nonexistent') /
+    'liblttng-ctl.so', check : false)
+  if soname_run.returncode() == 0
+    lttng_ctl_soname = soname_run.stdout().strip()
+    message('liblttng-ctl is loaded at run time as ' + lttng_ctl_soname + ' (its DT_SONAME)')
+  else
+    message('liblttng-ctl\'s soname not read from its file; loaded as ' + lttng_ctl_soname)
+  endif
+endif
 have_bt2 = bt2_dep.found()
 # kernel scheduling events of every run (framework/runtime/ktrace.c) and their reading
 # (tcc/why.c): optional like LTTng; without them runs fall back to schedstat counters
@@ -45,6 +62,7 @@ ktrace_deps = have_ktrace ? [tracefs_dep, traceevent_dep, tracecmd_dep] : []
 conf = configuration_data()
 conf.set_quoted('RTF_VERSION', meson.project_version())
 conf.set10('RTF_HAVE_LTTNG', have_lttng)
+conf.set_quoted('RTF_LTTNG_CTL_SONAME', lttng_ctl_soname)
 conf.set10('RTF_HAVE_BABELTRACE2', have_bt2)
 conf.set10('RTF_HAVE_KTRACE', have_ktrace)
 conf.set10('RTF_HAVE_OPENMP', openmp_dep.found())

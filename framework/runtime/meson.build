@@ -24,8 +24,11 @@ if have_lttng
   tp_conf.set_quoted('RTF_TP_MODULE_INSTALLED', get_option('prefix') / get_option('libdir') /
                      'rtframe' / (tp_module_name + '.so'))
   configure_file(output : 'rtf_tp_build.h', configuration : tp_conf)
-  trace_sources = files('trace_lttng.c')
-  trace_extra_deps = [lttng_ctl_dep, dl_dep]
+  # liblttng-ctl's headers only: its functions are trampolines that load it when
+  # first called (lttng_ctl_lazy.c), so rtframe has no DT_NEEDED on it
+  trace_sources = files('trace_lttng.c', 'lttng_ctl_lazy.c')
+  trace_extra_deps = [lttng_ctl_dep.partial_dependency(compile_args : true, includes : true),
+                      dl_dep]
   tp_module_targets = [tp_module]   # for the tests' depends
 else
   tp_module_targets = []

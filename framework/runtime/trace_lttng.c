@@ -47,6 +47,12 @@
  * fails with a diag; end marks stats->complete = false with a one-line warning.
  *
  * External mode (--trace-external): only events; the user's own session records.
+ *
+ * liblttng-ctl is not linked: its functions are trampolines that load it on first
+ * use (lttng_ctl_lazy.h), so only a process that controls a session (or sweeps
+ * stale ones) maps it; rtf_trace_begin names it when it cannot be loaded. The
+ * clean-ups (rtf_trace_sweep_dead, rtf_trace_destroy_stale) then find no daemon
+ * and do nothing, as without a daemon.
  */
 #include "rtf_trace.h"
 
@@ -78,6 +84,7 @@
 #include "rtf_trace_read.h"
 #endif
 #include "rtf_helper.h"
+#include "lttng_ctl_lazy.h"
 #include "rtf_json.h"
 #include "rtf_stale.h"
 
@@ -733,6 +740,12 @@ static int trace_begin(const struct rtf_taskset *set, const char *dir,
 {
 	if (!dir || !*dir)
 		return rtf_diag_set(diag, -EINVAL, NULL, 0, "no trace directory given");
+	/* liblttng-ctl is loaded here, on first use (lttng_ctl_lazy.h): one that cannot
+	 * be is named before anything is created */
+	const char *ctl_err = rtf__lttng_ctl_error();
+	if (ctl_err)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot control an LTTng "
+				    "session: %s (install liblttng-ctl, or use --no-trace)", ctl_err);
 
 	struct rtf_trace_session *s = calloc(1, sizeof(*s));
 	struct job_count *counts = calloc(g_n_tasks ? g_n_tasks : 1, sizeof(*counts));

@@ -1,0 +1,49 @@
+/* rtf_lazylib.h - a shared library opened when first used (internal, not API).
+ *
+ * A library that rtframe calls on some paths only (LTTng session control for a
+ * traced run) is not linked into the program: a file of trampolines defines its
+ * functions and resolves each one here on its first call, so a command that never
+ * calls the library does not map it, nor the libraries it pulls in, at start-up.
+ *
+ * Guarantees:
+ *   - rtf__lazylib_open() dlopens lib->soname once per process, RTLD_NOW |
+ *     RTLD_LOCAL (its symbols bind at once and are seen only through this handle);
+ *     concurrent first callers wait for the one that opens it. A library that
+ *     cannot be opened is not tried again: every later call fails the same way.
+ *   - rtf__lazylib_sym() resolves one symbol of it and caches the address in the
+ *     caller's slot (atomic: a trampoline may be called from any thread); NULL when
+ *     the library cannot be opened or lacks the symbol.
+ *   - rtf__lazylib_error() is NULL while nothing failed, else one line naming the
+ *     library and what the loader said ("liblttng-ctl.so.0 could not be loaded:
+ *     ..."); it stays valid for the life of the process.
+ *   - the soname may be replaced before the first use (rtf__lazylib_set_soname),
+ *     for tests of the failure path only; it is never read from the environment.
+ */
+#ifndef RTF_LAZYLIB_H
+#define RTF_LAZYLIB_H
+
+#include <pthread.h>
+
+struct rtf__lazylib {
+	const char *soname;     /* the name dlopen is given, e.g. "liblttng-ctl.so.0" */
+	pthread_mutex_t lock;   /* held while opening, and while noting a missing symbol */
+	int state;              /* 0 not tried, 1 open, -1 failed (atomic) */
+	void *handle;
+	const char *error;      /* NULL or one of the buffers below (atomic) */
+	char open_err[320];
+	char sym_err[320];
+};
+
+#define RTF__LAZYLIB_INIT(so) { .soname = (so), .lock = PTHREAD_MUTEX_INITIALIZER }
+
+/* 0 when the library is open (opening it on the first call), -ENOENT when it
+ * cannot be (rtf__lazylib_error says why). */
+int rtf__lazylib_open(struct rtf__lazylib *lib);
+/* The address of symbol name in lib, cached in *slot; NULL on failure. */
+void *rtf__lazylib_sym(struct rtf__lazylib *lib, const char *name, void **slot);
+/* NULL, or the first failure of this library (open, else a missing symbol). */
+const char *rtf__lazylib_error(struct rtf__lazylib *lib);
+/* Tests only: open soname instead; -EBUSY once the library was tried. */
+int rtf__lazylib_set_soname(struct rtf__lazylib *lib, const char *soname);
+
+#endif
