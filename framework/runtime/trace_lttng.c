@@ -745,7 +745,7 @@ static int trace_begin(const struct rtf_taskset *set, const char *dir,
 	const char *ctl_err = rtf__lttng_ctl_error();
 	if (ctl_err)
 		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot control an LTTng "
-				    "session: %s (install liblttng-ctl, or use --no-trace)", ctl_err);
+				    "session: %s", ctl_err);
 
 	struct rtf_trace_session *s = calloc(1, sizeof(*s));
 	struct job_count *counts = calloc(g_n_tasks ? g_n_tasks : 1, sizeof(*counts));
