@@ -23,6 +23,7 @@
 #define RTF_LAZYLIB_H
 
 #include <pthread.h>
+#include <string.h> /* memcpy, for RTF__LAZYLIB_FN */
 
 struct rtf__lazylib {
 	const char *soname;     /* the name dlopen is given, e.g. "liblttng-ctl.so.0" */
@@ -45,5 +46,38 @@ void *rtf__lazylib_sym(struct rtf__lazylib *lib, const char *name, void **slot);
 const char *rtf__lazylib_error(struct rtf__lazylib *lib);
 /* Tests only: open soname instead; -EBUSY once the library was tried. */
 int rtf__lazylib_set_soname(struct rtf__lazylib *lib, const char *soname);
+
+/* The definition of one function of lib as a trampoline: the prototype of the
+ * library's header (ret name params), forwarding args, returning fail when the
+ * function cannot be resolved. Hidden, so it satisfies the program's own references
+ * and is not exported: neither the library's internal calls nor a plugin bind to it.
+ * Meant for an X-macro list of the library's functions (framework/runtime/
+ * lttng_ctl_lazy.c); each entry also gets its slot, rtf__slot_NAME. Locals end in
+ * '_' so that no parameter name of the list collides with them. */
+#define RTF__LAZYLIB_FN(lib, ret, name, params, args, fail)                               \
+	static void *rtf__slot_##name;                                                    \
+	__attribute__((visibility("hidden"))) ret name params                            \
+	{                                                                                 \
+		void *sym_ = rtf__lazylib_sym(&(lib), #name, &rtf__slot_##name);          \
+		if (!sym_)                                                                \
+			return fail;                                                      \
+		ret(*fn_) params;                                                         \
+		memcpy(&fn_, &sym_, sizeof(fn_));                                         \
+		return fn_ args;                                                          \
+	}
+/* The same for a function returning void: it does nothing when unresolved. */
+#define RTF__LAZYLIB_VOID_FN(lib, name, params, args)                                     \
+	static void *rtf__slot_##name;                                                    \
+	__attribute__((visibility("hidden"))) void name params                           \
+	{                                                                                 \
+		void *sym_ = rtf__lazylib_sym(&(lib), #name, &rtf__slot_##name);          \
+		if (!sym_)                                                                \
+			return;                                                           \
+		void(*fn_) params;                                                        \
+		memcpy(&fn_, &sym_, sizeof(fn_));                                         \
+		fn_ args;                                                                 \
+	}
+/* Resolve an entry now (an eager check that the library has all of the list). */
+#define RTF__LAZYLIB_RESOLVE(lib, name) (void)rtf__lazylib_sym(&(lib), #name, &rtf__slot_##name)
 
 #endif

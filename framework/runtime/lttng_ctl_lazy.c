@@ -4,12 +4,12 @@
  * One list (RTF_LTTNG_CTL_FUNCS) names each function with its prototype, the
  * arguments it forwards and the value it returns when liblttng-ctl cannot be used;
  * each entry becomes a definition of that function, so the compiler checks it
- * against <lttng/lttng.h>. A trampoline resolves the real function once
- * (dlopen of RTF_LTTNG_CTL_SONAME once per process, dlsym cached: rtf_lazylib.h)
- * and then only calls through the cached address. The trampolines are hidden: they
- * satisfy rtframe's own references and are not exported, so the library's internal
- * calls and any plugin never bind to them. A function trace_lttng.c starts to call
- * goes into the list (the link fails until it does).
+ * against <lttng/lttng.h>. A trampoline (RTF__LAZYLIB_FN) resolves the real
+ * function once (dlopen of RTF_LTTNG_CTL_SONAME once per process, dlsym cached:
+ * rtf_lazylib.h) and then only calls through the cached address. The trampolines
+ * are hidden: they satisfy rtframe's own references and are not exported, so the
+ * library's internal calls and any plugin never bind to them. A function
+ * trace_lttng.c starts to call goes into the list (the link fails until it does).
  */
 #include <errno.h>
 #include <lttng/lttng.h>
@@ -89,44 +89,20 @@ static struct rtf__lazylib g_ctl = RTF__LAZYLIB_INIT(RTF_LTTNG_CTL_SONAME);
 	X(int, lttng_start_tracing, (const char *s), (s), FAIL_INT)                     \
 	X(int, lttng_stop_tracing_no_wait, (const char *s), (s), FAIL_INT)
 
-#define HIDDEN __attribute__((visibility("hidden")))
-
-/* locals end in _ so that no parameter name of the list can collide with them */
-#define TRAMPOLINE(ret, name, params, args, fail)                                       \
-	static void *slot_##name;                                                       \
-	HIDDEN ret name params                                                          \
-	{                                                                               \
-		void *rtf_sym_ = rtf__lazylib_sym(&g_ctl, #name, &slot_##name);         \
-		if (!rtf_sym_)                                                          \
-			return fail;                                                    \
-		ret(*rtf_fn_) params;                                                   \
-		memcpy(&rtf_fn_, &rtf_sym_, sizeof(rtf_fn_));                           \
-		return rtf_fn_ args;                                                    \
-	}
-#define TRAMPOLINE_VOID(name, params, args)                                             \
-	static void *slot_##name;                                                       \
-	HIDDEN void name params                                                         \
-	{                                                                               \
-		void *rtf_sym_ = rtf__lazylib_sym(&g_ctl, #name, &slot_##name);         \
-		if (!rtf_sym_)                                                          \
-			return;                                                         \
-		void(*rtf_fn_) params;                                                  \
-		memcpy(&rtf_fn_, &rtf_sym_, sizeof(rtf_fn_));                           \
-		rtf_fn_ args;                                                           \
-	}
-
-RTF_LTTNG_CTL_FUNCS(TRAMPOLINE, TRAMPOLINE_VOID)
+#define FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_ctl, ret, name, params, args, fail)
+#define VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_ctl, name, params, args)
+RTF_LTTNG_CTL_FUNCS(FN, VOID_FN)
 
 /* The library's own message for its codes; while it cannot be used (not loaded,
  * or a function missing), that reason instead, whatever the code, so the caller's
  * "...: %s" names the library. */
-static void *slot_lttng_strerror;
-HIDDEN const char *lttng_strerror(int code)
+static void *rtf__slot_lttng_strerror;
+__attribute__((visibility("hidden"))) const char *lttng_strerror(int code)
 {
 	const char *why = rtf__lazylib_error(&g_ctl);
 	if (why)
 		return why;
-	void *p = rtf__lazylib_sym(&g_ctl, "lttng_strerror", &slot_lttng_strerror);
+	void *p = rtf__lazylib_sym(&g_ctl, "lttng_strerror", &rtf__slot_lttng_strerror);
 	if (!p)
 		return rtf__lazylib_error(&g_ctl);
 	const char *(*fn)(int);
@@ -136,14 +112,14 @@ HIDDEN const char *lttng_strerror(int code)
 
 /* every function of the list resolved now, so a library that lacks one is named
  * before a session is half made */
-#define RESOLVE(ret, name, params, args, fail) (void)rtf__lazylib_sym(&g_ctl, #name, &slot_##name);
-#define RESOLVE_VOID(name, params, args) (void)rtf__lazylib_sym(&g_ctl, #name, &slot_##name);
+#define RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_ctl, name);
+#define RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_ctl, name);
 
 const char *rtf__lttng_ctl_error(void)
 {
 	if (rtf__lazylib_open(&g_ctl) == 0) {
 		RTF_LTTNG_CTL_FUNCS(RESOLVE, RESOLVE_VOID)
-		(void)rtf__lazylib_sym(&g_ctl, "lttng_strerror", &slot_lttng_strerror);
+		RTF__LAZYLIB_RESOLVE(g_ctl, lttng_strerror);
 	}
 	return rtf__lazylib_error(&g_ctl);
 }
