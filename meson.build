@@ -33,23 +33,6 @@ lttng_ust_dep = dependency('lttng-ust', version : '>= 2.13', required : get_opti
 lttng_ctl_dep = dependency('lttng-ctl', required : get_option('lttng'))
 bt2_dep = dependency('babeltrace2', required : get_option('lttng'))
 have_lttng = lttng_ust_dep.found() and lttng_ctl_dep.found()
-# liblttng-ctl is not linked but loaded when a command first controls a session
-# (framework/runtime/lttng_ctl_lazy.c), by its soname: read from the library file
-# the build would link (framework/core/elf_soname.py), else the soname of every
-# liblttng-ctl since LTTng 2.0 (liblttng-ctl.so.0, bookworm's liblttng-ctl0)
-lttng_ctl_soname = 'liblttng-ctl.so.0'
-if have_lttng
-  elf_soname = find_program('python3')
-  soname_run = run_command(elf_soname, files('framework/core/elf_soname.py'),
-    lttng_ctl_dep.get_variable(pkgconfig : 'libdir', default_value : '/nonexistent') /
-    'liblttng-ctl.so', check : false)
-  if soname_run.returncode() == 0
-    lttng_ctl_soname = soname_run.stdout().strip()
-    message('liblttng-ctl is loaded at run time as ' + lttng_ctl_soname + ' (its DT_SONAME)')
-  else
-    message('liblttng-ctl\'s soname not read from its file; loaded as ' + lttng_ctl_soname)
-  endif
-endif
 have_bt2 = bt2_dep.found()
 # kernel scheduling events of every run (framework/runtime/ktrace.c) and their reading
 # (tcc/why.c): optional like LTTng; without them runs fall back to schedstat counters
@@ -58,11 +41,45 @@ traceevent_dep = dependency('libtraceevent', required : get_option('kernel_trace
 tracecmd_dep = dependency('libtracecmd', required : get_option('kernel_trace'))
 have_ktrace = tracefs_dep.found() and traceevent_dep.found() and tracecmd_dep.found()
 ktrace_deps = have_ktrace ? [tracefs_dep, traceevent_dep, tracecmd_dep] : []
+# Libraries rtframe does not link but loads when a command first calls them
+# (framework/core/rtf_lazylib.h): liblttng-ctl (framework/runtime/lttng_ctl_lazy.c),
+# libbabeltrace2 (tcc/bt2_lazy.c), libtracefs (framework/runtime/tracefs_lazy.c),
+# libtraceevent and libtracecmd (tcc/tracecmd_lazy.c). Each is loaded by its soname,
+# read from the library file the build would have linked (framework/core/
+# elf_soname.py, which reads a cross build's target file too), else the soname of
+# bookworm's packages (liblttng-ctl0, libbabeltrace2-0, libtracefs1, libtraceevent1,
+# libtracecmd1).
+lazy_libs = [
+  ['RTF_LTTNG_CTL_SONAME', lttng_ctl_dep, 'liblttng-ctl', 'liblttng-ctl.so.0'],
+  ['RTF_BABELTRACE2_SONAME', bt2_dep, 'libbabeltrace2', 'libbabeltrace2.so.0'],
+  ['RTF_TRACEFS_SONAME', tracefs_dep, 'libtracefs', 'libtracefs.so.1'],
+  ['RTF_TRACEEVENT_SONAME', traceevent_dep, 'libtraceevent', 'libtraceevent.so.1'],
+  ['RTF_TRACECMD_SONAME', tracecmd_dep, 'libtracecmd', 'libtracecmd.so.1'],
+]
+lazy_sonames = {}
+elf_soname = find_program('python3')
+foreach l : lazy_libs
+  soname = l[3]
+  if l[1].found()
+    soname_run = run_command(elf_soname, files('framework/core/elf_soname.py'),
+      l[1].get_variable(pkgconfig : 'libdir', default_value : '/nonexistent') /
+      (l[2] + '.so'), check : false)
+    if soname_run.returncode() == 0
+      soname = soname_run.stdout().strip()
+      message(l[2] + ' is loaded when first used, as ' + soname + ' (its DT_SONAME)')
+    else
+      message(l[2] + '\'s soname not read from its file; loaded as ' + soname)
+    endif
+  endif
+  lazy_sonames += { l[0] : soname }
+endforeach
 
 conf = configuration_data()
 conf.set_quoted('RTF_VERSION', meson.project_version())
 conf.set10('RTF_HAVE_LTTNG', have_lttng)
-conf.set_quoted('RTF_LTTNG_CTL_SONAME', lttng_ctl_soname)
+foreach k, v : lazy_sonames
+  conf.set_quoted(k, v)
+endforeach
 conf.set10('RTF_HAVE_BABELTRACE2', have_bt2)
 conf.set10('RTF_HAVE_KTRACE', have_ktrace)
 conf.set10('RTF_HAVE_OPENMP', openmp_dep.found())

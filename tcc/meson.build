@@ -10,11 +10,17 @@ tcc_sources = files('record.c', 'record_csv.c', 'record_sort.c', 'stats_all.c', 
   'report.c', 'plot.c', 'report_html.c', 'pwcet.c', 'why.c', 'chains.c')
 tcc_extra_deps = []
 if have_ktrace
-  tcc_extra_deps += [tracecmd_dep, traceevent_dep]   # why.c reads kernel/trace.dat
+  # why.c reads kernel/trace.dat; the libraries' headers only: their functions are
+  # trampolines that load them when first called (tracecmd_lazy.c)
+  tcc_sources += files('tracecmd_lazy.c')
+  tcc_extra_deps += [tracecmd_dep.partial_dependency(compile_args : true, includes : true),
+                     traceevent_dep.partial_dependency(compile_args : true, includes : true)]
 endif
 if have_bt2
-  tcc_sources += files('trace_reader.c', 'ctf_direct.c')
-  tcc_extra_deps += [bt2_dep]
+  # libbabeltrace2's headers only: its functions are trampolines that load it when
+  # first called (bt2_lazy.c), so rtframe has no DT_NEEDED on it
+  tcc_sources += files('trace_reader.c', 'ctf_direct.c', 'bt2_lazy.c')
+  tcc_extra_deps += [bt2_dep.partial_dependency(compile_args : true, includes : true)]
 endif
 tcc_lib = static_library('rtf_tcc', tcc_sources, report_assets,
   include_directories : ground_inc + [tcc_inc],

@@ -7,7 +7,9 @@
  * across streams, CPUs and processes), and a simple sink of ours
  * (bt_graph_add_simple_sink_component) that decodes the rtframe:* events.
  * Components log nothing; errors are taken from libbabeltrace2's error causes and
- * turned into one line naming DIR.
+ * turned into one line naming DIR. libbabeltrace2 is not linked: it is loaded the
+ * first time a trace goes to it (bt2_lazy.h), never for one the direct reader
+ * takes in full.
  *
  * Robustness: the metadata's packet framing is checked before libbabeltrace2 sees
  * it, and the decoding itself runs in a forked child with a time limit (see
@@ -27,6 +29,7 @@
  * task's jobs arrive in order (they do: one thread per task).
  */
 #include "rtf_trace_read.h"
+#include "bt2_lazy.h"
 #include "rtf_ctf_direct.h"
 
 #include <babeltrace2/babeltrace.h>
@@ -1467,6 +1470,12 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 			return drc;
 		}
 	}
+	/* libbabeltrace2 is loaded here, on first use (bt2_lazy.h), in this process so
+	 * the child below does not run the dynamic loader; a missing one is named */
+	const char *bt_err = rtf__bt2_error();
+	if (bt_err)
+		return rtf_diag_set(diag, RTF_E_TRACE, dir, 0, "cannot read the trace with "
+				    "libbabeltrace2: %s", bt_err);
 	int outfd = memfd_create("rtf-trace-reader", MFD_CLOEXEC);
 	if (outfd < 0) {
 		FILE *t = tmpfile();

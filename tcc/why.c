@@ -126,6 +126,7 @@ static void classify_causes(struct rtf_why *w, const struct rtf_why_opts *o);
 #pragma GCC diagnostic ignored "-Wpedantic"
 #include <trace-cmd.h>
 #pragma GCC diagnostic pop
+#include "tracecmd_lazy.h"
 
 enum { ST_UNKNOWN = 0, ST_RUN, ST_RUNNABLE, ST_SLEEP };
 
@@ -723,6 +724,12 @@ static void attribute_job(struct an *a, struct thr *t, size_t *cursor, uint32_t 
 
 static int analyse_trace(struct rtf_why *w, const char *path, struct rtf_diag *diag)
 {
+	/* libtraceevent and libtracecmd are loaded here, on first use
+	 * (tracecmd_lazy.h): one that cannot be is named */
+	const char *cmd_err = rtf__tracecmd_error();
+	if (cmd_err)
+		return rtf_diag_set(diag, RTF_E_TRACE, path, 0, "cannot read the kernel trace: %s",
+				    cmd_err);
 	tracecmd_set_loglevel(TEP_LOG_NONE);
 	struct tracecmd_input *h = tracecmd_open(path, TRACECMD_FL_LOAD_NO_PLUGINS);
 	if (!h)

@@ -52,8 +52,9 @@ if have_lttng and have_bt2
     dependencies : [core_dep, tcc_dep, lttng_ctl_dep, test_dep])
   test('trace', test_trace_exe, env : test_env, timeout : 240, suite : 'trace',
     is_parallel : false, depends : [trace_probe_exe, rtframe_exe, marker_so] + tp_module_targets)
-  # liblttng-ctl is loaded on first use only (framework/runtime/lttng_ctl_lazy.c); one
-  # case is an untraced run, so not in parallel with the real-time suites
+  # liblttng-ctl and libbabeltrace2 are loaded on first use only (lttng_ctl_lazy.c,
+  # tcc/bt2_lazy.c); one case is an untraced run, so not in parallel with the
+  # real-time suites
   test_lazylib_exe = executable('test_lazylib', 'test_lazylib.c',
     include_directories : inc,
     dependencies : [trace_dep, tasks_dep, test_dep])

@@ -1,26 +1,53 @@
-/* test_lazylib.c - liblttng-ctl is loaded only when a command first uses it.
+/* test_lazylib.c - liblttng-ctl, libbabeltrace2, libtracefs, libtraceevent and
+ * libtracecmd are loaded only when a command first uses them.
  *
- * rtframe does not link liblttng-ctl (framework/runtime/lttng_ctl_lazy.c): these
- * cases prove, from the dynamic loader's own report (LD_DEBUG=files, which names
- * every object it maps, linked or dlopen'ed), that the commands that control no
- * LTTng session never map it, and that a run, which does, maps it on first use
- * (the positive control: the same probe sees it there). In-process, the library is
- * not in this test's maps until a trampoline is called and is there after; with a
- * soname that does not exist (the test-only override) every trampoline returns its
- * failure value, lttng_strerror names the library, and rtf_trace_begin refuses
- * with a one-line message naming it before it creates anything. Structural
- * assertions only; nothing here is timed.
+ * rtframe links none of them (framework/runtime/lttng_ctl_lazy.c, tcc/bt2_lazy.c,
+ * framework/runtime/tracefs_lazy.c, tcc/tracecmd_lazy.c). These cases prove, from
+ * the dynamic loader's own report (LD_DEBUG=files, which names every object it
+ * maps, linked or dlopen'ed), that the commands that control no LTTng session,
+ * read no trace with libbabeltrace2 and touch no kernel trace never map them, and
+ * that a run (which asks for a session daemon and sweeps ftrace instances), the
+ * reading of a trace the direct reader does not take and `why` of a run with a
+ * kernel trace map each on first use (the positive controls: the same probe sees
+ * them there). In-process, a library is not in this test's maps until it is first
+ * needed and is there after; with a soname that does not exist (the test-only
+ * overrides) every trampoline returns its failure value, the messages name the
+ * library, rtf_trace_begin and rtf_ktrace_start refuse before they create
+ * anything and the trace readers say they cannot read. Structural assertions
+ * only; nothing is timed.
  */
+#include <babeltrace2/babeltrace.h>
 #include <errno.h>
 #include <lttng/lttng.h>
+#include <sched.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "bt2_lazy.h"
 #include "lttng_ctl_lazy.h"
+#include "rtf_ctf_direct.h"
+#include "rtf_build.h"
+#include "rtf_ktrace.h"
+#include "rtf_record.h"
 #include "rtf_test.h"
 #include "rtf_trace.h"
+#include "rtf_why.h"
+#if RTF_HAVE_KTRACE
+#include "tracecmd_lazy.h"
+#include "tracefs_lazy.h"
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic" /* libtraceevent: enumerator beyond int */
+#include <trace-cmd.h>
+#pragma GCC diagnostic pop
+#endif
+
+/* the libraries rtframe loads when first used; none is mapped by a command that
+ * needs none of them */
+static const char *const lazy_libs[] = { "liblttng-ctl", "libbabeltrace2", "libtracefs",
+					 "libtraceevent", "libtracecmd" };
 
 #define MISSING "liblttng-ctl-missing-for-test.so.0"
+#define MISSING_BT "libbabeltrace2-missing-for-test.so.0"
 
 /* what the loader mapped for `rtframe ARGS`, in a malloc'd string; the command's
  * exit status must be 0 */
@@ -52,7 +79,18 @@ static int mapped_here(const char *what)
 	return found;
 }
 
-RTF_TEST(commands_that_trace_nothing_do_not_map_liblttng_ctl)
+/* a directory holding a "trace" whose text metadata is no CTF: the direct reader
+ * refuses it, so it goes to libbabeltrace2 */
+static const char *not_ctf_trace(void)
+{
+	static char dir[4200];
+	snprintf(dir, sizeof(dir), "%s/notctf", rtf_test_tmpdir());
+	RTF_ASSERT(mkdir(dir, 0755) == 0 || errno == EEXIST);
+	rtf_test_write_tmp("notctf/metadata", "/* CTF 1.8 */\nthis is not TSDL;\n");
+	return dir;
+}
+
+RTF_TEST(commands_that_trace_nothing_map_neither_library)
 {
 	char args[5000];
 	const char *tmp = rtf_test_tmpdir();
@@ -69,14 +107,17 @@ RTF_TEST(commands_that_trace_nothing_do_not_map_liblttng_ctl)
 	for (size_t i = 0; i < sizeof(cmds) / sizeof(cmds[0]); i++) {
 		snprintf(args, sizeof(args), cmds[i].fmt, tmp);
 		char *text = loader_report(cmds[i].name, args);
-		if (strstr(text, "liblttng-ctl"))
-			rtf_test_fail(__FILE__, __LINE__, "rtframe %s mapped liblttng-ctl", args);
+		for (size_t l = 0; l < sizeof(lazy_libs) / sizeof(lazy_libs[0]); l++)
+			if (strstr(text, lazy_libs[l]))
+				rtf_test_fail(__FILE__, __LINE__, "rtframe %s mapped %s", args,
+					      lazy_libs[l]);
 		free(text);
 	}
 }
 
-/* the positive control of the case above: a run sweeps stale sessions first, so
- * even an untraced one asks liblttng-ctl, and the probe sees it loaded then */
+/* the positive control of the case above: a run sweeps stale sessions and ftrace
+ * instances first, so even an untraced one (as root) asks liblttng-ctl and
+ * libtracefs, and the probe sees them loaded then */
 RTF_TEST(a_run_maps_liblttng_ctl_when_it_first_uses_it)
 {
 	char args[5000];
@@ -84,6 +125,35 @@ RTF_TEST(a_run_maps_liblttng_ctl_when_it_first_uses_it)
 		 "--best-effort --quiet --out '%s/run'", rtf_test_tmpdir());
 	char *text = loader_report("run", args);
 	RTF_HAS_STR(text, "file=liblttng-ctl.so");
+	if (RTF_HAVE_KTRACE && geteuid() == 0)
+		RTF_HAS_STR(text, "file=libtracefs.so");
+	free(text);
+}
+
+#if RTF_HAVE_KTRACE
+/* and for libtracecmd / libtraceevent: why reads a run's kernel/trace.dat */
+RTF_TEST(why_of_a_run_with_a_kernel_trace_maps_libtracecmd)
+{
+	char *text = loader_report("why", "why tests/data/why");
+	RTF_HAS_STR(text, "file=libtracecmd.so");
+	RTF_HAS_STR(text, "file=libtraceevent.so");
+	free(text);
+}
+#endif
+
+/* the positive control for libbabeltrace2: a trace the direct reader refuses goes
+ * to it (exit 2, the trace is bad), and the probe sees it loaded then */
+RTF_TEST(reading_a_trace_the_direct_reader_refuses_maps_libbabeltrace2)
+{
+	char log[4200], cmd[9000], out[4096];
+	snprintf(log, sizeof(log), "%s/ld-export.log", rtf_test_tmpdir());
+	snprintf(cmd, sizeof(cmd), "(LD_DEBUG=files timeout -k 5 120 '%s' export '%s' --csv "
+		 "'%s/notctf.csv' >/dev/null 2>'%s')", rtf_test_rtframe(), not_ctf_trace(),
+		 rtf_test_tmpdir(), log);
+	RTF_EQ_INT(rtf_test_run(cmd, out, sizeof(out)), 2);
+	char *text = rtf_test_slurp(log, NULL);
+	RTF_ASSERT(text != NULL);
+	RTF_HAS_STR(text, "file=libbabeltrace2.so");
 	free(text);
 }
 
@@ -134,6 +204,87 @@ RTF_TEST(a_missing_library_fails_each_call_and_is_named)
 	struct stat st;
 	RTF_ASSERT(stat(dir, &st) < 0 && errno == ENOENT);
 }
+
+RTF_TEST(libbabeltrace2_is_mapped_when_a_trace_first_goes_to_it)
+{
+	RTF_ASSERT(!mapped_here("libbabeltrace2"));
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { .msg = "" };
+	/* libbabeltrace2's own verdict on the bad metadata */
+	RTF_EQ_INT(rtf__trace_read_how(not_ctf_trace(), RTF__TRACE_BT2, &rs, NULL, NULL, &d),
+		   RTF_E_TRACE);
+	RTF_ASSERT(strstr(d.msg, "libbabeltrace2") == NULL);
+	RTF_ASSERT(mapped_here("libbabeltrace2"));
+	RTF_ASSERT(rtf__bt2_error() == NULL);
+	rtf_recset_free(&rs);
+	RTF_EQ_INT(rtf__bt2_lazy_soname_for_test(MISSING_BT), -EBUSY);
+}
+
+RTF_TEST(a_missing_libbabeltrace2_is_named_by_the_reader)
+{
+	RTF_EQ_INT(rtf__bt2_lazy_soname_for_test(MISSING_BT), 0);
+	RTF_ASSERT(bt_graph_create(0) == NULL);
+	RTF_EQ_INT(bt_graph_run(NULL), BT_GRAPH_RUN_STATUS_ERROR);
+	RTF_EQ_INT(bt_plugin_find("ctf", BT_FALSE, BT_FALSE, BT_TRUE, BT_TRUE, BT_FALSE, NULL),
+		   BT_PLUGIN_FIND_STATUS_ERROR);
+	bt_current_thread_clear_error(); /* a void one does nothing */
+	RTF_HAS_STR(rtf__bt2_error(), MISSING_BT " could not be loaded: ");
+	struct rtf_recset rs;
+	rtf_recset_init(&rs);
+	struct rtf_diag d = { .msg = "" };
+	const char *dir = not_ctf_trace();
+	RTF_EQ_INT(rtf__trace_read_how(dir, RTF__TRACE_BT2, &rs, NULL, NULL, &d), RTF_E_TRACE);
+	RTF_HAS_STR(d.msg, dir);
+	RTF_HAS_STR(d.msg, "cannot read the trace with libbabeltrace2: " MISSING_BT
+		    " could not be loaded: ");
+	RTF_ASSERT(strchr(d.msg, '\n') == NULL);
+	RTF_ASSERT(!mapped_here("libbabeltrace2"));
+	rtf_recset_free(&rs);
+}
+
+#if RTF_HAVE_KTRACE
+RTF_TEST(a_missing_libtracefs_is_named_by_the_kernel_trace)
+{
+	RTF_EQ_INT(rtf__tracefs_lazy_soname_for_test("libtracefs-missing-for-test.so.1"), 0);
+	RTF_HAS_STR(rtf__tracefs_error(), "libtracefs-missing-for-test.so.1 could not be loaded: ");
+	/* the sweep of dead runs' instances finds nothing to do */
+	RTF_EQ_INT(rtf_ktrace_sweep_dead(stderr), 0);
+	if (geteuid() != 0) {
+		printf("skipped: rtf_ktrace_start refuses without root before it needs the "
+		       "library\n");
+		return;
+	}
+	cpu_set_t cpus;
+	CPU_ZERO(&cpus);
+	CPU_SET(0, &cpus);
+	struct rtf_ktrace *kt = (struct rtf_ktrace *)1;
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_ktrace_start(&kt, &cpus, 0, &d), -ELIBACC);
+	RTF_ASSERT(kt == NULL);
+	RTF_HAS_STR(d.msg, "cannot trace the kernel: libtracefs-missing-for-test.so.1 could not "
+		    "be loaded: ");
+	RTF_ASSERT(!mapped_here("libtracefs"));
+}
+
+RTF_TEST(a_missing_libtracecmd_is_named_by_why)
+{
+	RTF_EQ_INT(rtf__tracecmd_lazy_soname_for_test("libtracecmd-missing-for-test.so.1"), 0);
+	RTF_ASSERT(tracecmd_open("x", 0) == NULL);
+	char run[4200];
+	snprintf(run, sizeof(run), "%s/tests/data/why", rtf_test_srcdir());
+	struct rtf_why_opts o = { .job = -1 };
+	struct rtf_why w;
+	memset(&w, 0, sizeof(w));
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_why_load(run, &o, &w, &d), RTF_E_TRACE);
+	RTF_HAS_STR(d.msg, "kernel/trace.dat");
+	RTF_HAS_STR(d.msg, "cannot read the kernel trace: libtracecmd-missing-for-test.so.1 could "
+		    "not be loaded: ");
+	rtf_why_free(&w);
+	RTF_ASSERT(!mapped_here("libtracecmd"));
+}
+#endif
 
 int main(int argc, char **argv)
 {

@@ -84,6 +84,7 @@ static inline void m_i64(struct mbuf *m, int64_t v)
 #pragma GCC diagnostic ignored "-Wpedantic" /* libtraceevent: enumerator beyond int */
 #include <tracefs.h>
 #pragma GCC diagnostic pop
+#include "tracefs_lazy.h"
 
 struct rtf_ktrace {
 	struct tracefs_instance *inst;
@@ -268,6 +269,11 @@ int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_
 	if (geteuid() != 0)
 		return rtf_diag_set(diag, -EPERM, NULL, 0,
 				    "kernel tracing needs root (tracefs instances)");
+	/* libtracefs is loaded here, on first use (tracefs_lazy.h): one that cannot be
+	 * is named before anything is made */
+	const char *fs_err = rtf__tracefs_error();
+	if (fs_err)
+		return rtf_diag_set(diag, -ELIBACC, NULL, 0, "cannot trace the kernel: %s", fs_err);
 	struct rtf_ktrace *kt = calloc(1, sizeof(*kt));
 	if (!kt)
 		return -ENOMEM;

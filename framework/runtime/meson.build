@@ -35,9 +35,14 @@ else
   trace_sources = files('trace_none.c')
   trace_extra_deps = []
 endif
-# the kernel trace (ktrace.c) too: the benchmark measures its markers
+# the kernel trace (ktrace.c) too: the benchmark measures its markers. libtracefs's
+# headers only: its functions are trampolines that load it when first called
+# (tracefs_lazy.c), so rtframe has no DT_NEEDED on it
 trace_sources += files('ktrace.c', 'stale.c')
-trace_extra_deps += ktrace_deps
+if have_ktrace
+  trace_sources += files('tracefs_lazy.c')
+  trace_extra_deps += [tracefs_dep.partial_dependency(compile_args : true, includes : true)]
+endif
 trace_lib = static_library('rtf_trace', trace_sources,
   include_directories : runtime_room_inc,
   dependencies : [cyaml_dep, thread_dep, trace_extra_deps])
@@ -49,12 +54,11 @@ runtime_sources = files('origin.c', 'plugin.c', 'prefault.c', 'run.c', 'run_thre
   'summary_chains.c', 'summary_control.c', 'cpuset.c', 'stream.c', 'recover.c', 'limits.c')
 runtime_lib = static_library('rtf_runtime', runtime_sources,
   include_directories : runtime_room_inc,
-  dependencies : [thread_dep, m_dep, openmp_dep, cyaml_dep, yaml_dep, trace_extra_deps,
-                  ktrace_deps])
+  dependencies : [thread_dep, m_dep, openmp_dep, cyaml_dep, yaml_dep, trace_extra_deps])
 runtime_dep = declare_dependency(link_with : runtime_lib,
   include_directories : [runtime_inc],
   dependencies : [config_dep, trace_dep, core_dep, sched_dep, tasks_dep, tcc_dep,
-                  thread_dep, dl_dep, m_dep, openmp_dep, ktrace_deps])
+                  thread_dep, dl_dep, m_dep, openmp_dep])
 
 # the Trace Compass data-driven analysis of the rtframe events (README, "Trace events")
 install_data('tracecompass/rtframe-jobs.xml', install_dir : get_option('datadir') / 'rtframe')
