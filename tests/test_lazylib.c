@@ -90,7 +90,7 @@ static const char *not_ctf_trace(void)
 	return dir;
 }
 
-RTF_TEST(commands_that_trace_nothing_map_neither_library)
+RTF_TEST(commands_that_trace_nothing_map_none_of_the_libraries)
 {
 	char args[5000];
 	const char *tmp = rtf_test_tmpdir();
@@ -101,8 +101,9 @@ RTF_TEST(commands_that_trace_nothing_map_neither_library)
 		{ "check", "check configs/paper.yaml" },
 		{ "simulate", "simulate bench/configs/sim20.yaml --duration 1s --out '%s/sim' "
 			      "--force --quiet --no-records" },
-		{ "simulate-records", "simulate configs/paper.yaml --duration 1s --out '%s/simrec' --force "
-			 "--quiet" },
+		{ "simulate-records", "simulate configs/paper.yaml --duration 1s --out '%s/simrec' "
+				      "--force --quiet" },
+		{ "tcc", "tcc tests/data/why" },
 	};
 	for (size_t i = 0; i < sizeof(cmds) / sizeof(cmds[0]); i++) {
 		snprintf(args, sizeof(args), cmds[i].fmt, tmp);
