@@ -405,6 +405,53 @@ RTF_TEST(compact_records_hold_the_same_values)
 	RTF_EQ_INT(widened, 1);
 }
 
+static int key_calls;
+
+static int64_t counting_rank_key(const struct rtf_sim_job *job, int64_t now_ns)
+{
+	(void)now_ns;
+	key_calls++;
+	return job->task->as.rank;
+}
+
+/* RTF_SCHED_KEY_PER_TASK (version 5): the simulator asks a table with the flag for
+ * each task's key once, at set-up, and a table of version 4 with the same bit set
+ * (not a flag then) at every release; the schedules are the same. */
+RTF_TEST(key_per_task_flag_asks_once_per_task)
+{
+	double C[] = { 1, 2, 3 }, T[] = { 4, 6, 12 };
+	struct fx f;
+	fx_build(&f, 3, C, T, NULL, 1, 120);
+	const struct rtf_sched_ops *rm = fx_assign(&f, "rm");
+	RTF_ASSERT(RTF_SCHED_FLAG(rm, RTF_SCHED_KEY_PER_TASK, 5u));
+	RTF_ASSERT(!RTF_SCHED_FLAG(rtf_sched_find("edf"), RTF_SCHED_KEY_PER_TASK, 5u));
+	struct rtf_sched_ops once = *rm, every = *rm;
+	once.sim_key = every.sim_key = counting_rank_key;
+	every.version = 4;
+	struct rtf_sim_opts o = { .records_by_task = true };
+	struct rtf_recset a, b;
+	struct rtf_sim_result ra, rb;
+	struct rtf_diag d = { .msg = "" };
+	struct rtf_sim *sim = rtf_sim_create();
+	RTF_ASSERT(sim);
+	rtf_recset_init(&a);
+	rtf_recset_init(&b);
+	key_calls = 0;
+	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, &once, &o, &a, &ra, &d), 0);
+	RTF_EQ_INT(key_calls, 3);
+	key_calls = 0;
+	RTF_EQ_INT(rtf_sim_exec(sim, &f.set, &every, &o, &b, &rb, &d), 0);
+	RTF_EQ_INT(key_calls, 30 + 20 + 10); /* one per release in 120 ms */
+	RTF_EQ_INT(a.n, b.n);
+	RTF_EQ_INT(ra.preemptions, rb.preemptions);
+	RTF_CMP_INT(ra.preemptions, >, 0);
+	for (size_t i = 0; i < a.n; i++)
+		RTF_EQ_INT(memcmp(&a.rec[i], &b.rec[i], sizeof(a.rec[i])), 0);
+	rtf_recset_free(&a);
+	rtf_recset_free(&b);
+	rtf_sim_destroy(sim);
+}
+
 static void exec_times(struct fx *f, uint64_t seed, int64_t *out, size_t n_out, unsigned task)
 {
 	struct rtf_sim_opts o = { .etm = RTF_ETM_UNIFORM, .seed = seed };

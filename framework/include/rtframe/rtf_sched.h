@@ -35,7 +35,7 @@
 #include "rtf_error.h"
 #include "rtf_taskset.h"
 
-#define RTF_SCHED_VERSION 4u
+#define RTF_SCHED_VERSION 5u
 
 /* flags */
 #define RTF_SCHED_FIXED_PRIORITY (1u << 0) /* rank is a static priority order (RTA applies) */
@@ -70,6 +70,12 @@
 #define RTF_SCHED_ARG_REPLACES_PRIORITY (1u << 9) /* with a ":ARG" (nice:19) the
 					    * argument replaces every task's
 					    * `priority:` */
+/* Flags since version 5: read through RTF_SCHED_FLAG(ops, f, 5u). */
+#define RTF_SCHED_KEY_PER_TASK   (1u << 10) /* simulator: sim_key depends on the job's
+					    * task only (not on the job, its times or
+					    * now), so it is called once per task and
+					    * not at every release (a static priority
+					    * rank, rtf_sim_key_rank) */
 
 /* SCHED_FIFO band used when --prio-range is not given: leaves 1..9 below for
  * helpers and 90..99 above for the system's own threads (e.g. watchdogs). */
