@@ -166,21 +166,18 @@ static struct rtf__lazylib g_bt = RTF__LAZYLIB_INIT(RTF_BABELTRACE2_SONAME);
 	  entry_value), BT_VALUE_MAP_INSERT_ENTRY_STATUS_MEMORY_ERROR)                  \
 	V(bt_value_put_ref, (const bt_value *value), (value))
 
-#define FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_bt, ret, name, params, args, fail)
-#define VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_bt, name, params, args)
-RTF_BT2_FUNCS(FN, VOID_FN)
+#define RTF__LAZYLIB_THIS g_bt
+RTF__LAZYLIB_DEFINE_ALL(RTF_BT2_FUNCS)
 
-/* every function of the list resolved now, so a library that lacks one is named
- * before a reading starts */
-#define RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_bt, name);
-#define RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_bt, name);
+static void resolve_all(void)
+{
+	RTF__LAZYLIB_RESOLVE_ALL(RTF_BT2_FUNCS)
+}
 
+/* checked before a reading starts */
 const char *rtf__bt2_error(void)
 {
-	if (rtf__lazylib_open(&g_bt) == 0) {
-		RTF_BT2_FUNCS(RESOLVE, RESOLVE_VOID)
-	}
-	return rtf__lazylib_error(&g_bt);
+	return rtf__lazylib_check(&g_bt, resolve_all);
 }
 
 int rtf__bt2_lazy_soname_for_test(const char *soname)

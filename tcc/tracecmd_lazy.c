@@ -60,32 +60,28 @@ static struct rtf__lazylib g_cmd = RTF__LAZYLIB_INIT(RTF_TRACECMD_SONAME);
 	  (file, flags), NULL)                                                          \
 	V(tracecmd_set_loglevel, (enum tep_loglevel level), (level))
 
-#define TEP_FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_tep, ret, name, params, args, fail)
-#define TEP_VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_tep, name, params, args)
-RTF_TRACEEVENT_FUNCS(TEP_FN, TEP_VOID_FN)
-#define CMD_FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_cmd, ret, name, params, args, fail)
-#define CMD_VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_cmd, name, params, args)
-RTF_TRACECMD_FUNCS(CMD_FN, CMD_VOID_FN)
+#define RTF__LAZYLIB_THIS g_tep
+RTF__LAZYLIB_DEFINE_ALL(RTF_TRACEEVENT_FUNCS)
 
-/* every function of both lists resolved now, so a library that lacks one is named
- * before a file is half read */
-#define TEP_RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_tep, name);
-#define TEP_RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_tep, name);
-#define CMD_RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_cmd, name);
-#define CMD_RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_cmd, name);
+static void resolve_tep(void)
+{
+	RTF__LAZYLIB_RESOLVE_ALL(RTF_TRACEEVENT_FUNCS)
+}
 
+#undef RTF__LAZYLIB_THIS
+#define RTF__LAZYLIB_THIS g_cmd
+RTF__LAZYLIB_DEFINE_ALL(RTF_TRACECMD_FUNCS)
+
+static void resolve_cmd(void)
+{
+	RTF__LAZYLIB_RESOLVE_ALL(RTF_TRACECMD_FUNCS)
+}
+
+/* both checked before a file is half read */
 const char *rtf__tracecmd_error(void)
 {
-	if (rtf__lazylib_open(&g_tep) == 0) {
-		RTF_TRACEEVENT_FUNCS(TEP_RESOLVE, TEP_RESOLVE_VOID)
-	}
-	const char *why = rtf__lazylib_error(&g_tep);
-	if (why)
-		return why;
-	if (rtf__lazylib_open(&g_cmd) == 0) {
-		RTF_TRACECMD_FUNCS(CMD_RESOLVE, CMD_RESOLVE_VOID)
-	}
-	return rtf__lazylib_error(&g_cmd);
+	const char *why = rtf__lazylib_check(&g_tep, resolve_tep);
+	return why ? why : rtf__lazylib_check(&g_cmd, resolve_cmd);
 }
 
 int rtf__tracecmd_lazy_soname_for_test(const char *soname)

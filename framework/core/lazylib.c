@@ -76,3 +76,10 @@ int rtf__lazylib_set_soname(struct rtf__lazylib *lib, const char *soname)
 	pthread_mutex_unlock(&lib->lock);
 	return rc;
 }
+
+const char *rtf__lazylib_check(struct rtf__lazylib *lib, void (*resolve_all)(void))
+{
+	if (rtf__lazylib_open(lib) == 0)
+		resolve_all();
+	return rtf__lazylib_error(lib);
+}

@@ -46,6 +46,10 @@ void *rtf__lazylib_sym(struct rtf__lazylib *lib, const char *name, void **slot);
 const char *rtf__lazylib_error(struct rtf__lazylib *lib);
 /* Tests only: open soname instead; -EBUSY once the library was tried. */
 int rtf__lazylib_set_soname(struct rtf__lazylib *lib, const char *soname);
+/* The eager check: lib opened and resolve_all() run (it resolves every function of
+ * the library's list, RTF__LAZYLIB_RESOLVE_ALL), so a library that lacks one is named
+ * before its first use; NULL, or rtf__lazylib_error's reason. */
+const char *rtf__lazylib_check(struct rtf__lazylib *lib, void (*resolve_all)(void));
 
 /* The definition of one function of lib as a trampoline: the prototype of the
  * library's header (ret name params), forwarding args, returning fail when the
@@ -79,5 +83,21 @@ int rtf__lazylib_set_soname(struct rtf__lazylib *lib, const char *soname);
 	}
 /* Resolve an entry now (an eager check that the library has all of the list). */
 #define RTF__LAZYLIB_RESOLVE(lib, name) (void)rtf__lazylib_sym(&(lib), #name, &rtf__slot_##name)
+
+/* A file of trampolines says once which library its list belongs to,
+ * `#define RTF__LAZYLIB_THIS g_lib` (redefined before the list of a second library),
+ * then RTF__LAZYLIB_DEFINE_ALL(LIST) defines every entry of the X-macro list
+ * LIST(X, V) (X for functions with a value, V for void ones) as a trampoline, and
+ * RTF__LAZYLIB_RESOLVE_ALL(LIST) resolves them all (statements). */
+#define RTF__LAZYLIB_THIS_FN(ret, name, params, args, fail)                               \
+	RTF__LAZYLIB_FN(RTF__LAZYLIB_THIS, ret, name, params, args, fail)
+#define RTF__LAZYLIB_THIS_VOID_FN(name, params, args)                                     \
+	RTF__LAZYLIB_VOID_FN(RTF__LAZYLIB_THIS, name, params, args)
+#define RTF__LAZYLIB_THIS_RESOLVE(ret, name, params, args, fail)                          \
+	RTF__LAZYLIB_RESOLVE(RTF__LAZYLIB_THIS, name);
+#define RTF__LAZYLIB_THIS_RESOLVE_VOID(name, params, args)                                \
+	RTF__LAZYLIB_RESOLVE(RTF__LAZYLIB_THIS, name);
+#define RTF__LAZYLIB_DEFINE_ALL(LIST) LIST(RTF__LAZYLIB_THIS_FN, RTF__LAZYLIB_THIS_VOID_FN)
+#define RTF__LAZYLIB_RESOLVE_ALL(LIST) LIST(RTF__LAZYLIB_THIS_RESOLVE, RTF__LAZYLIB_THIS_RESOLVE_VOID)
 
 #endif

@@ -89,9 +89,8 @@ static struct rtf__lazylib g_ctl = RTF__LAZYLIB_INIT(RTF_LTTNG_CTL_SONAME);
 	X(int, lttng_start_tracing, (const char *s), (s), FAIL_INT)                     \
 	X(int, lttng_stop_tracing_no_wait, (const char *s), (s), FAIL_INT)
 
-#define FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_ctl, ret, name, params, args, fail)
-#define VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_ctl, name, params, args)
-RTF_LTTNG_CTL_FUNCS(FN, VOID_FN)
+#define RTF__LAZYLIB_THIS g_ctl
+RTF__LAZYLIB_DEFINE_ALL(RTF_LTTNG_CTL_FUNCS)
 
 /* The library's own message for its codes; while it cannot be used (not loaded,
  * or a function missing), that reason instead, whatever the code, so the caller's
@@ -110,18 +109,16 @@ __attribute__((visibility("hidden"))) const char *lttng_strerror(int code)
 	return fn(code);
 }
 
-/* every function of the list resolved now, so a library that lacks one is named
- * before a session is half made */
-#define RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_ctl, name);
-#define RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_ctl, name);
+static void resolve_all(void)
+{
+	RTF__LAZYLIB_RESOLVE_ALL(RTF_LTTNG_CTL_FUNCS)
+	RTF__LAZYLIB_RESOLVE(g_ctl, lttng_strerror);
+}
 
+/* checked before a session is half made */
 const char *rtf__lttng_ctl_error(void)
 {
-	if (rtf__lazylib_open(&g_ctl) == 0) {
-		RTF_LTTNG_CTL_FUNCS(RESOLVE, RESOLVE_VOID)
-		RTF__LAZYLIB_RESOLVE(g_ctl, lttng_strerror);
-	}
-	return rtf__lazylib_error(&g_ctl);
+	return rtf__lazylib_check(&g_ctl, resolve_all);
 }
 
 int rtf__lttng_ctl_lazy_soname_for_test(const char *soname)

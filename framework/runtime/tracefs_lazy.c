@@ -62,21 +62,18 @@ static struct rtf__lazylib g_fs = RTF__LAZYLIB_INIT(RTF_TRACEFS_SONAME);
 	X(int, tracefs_tracing_dir_is_mounted, (bool mount, const char **path),         \
 	  (mount, path), FAIL_INT)
 
-#define FN(ret, name, params, args, fail) RTF__LAZYLIB_FN(g_fs, ret, name, params, args, fail)
-#define VOID_FN(name, params, args) RTF__LAZYLIB_VOID_FN(g_fs, name, params, args)
-RTF_TRACEFS_FUNCS(FN, VOID_FN)
+#define RTF__LAZYLIB_THIS g_fs
+RTF__LAZYLIB_DEFINE_ALL(RTF_TRACEFS_FUNCS)
 
-/* every function of the list resolved now, so a library that lacks one is named
- * before an instance is half made */
-#define RESOLVE(ret, name, params, args, fail) RTF__LAZYLIB_RESOLVE(g_fs, name);
-#define RESOLVE_VOID(name, params, args) RTF__LAZYLIB_RESOLVE(g_fs, name);
+static void resolve_all(void)
+{
+	RTF__LAZYLIB_RESOLVE_ALL(RTF_TRACEFS_FUNCS)
+}
 
+/* checked before an instance is half made */
 const char *rtf__tracefs_error(void)
 {
-	if (rtf__lazylib_open(&g_fs) == 0) {
-		RTF_TRACEFS_FUNCS(RESOLVE, RESOLVE_VOID)
-	}
-	return rtf__lazylib_error(&g_fs);
+	return rtf__lazylib_check(&g_fs, resolve_all);
 }
 
 int rtf__tracefs_lazy_soname_for_test(const char *soname)
