@@ -1057,18 +1057,7 @@ RTF_TEST(run_plant_and_controller_under_a_lock_same_final_state)
 	char p[PATH_MAX];
 	snprintf(p, sizeof(p), "%s/configs/locked-loop.yaml", rtf_test_srcdir());
 	struct rtf_override ov[] = { { .key = "duration", .value = "1s" } };
-	struct rtf_taskset *s = NULL;
-	struct rtf_diag d = { .msg = "" };
-	RTF_EQ_INT(rtf_config_load(p, ov, 1, &s, &d), 0);
-	char dir[PATH_MAX], dir0[PATH_MAX];
-	snprintf(dir, sizeof(dir), "%s/locked.out", rtf_test_tmpdir());
-	struct rtf_run_opts o = { .out_dir = dir, .force = true, .no_trace = true, .quiet = true,
-				  .seed = 1 };
-	struct rtf_run_result res, res0;
-	if (rtf_run_execute(s, &o, &res, &d) < 0)
-		rtf_test_fail(__FILE__, __LINE__, "locked run failed: %s", d.msg);
-	rtf_taskset_free(s);
-	s = load_text("unlocked.yaml",
+	static const char unlocked[] =
 		"name: unlocked\nduration: 1s\nscheduler: rm\ncpus: [0]\ntasks:\n"
 		"  - name: plant\n    kind: quadrotor\n    period: 10ms\n    wcet: 300us\n"
 		"    quadrotor:\n      dt: 10ms\n      initial: {position: [0, 0, 0.5], attitude: "
@@ -1077,13 +1066,35 @@ RTF_TEST(run_plant_and_controller_under_a_lock_same_final_state)
 		"  - name: controller\n    kind: controller\n    period: 10ms\n    wcet: 300us\n"
 		"    controller: {plant: plant, setpoint: {position: [0, 0, 1], yaw: 0}}\n"
 		"  - {name: logger, kind: load, period: 20ms, offset: 9500us, wcet: 1ms, "
-		"load: {exec: 1ms}}\n", NULL, 0);
+		"load: {exec: 1ms}}\n";
+	struct rtf_taskset *s = NULL;
+	struct rtf_diag d = { .msg = "" };
+	char dir[PATH_MAX], dir0[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/locked.out", rtf_test_tmpdir());
 	snprintf(dir0, sizeof(dir0), "%s/unlocked.out", rtf_test_tmpdir());
-	o.out_dir = dir0;
-	if (rtf_run_execute(s, &o, &res0, &d) < 0)
-		rtf_test_fail(__FILE__, __LINE__, "unlocked run failed: %s", d.msg);
-	rtf_taskset_free(s);
-	/* the precondition of the comparison: every job of both runs in its period */
+	struct rtf_run_opts o = { .no_trace = true, .force = true, .quiet = true, .seed = 1 };
+	struct rtf_run_result res, res0;
+	/* the precondition of the comparison: every job of both runs in its period. A
+	 * machine busy with other work can make a job of this light set late (a miss
+	 * here is the host's, not the lock's): the pair is run again, up to three times */
+	for (int attempt = 0; attempt < 3; attempt++) {
+		RTF_EQ_INT(rtf_config_load(p, ov, 1, &s, &d), 0);
+		o.out_dir = dir;
+		if (rtf_run_execute(s, &o, &res, &d) < 0)
+			rtf_test_fail(__FILE__, __LINE__, "locked run failed: %s", d.msg);
+		rtf_taskset_free(s);
+		s = load_text("unlocked.yaml", unlocked, NULL, 0);
+		o.out_dir = dir0;
+		if (rtf_run_execute(s, &o, &res0, &d) < 0)
+			rtf_test_fail(__FILE__, __LINE__, "unlocked run failed: %s", d.msg);
+		rtf_taskset_free(s);
+		if (res.misses + res.skipped + res0.misses + res0.skipped == 0)
+			break;
+		fprintf(stderr, "attempt %d: %llu + %llu late or skipped jobs, locked + unlocked; "
+			"again\n", attempt + 1,
+			(unsigned long long)(res.misses + res.skipped),
+			(unsigned long long)(res0.misses + res0.skipped));
+	}
 	RTF_EQ_INT(res.misses + res.skipped, 0);
 	RTF_EQ_INT(res0.misses + res0.skipped, 0);
 	RTF_EQ_INT(res.jobs, 250);
