@@ -262,6 +262,12 @@ static const char *const events[][2] = {
 };
 #define N_EVENTS (sizeof(events) / sizeof(events[0]))
 
+void rtf_ktrace_load(void)
+{
+	if (geteuid() == 0) /* as rtf_ktrace_start, which needs root first */
+		(void)rtf__tracefs_error();
+}
+
 int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_kb,
 		     struct rtf_diag *diag)
 {
@@ -732,6 +738,7 @@ int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_
 	return rtf_diag_set(diag, -ENOTSUP, NULL, 0,
 			    "this rtframe was built without libtracefs (-Dkernel_trace)");
 }
+void rtf_ktrace_load(void) { }
 const char *rtf_ktrace_name(const struct rtf_ktrace *kt) { return ""; }
 const char *rtf_ktrace_dir(const struct rtf_ktrace *kt) { return ""; }
 int rtf_ktrace_sweep_dead(FILE *msg) { return 0; }

@@ -71,6 +71,11 @@ struct rtf_ktrace;
  * tracefs and it cannot be mounted). */
 int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_kb_per_cpu,
 		     struct rtf_diag *diag);
+/* Load libtracefs now, on the calling thread (rtf_ktrace_start loads it otherwise):
+ * a thread that is to call rtf_ktrace_start while another one dlopens (the LTTng-UST
+ * provider, whose constructor registers with the session daemon inside the loader)
+ * does not wait for the loader then. Failures are reported by rtf_ktrace_start. */
+void rtf_ktrace_load(void);
 /* The instance's name ("rtframe-PID"), "" when none. */
 const char *rtf_ktrace_name(const struct rtf_ktrace *kt);
 /* The instance's directory in tracefs, "" when none (for the benchmark, which writes

@@ -683,6 +683,10 @@ static void kt_begin(struct exec *x)
 		cleanup_registered = atexit(rtf_ktrace_emergency_cleanup) == 0;
 	run_cpus_of(x->set, &x->kt_cpus);
 	x->kt_diag.msg[0] = '\0';
+	/* libtracefs loaded here: on the thread, its dlopen waited for the loader while
+	 * this thread's rtf_trace_load ran the LTTng-UST provider's constructor (its
+	 * registration with the session daemon), and the set-up took 15-18 ms longer */
+	rtf_ktrace_load();
 	sigset_t block, old;
 	sigemptyset(&block);
 	for (size_t i = 0; i < N_STOP_SIGNALS; i++)
