@@ -116,7 +116,6 @@ struct rtf_sim {
 	const struct rtf_sched_ops *ops;
 	int dynamic;
 	int key_per_task;       /* RTF_SCHED_KEY_PER_TASK: stask.key0 is every job's key */
-	int on_release;         /* the table has on_release */
 	int zl;                 /* RTF_SCHED_ZERO_LAXITY: the EDZL promotion */
 	enum rtf_etm_kind etm;
 	struct rtf_recset *rs;
@@ -395,8 +394,7 @@ static void activate(struct rtf_sim *s, uint32_t i, int64_t k, int64_t now)
 	t->job.cpu = -1;
 	t->start_ns = -1;
 	t->slot = -1;
-	if (s->on_release)
-		s->ops->on_release(&t->job, now);
+	rtf_sched_on_release(s->ops, &t->job, now);
 	t->key = s->key_per_task ? t->key0 : rtf_sched_sim_key(s->ops, &t->job, now);
 	t->sec = s->dynamic ? t->job.deadline_ns : arr;
 	t->zl = 0;
@@ -604,25 +602,6 @@ static inline int beats(const struct rtf_sim *s, uint32_t x, uint32_t y)
 static void decide(struct rtf_sim *s, int64_t now)
 {
 	const unsigned m = s->m;
-	if (m == 1 && !s->glob.n) { /* one CPU (all jobs on its heap): the loop below, once */
-		struct slot *sl = &s->sl[0];
-		if (!sl->local.n)
-			return;
-		const struct hent *top = &sl->local.a[0];
-		const uint32_t i = top->idx;
-		const int prev = sl->run;
-		if (prev >= 0) {
-			const struct stask *r = &s->tk[prev];
-			if (top->key != r->key ? top->key > r->key : !(s->dynamic && top->sec < r->sec))
-				return; /* !beats(s, i, prev) */
-			take_off(s, 0, now); /* pushes a job above top: a[0] stays */
-			s->st[prev].preemptions++;
-			s->res->preemptions++;
-		}
-		heap_pop(&sl->local);
-		run_on(s, 0, i, now);
-		return;
-	}
 	for (unsigned c = 0; c < m; c++)
 		s->sl[c].prev = s->sl[c].run;
 	for (int changed = 1; changed;) {
@@ -832,7 +811,6 @@ static int setup(struct rtf_sim *s, const struct rtf_taskset *set, const struct 
 	s->ops = ops;
 	s->dynamic = (ops->flags & RTF_SCHED_KEY_DYNAMIC) != 0;
 	s->key_per_task = !s->dynamic && RTF_SCHED_FLAG(ops, RTF_SCHED_KEY_PER_TASK, 5u);
-	s->on_release = RTF_SCHED_HAS(ops, on_release, 1u);
 	s->zl = RTF_SCHED_FLAG(ops, RTF_SCHED_ZERO_LAXITY, 3u);
 	s->etm = o->etm;
 	/* CPU slots: the set's cpus (global tasks may use them), then CPUs that only
