@@ -108,21 +108,6 @@ static inline void head_at(const struct rtf_recset *rs, size_t i, struct rtf_job
 		memcpy(h, &rs->rec[i], sizeof(*h));
 }
 
-/* One compact record of task s, as take() below: r->lat_ns is s - l and
- * r->lat_ns + r->run_ns is f - l, so f > d is that sum > D. */
-static inline void take_compact(struct rtf_task_stats *s, int *has, const struct rtf_jobrec *r,
-				int64_t rel_deadline, int64_t *ex, int64_t *resp, int64_t *lat)
-{
-	if (!*has) {
-		*has = 1;
-		s->rel_deadline_ns = rel_deadline;
-	}
-	*ex = r->exec_ns;
-	*lat = r->lat_ns;
-	*resp = (int64_t)r->lat_ns + r->run_ns;
-	s->misses += (size_t)(*resp > rel_deadline); /* rtf_record_missed */
-}
-
 /* One record of task s: its exec, response and latency at *ex, *resp, *lat. */
 static inline void take(struct rtf_task_stats *s, int *has, const struct rtf_jobhead *x,
 			int64_t *ex, int64_t *resp, int64_t *lat)
@@ -192,17 +177,10 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 				continue;
 			}
 			size_t n = count[t]; /* the whole run of task t */
-			if (rs->jrec) {
-				const int64_t D = rs->jtask[t].rel_deadline_ns;
-				for (size_t j = 0; j < n; j++)
-					take_compact(&st[t], &has[t], &rs->jrec[i + j], D, ex + j,
-						     resp + j, lat + j);
-			} else {
-				for (size_t j = 0; j < n; j++) {
-					struct rtf_jobhead h;
-					head_at(rs, i + j, &h);
-					take(&st[t], &has[t], &h, ex + j, resp + j, lat + j);
-				}
+			for (size_t j = 0; j < n; j++) {
+				struct rtf_jobhead h;
+				head_at(rs, i + j, &h);
+				take(&st[t], &has[t], &h, ex + j, resp + j, lat + j);
 			}
 			task_dists(&st[t], n, ex, resp, lat);
 			i += n;
