@@ -213,24 +213,17 @@ static int put_rows(const struct csv_shape *c, bool header, size_t a, size_t b, 
 			rc = sink_put(k, buf, (size_t)(p - buf));
 			p = buf;
 		}
-		if (rs->jrec) {
-			struct rtf_jobhead head;
-			rtf_jobrec_unpack(&rs->jrec[i], rs->jtask, &head);
-			p = put_head(p, rs->tasks, c->len, &head);
-			*p++ = '\n';
-			continue;
-		}
-		const struct rtf_record *r = &rs->rec[i];
 		struct rtf_jobhead head;
-		memcpy(&head, r, sizeof(head)); /* its first fields, the same layout */
+		rtf_recset_head(rs, i, &head);
 		p = put_head(p, rs->tasks, c->len, &head);
-		if (rs->sched_cols) {
+		const struct rtf_record *r = rs->jrec ? NULL : &rs->rec[i]; /* compact: 8 only */
+		if (r && rs->sched_cols) {
 			*p++ = ',';
 			p = put_i64(p, r->wait_ns);
 			*p++ = ',';
 			p = put_i64(p, r->preemptions);
 		}
-		for (unsigned o = 0; o < c->n_origin; o++) {
+		for (unsigned o = 0; r && o < c->n_origin; o++) {
 			*p++ = o ? ';' : ',';
 			p = put_i64(p, r->origin_ns[o]);
 		}
@@ -278,10 +271,7 @@ static off_t rows_bytes(const struct csv_shape *c, size_t a, size_t b)
 	off_t sum = 0;
 	for (size_t i = a; i < b; i++) {
 		struct rtf_jobhead h;
-		if (rs->jrec)
-			rtf_jobrec_unpack(&rs->jrec[i], rs->jtask, &h);
-		else
-			memcpy(&h, &rs->rec[i], sizeof(h));
+		rtf_recset_head(rs, i, &h);
 		sum += (off_t)(c->len[h.task] + 8 + ndig_i64(h.job) + ndig_i64(h.arrival_ns) +
 			       ndig_i64(h.start_ns) + ndig_i64(h.end_ns) + ndig_i64(h.exec_ns) +
 			       ndig_i64(h.deadline_ns) + ndig_i64(h.cpu));

@@ -34,6 +34,7 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "rtf_error.h"
 
@@ -161,6 +162,15 @@ struct rtf_recset {
 				  * rtf_recset_stats_all; everything else needs rec */
 	struct rtf_jobrec_task *jtask; /* with jrec: per task, its arrivals and deadlines */
 };
+
+/* Record i's eight fixed fields, whether rs holds full records or compact ones. */
+static inline void rtf_recset_head(const struct rtf_recset *rs, size_t i, struct rtf_jobhead *h)
+{
+	if (rs->jrec)
+		rtf_jobrec_unpack(&rs->jrec[i], rs->jtask, h);
+	else
+		memcpy(h, &rs->rec[i], sizeof(*h)); /* its first fields, the same layout */
+}
 
 void rtf_recset_init(struct rtf_recset *rs);
 void rtf_recset_free(struct rtf_recset *rs);

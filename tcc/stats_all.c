@@ -93,19 +93,10 @@ void rtf__sort_i64(int64_t *v, size_t n)
 	free(cnt);
 }
 
-/* Record i's task, and its eight fixed fields, whether rs holds full records or
- * compact ones (rs->jrec, unpacked). */
+/* Record i's task, whether rs holds full records or compact ones (rs->jrec). */
 static inline uint32_t task_at(const struct rtf_recset *rs, size_t i)
 {
 	return rs->jrec ? rs->jrec[i].task : rs->rec[i].task;
-}
-
-static inline void head_at(const struct rtf_recset *rs, size_t i, struct rtf_jobhead *h)
-{
-	if (rs->jrec)
-		rtf_jobrec_unpack(&rs->jrec[i], rs->jtask, h);
-	else
-		memcpy(h, &rs->rec[i], sizeof(*h));
 }
 
 /* One record of task s: its exec, response and latency at *ex, *resp, *lat. */
@@ -179,7 +170,7 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 			size_t n = count[t]; /* the whole run of task t */
 			for (size_t j = 0; j < n; j++) {
 				struct rtf_jobhead h;
-				head_at(rs, i + j, &h);
+				rtf_recset_head(rs, i + j, &h);
 				take(&st[t], &has[t], &h, ex + j, resp + j, lat + j);
 			}
 			task_dists(&st[t], n, ex, resp, lat);
@@ -194,7 +185,7 @@ int rtf_recset_stats_all(const struct rtf_recset *rs, struct rtf_task_stats *st,
 		}
 		for (size_t i = 0; i < rs->n; i++) {
 			struct rtf_jobhead r;
-			head_at(rs, i, &r);
+			rtf_recset_head(rs, i, &r);
 			if (r.task >= nt)
 				continue;
 			size_t j = at[r.task]++;
