@@ -56,12 +56,15 @@ lazy_libs = [
   ['RTF_TRACEEVENT_SONAME', traceevent_dep, 'libtraceevent', 'libtraceevent.so.1'],
   ['RTF_TRACECMD_SONAME', tracecmd_dep, 'libtracecmd', 'libtracecmd.so.1'],
 ]
-lazy_sonames = {}
-elf_soname = find_program('python3')
+
+conf = configuration_data()
+conf.set_quoted('RTF_VERSION', meson.project_version())
+conf.set10('RTF_HAVE_LTTNG', have_lttng)
+python3 = find_program('python3')
 foreach l : lazy_libs
   soname = l[3]
   if l[1].found()
-    soname_run = run_command(elf_soname, files('framework/core/elf_soname.py'),
+    soname_run = run_command(python3, files('framework/core/elf_soname.py'),
       l[1].get_variable(pkgconfig : 'libdir', default_value : '/nonexistent') /
       (l[2] + '.so'), check : false)
     if soname_run.returncode() == 0
@@ -71,14 +74,7 @@ foreach l : lazy_libs
       message(l[2] + '\'s soname not read from its file; loaded as ' + soname)
     endif
   endif
-  lazy_sonames += { l[0] : soname }
-endforeach
-
-conf = configuration_data()
-conf.set_quoted('RTF_VERSION', meson.project_version())
-conf.set10('RTF_HAVE_LTTNG', have_lttng)
-foreach k, v : lazy_sonames
-  conf.set_quoted(k, v)
+  conf.set_quoted(l[0], soname)
 endforeach
 conf.set10('RTF_HAVE_BABELTRACE2', have_bt2)
 conf.set10('RTF_HAVE_KTRACE', have_ktrace)

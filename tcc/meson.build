@@ -1,7 +1,6 @@
 # tcc/: offline analysis. Owns the instance-record format. Sees the public headers and
 # core only; never links the runtime.
 # the report page's stylesheet and script, embedded as C strings (report_html.c)
-python3 = find_program('python3')
 report_assets = custom_target('report_html_assets',
   input : ['embed_text.py', 'report_html.css', 'report_html.js'],
   output : 'report_html_assets.h',
