@@ -489,11 +489,13 @@ class Bench:
         s.settings = {"periods_us": [1000, 25000], "duration_s": dur, "reps_per_side": reps,
                       "priority": 80, "policy": "SCHED_FIFO", "cpu": self.cpu,
                       "rtframe": "bench/configs/release.yaml (load, exec 10us, fifo 80), "
-                                 "traced (the default: LTTng and the kernel trace), and "
-                                 "untraced (--no-trace --kernel-trace off)",
+                                 "traced (the default: LTTng and the kernel trace), "
+                                 "untraced (--no-trace --kernel-trace off), and traced "
+                                 "with release_lead: auto (wakes early, spins to l)",
                       "cyclictest": "-m -p 80 -i PERIOD -D DUR -q -a CPU --mainaffinity "
                                     "OTHER -v -N (every sample, in ns)",
-                      "order": "A C B A C B A C B (rtframe traced, untraced, cyclictest)"}
+                      "order": "A C L B A C L B A C L B (rtframe traced, untraced, "
+                               "traced with release_lead: auto, cyclictest)"}
         target = "p99 ratio <= 1.0"
         if not self.root:
             s.skip("1 ms, 25 ms", "release latency", "needs root (SCHED_FIFO 80, mlockall)")
@@ -503,11 +505,13 @@ class Bench:
             s.notes.append("cyclictest not installed (Debian package rt-tests)")
         for period in (1000, 25000):
             case = "%g ms" % (period / 1000)
-            A, B, C, errs = [], [], [], []
+            A, B, C, L, errs = [], [], [], [], []
             for i in range(reps):
-                # A: as a user runs it (LTTng and the kernel trace on); C: neither
+                # A: as a user runs it (LTTng and the kernel trace on); C: neither;
+                # L: as A, with the task's release_lead: auto
                 failed = False
-                for side, extra in ((A, []), (C, ["--no-trace", "--kernel-trace", "off"])):
+                for side, extra in ((A, []), (C, ["--no-trace", "--kernel-trace", "off"]),
+                                    (L, ["--set", "tasks.tick.release_lead=auto"])):
                     r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
                         "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
                         "--set", "tasks.tick.cpu=%d" % self.cpu] + extra)
@@ -517,10 +521,15 @@ class Bench:
                         break
                     lat = [x["start_ns"] - x["arrival_ns"] for x in self.instances(d)]
                     sm = self.summary(d)
+                    lead = (sm.get("tasks") or [{}])[0].get("release_lead") or {}
                     side.append({"n": len(lat), "p50": pct(lat, 50), "p99": pct(lat, 99),
                                  "max": max(lat),
                                  "cpu_dma_latency_zero": sm.get("cpu_dma_latency_zero"),
-                                 "memory_locked": sm.get("memory_locked")})
+                                 "memory_locked": sm.get("memory_locked"),
+                                 "lead_ns": lead.get("lead_ns"),
+                                 "spin_ns_per_job": lead["spin_ns"] / len(lat)
+                                 if lead.get("spin_ns") is not None and lat else None,
+                                 "lead_late": lead.get("late")})
                 if failed:
                     break
                 if ct:
@@ -537,7 +546,8 @@ class Bench:
                         ct = None
                     else:
                         B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99), "max": max(v)})
-            s.raw[case] = {"rtframe": A, "cyclictest": B, "rtframe_untraced": C}
+            s.raw[case] = {"rtframe": A, "cyclictest": B, "rtframe_untraced": C,
+                           "rtframe_release_lead_auto": L}
             if not A:
                 s.skip(case, "release latency", errs[0] if errs else "no run")
                 continue
@@ -553,6 +563,19 @@ class Bench:
                     s.row(case, "release latency %s, untraced (--no-trace --kernel-trace off)"
                           % q, med([x[q] for x in C]) / 1e3, "us", "cyclictest",
                           med([x[q] for x in B]) / 1e3 if B else None)
+            if L:
+                spin = med([x["spin_ns_per_job"] or 0 for x in L]) / 1e3
+                for q in ("p50", "p99"):
+                    a = med([x[q] for x in L]) / 1e3
+                    b = med([x[q] for x in B]) / 1e3 if B else None
+                    rt = ratio(a, b)
+                    s.row(case, "release latency %s, release_lead: auto (spins %.1f us "
+                          "per job)" % (q, spin), a, "us", "cyclictest", b,
+                          target if q == "p99" else None,
+                          (rt <= 1.0) if (q == "p99" and rt is not None) else None)
+                s.row(case, "release_lead: auto, wake-ups after l all the same",
+                      "%.1f %%" % (100.0 * med([(x["lead_late"] or 0) / x["n"] for x in L])),
+                      "", None, None, show_ratio=False)
             if len(A) > 1:
                 def rng(runs):
                     v = [x["p99"] / 1e3 for x in runs]
@@ -568,7 +591,11 @@ class Bench:
                        "wake-up minus programmed expiry of every loop (cyclictest), same "
                        "nearest-rank percentiles; each figure is the median of the "
                        "per-run percentiles. Both hold /dev/cpu_dma_latency at 0 and "
-                       "mlockall; both sleep with clock_nanosleep(TIMER_ABSTIME).")
+                       "mlockall; both sleep with clock_nanosleep(TIMER_ABSTIME). "
+                       "release_lead: auto (a task option, off by default) sleeps to l "
+                       "minus the largest of the last 64 wake-up delays and spins to l: "
+                       "it trades that spin (CPU time at the task's priority, the figure "
+                       "in its row) for release precision; cyclictest has no such mode.")
 
     # ------------------------------------------------------------ 2. rt-app
     def check_two_task(self):

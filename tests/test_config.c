@@ -950,6 +950,56 @@ RTF_TEST(save_round_trip)
 	rtf_taskset_free(b);
 }
 
+/* release_lead: a duration shorter than the period, or auto; saved as given */
+RTF_TEST(release_lead_is_a_duration_below_the_period_or_auto)
+{
+	struct rtf_taskset *a = load_ok("good-minimal.yaml");
+	RTF_EQ_INT(a->tasks[0].release_lead_ns, 0);
+	rtf_taskset_free(a);
+	struct rtf_override fx[] = { { "tasks.a.release_lead", "250us", NULL } };
+	a = load_ok_ov(fixture("good-minimal.yaml"), fx, 1);
+	RTF_EQ_INT(a->tasks[0].release_lead_ns, 250000);
+	char p[4096];
+	snprintf(p, sizeof(p), "%s/saved-lead.yaml", rtf_test_tmpdir());
+	struct rtf_diag d = { .msg = "" };
+	RTF_EQ_INT(rtf_config_save(a, p, &d), 0);
+	char *t = slurp(p);
+	RTF_HAS_STR(t, "release_lead: 250us");
+	free(t);
+	rtf_taskset_free(a);
+	struct rtf_override au[] = { { "tasks.a.release_lead", "auto", NULL } };
+	a = load_ok_ov(fixture("good-minimal.yaml"), au, 1);
+	RTF_EQ_INT(a->tasks[0].release_lead_ns, RTF_LEAD_AUTO);
+	RTF_EQ_INT(rtf_config_save(a, p, &d), 0);
+	struct rtf_taskset *b = load_ok_ov(p, NULL, 0);
+	RTF_EQ_INT(b->tasks[0].release_lead_ns, RTF_LEAD_AUTO);
+	rtf_taskset_free(a);
+	rtf_taskset_free(b);
+	const char *y = "name: x\n"
+			"duration: 1s\n"
+			"scheduler: tsched\n"
+			"tasks:\n"
+			"  - name: a\n"
+			"    kind: probe\n"
+			"    period: 10ms\n"
+			"    release_lead: %s\n"
+			"    probe: {gain: 1}\n";
+	static const struct {
+		const char *value, *want;
+	} bad[] = {
+		{ "10ms", ":8: tasks.a.release_lead: release_lead 10ms must be shorter than the "
+			  "period 10ms" },
+		{ "20ms", ":8: tasks.a.release_lead: release_lead 20ms must be shorter" },
+		{ "100", ":8: tasks.a.release_lead: " },
+		{ "autox", ":8: tasks.a.release_lead: " },
+	};
+	for (size_t i = 0; i < sizeof(bad) / sizeof(bad[0]); i++) {
+		char text[512];
+		snprintf(text, sizeof(text), y, bad[i].value);
+		expect_bad_path(write_tmp("lead.yaml", text), NULL, 0, bad[i].want);
+	}
+}
+
 RTF_TEST(save_round_trip_defaults_and_overrides)
 {
 	struct rtf_override o[] = { { "tasks.a.probe.gain", "0.1", NULL }, { "tasks.a.wcet", "1ms", NULL } };

@@ -665,6 +665,83 @@ RTF_TEST(continue_mode_runs_late_jobs_and_the_run_still_ends)
 	rtf_recset_free(&rs);
 }
 
+/* release_lead: each thread sleeps to l - lead and spins to l, so no job starts before
+ * its arrival; summary.json says what the spin cost and how often it was late; a task
+ * without it has release_lead null. auto adapts the lead, at most T / 4. */
+RTF_TEST(release_lead_never_starts_a_job_before_its_arrival_and_reports_the_spin)
+{
+	static const char y[] = "name: lead\n"
+				"duration: 300ms\n"
+				"scheduler: fifo\n"
+				"tasks:\n"
+				"  - {name: fixed, kind: load, period: 5ms, priority: 80, wcet: 1ms,\n"
+				"     release_lead: 500us, load: {exec: 50us}}\n"
+				"  - {name: adapt, kind: load, period: 4ms, priority: 70, wcet: 1ms,\n"
+				"     release_lead: auto, load: {exec: 50us}}\n"
+				"  - {name: plain, kind: load, period: 10ms, priority: 60, wcet: 1ms,\n"
+				"     load: {exec: 50us}}\n";
+	struct outcome o = run_yaml("lead", y, false);
+	if (o.rc < 0)
+		rtf_test_fail(__FILE__, __LINE__, "run failed: %s", o.diag.msg);
+	struct rtf_recset rs = read_csv(o.dir);
+	struct jm *sum = read_summary(o.dir);
+	int fi = task_index(&rs, "fixed"), ai = task_index(&rs, "adapt");
+	for (size_t i = 0; i < rs.n; i++)
+		if ((int)rs.rec[i].task == fi || (int)rs.rec[i].task == ai)
+			RTF_CMP_INT(rs.rec[i].start_ns, >=, rs.rec[i].arrival_ns);
+	static const struct {
+		const char *task;
+		int is_auto;
+		int64_t lead_max, period;
+	} w[] = { { "fixed", 0, 500000, 5000000 }, { "adapt", 1, 1000000, 4000000 } };
+	for (size_t k = 0; k < 2; k++) {
+		struct jm *t = task_json(sum, w[k].task);
+		struct jm *lj = jm_get(t, "release_lead");
+		RTF_ASSERT(lj && lj->t == JM_OBJ);
+		RTF_EQ_INT(boolean(lj, "auto"), w[k].is_auto);
+		int64_t lead = (int64_t)num(lj, "lead_ns"), spin = (int64_t)num(lj, "spin_ns");
+		size_t rows = rows_of(&rs, w[k].task), late = (size_t)num(lj, "late");
+		RTF_EQ_INT(rows, (size_t)(300000000 / w[k].period));
+		if (w[k].is_auto)
+			RTF_CMP_INT(lead, <=, w[k].lead_max); /* T / 4 */
+		else
+			RTF_EQ_INT(lead, w[k].lead_max);
+		RTF_CMP_INT(late, <=, rows);
+		/* every job that slept either spun to l or woke after it */
+		RTF_CMP_INT(spin, >=, 0);
+		if (spin == 0)
+			RTF_EQ_INT(late, rows);
+	}
+	struct jm *pl = jm_get(task_json(sum, "plain"), "release_lead");
+	RTF_ASSERT(pl && pl->t == JM_NULL);
+	summary_free(sum);
+	rtf_recset_free(&rs);
+}
+
+/* under SCHED_DEADLINE the spin would run on the job's runtime: refused as bad input,
+ * naming the file, the line and the key, before anything is created */
+RTF_TEST(cli_release_lead_under_edf_is_refused_naming_the_line)
+{
+	static const char y[] = "name: leadedf\n"
+				"duration: 1s\n"
+				"scheduler: edf\n"
+				"tasks:\n"
+				"  - name: a\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    wcet: 1ms\n"
+				"    release_lead: 100us\n"
+				"    load: {exec: 100us}\n";
+	const char *cfg = rtf_test_write_tmp("leadedf.yaml", y);
+	char out[16384], dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/leadedf.out", rtf_test_tmpdir());
+	int rc = rtf_test_cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
+	RTF_EQ_INT(rc, 2);
+	RTF_HAS_STR(out, "leadedf.yaml:9: tasks.a.release_lead: cannot run under scheduler 'edf'");
+	struct stat st;
+	RTF_ASSERT(stat(dir, &st) < 0);
+}
+
 /* ------------------------------------------------------------ faults */
 
 RTF_TEST(sigint_mid_run_leaves_a_valid_partial_run_dir)

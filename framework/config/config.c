@@ -333,6 +333,21 @@ static int resolve_task(struct load *L, unsigned i, int entry)
 		if (text && get_duration(L, entry, extra[k], p, text, dst) < 0)
 			return RTF_E_CONFIG;
 	}
+	if (r->release_lead) {
+		snprintf(p, sizeof(p), "%s.release_lead", path);
+		if (strcmp(r->release_lead, "auto") == 0)
+			t->release_lead_ns = RTF_LEAD_AUTO;
+		else if (get_duration(L, entry, "release_lead", p, r->release_lead,
+				      &t->release_lead_ns) < 0)
+			return RTF_E_CONFIG;
+		if (t->release_lead_ns >= t->period_ns) {
+			char a[32], per[32];
+			rtf_duration_format(t->release_lead_ns, a, sizeof(a));
+			rtf_duration_format(t->period_ns, per, sizeof(per));
+			return at_key(L, entry, "release_lead", p,
+				      "release_lead %s must be shorter than the period %s", a, per);
+		}
+	}
 	if (r->priority) {
 		t->priority = *r->priority;
 		t->has_priority = true;
@@ -715,7 +730,7 @@ void rtf_taskset_free(struct rtf_taskset *set)
 
 struct save_task_text {
 	char period[32], deadline[32], wcet[32], bcet[32], offset[32], jitter[32],
-		blocking[32];
+		blocking[32], release_lead[32];
 	int32_t priority;
 	uint32_t cpu;
 	int overrun;
@@ -807,6 +822,14 @@ int rtf_config_write(const struct rtf_taskset *set, FILE *out, struct rtf_diag *
 		if (t->blocking_ns) {
 			rtf_duration_format(t->blocking_ns, x->blocking, sizeof(x->blocking));
 			r->blocking = x->blocking;
+		}
+		if (t->release_lead_ns) {
+			if (t->release_lead_ns == RTF_LEAD_AUTO)
+				snprintf(x->release_lead, sizeof(x->release_lead), "auto");
+			else
+				rtf_duration_format(t->release_lead_ns, x->release_lead,
+						    sizeof(x->release_lead));
+			r->release_lead = x->release_lead;
 		}
 		if (t->has_priority) {
 			x->priority = t->priority;
@@ -951,6 +974,27 @@ void rtf_taskset_print(FILE *out, const struct rtf_taskset *set)
 	fprintf(out, "\n");
 	if (from_body)
 		fprintf(out, "  * wcet not given: the sum of the body's compute phases\n");
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		if (!t->release_lead_ns)
+			continue;
+		char a[32], cap[32], key[128];
+		rtf_duration_format(t->release_lead_ns, a, sizeof(a));
+		rtf_duration_format(t->period_ns / RTF_LEAD_AUTO_CAP_DIV, cap, sizeof(cap));
+		snprintf(key, sizeof(key), "tasks.%s.release_lead", t->name);
+		if (t->release_lead_ns == RTF_LEAD_AUTO)
+			fprintf(out, "  note: %s:%d: %s: auto: at run its thread wakes before each "
+				"arrival l by the largest of its last %d wake-up delays (at most "
+				"%s) and spins to l at its priority, CPU time that the analysis and "
+				"simulate do not count\n",
+				set->path ? set->path : "-", rtf_config_line(set, key), key,
+				RTF_LEAD_WINDOW, cap);
+		else
+			fprintf(out, "  note: %s:%d: %s: %s: at run its thread wakes %s before "
+				"each arrival l and spins to l at its priority, CPU time that the "
+				"analysis and simulate do not count\n",
+				set->path ? set->path : "-", rtf_config_line(set, key), key, a, a);
+	}
 	for (unsigned r = 0; r < set->n_resources; r++) {
 		bool used = false;
 		for (unsigned i = 0; i < set->n_tasks && !used; i++)

@@ -73,6 +73,7 @@ struct cfg_task_raw {
 	char *offset;
 	char *jitter;
 	char *blocking;
+	char *release_lead;
 	int32_t *priority;
 	uint32_t *cpu;
 	int *on_overrun;               /* enum rtf_overrun */

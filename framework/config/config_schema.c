@@ -84,6 +84,7 @@ void cfg_schema_build(struct cfg_schema *s)
 	*f++ = DUR("offset", offset);
 	*f++ = DUR("jitter", jitter);
 	*f++ = DUR("blocking", blocking);
+	*f++ = DUR("release_lead", release_lead);
 	*f++ = (cyaml_schema_field_t)CYAML_FIELD_INT_PTR("priority", OPT, struct cfg_task_raw,
 							 priority);
 	*f++ = (cyaml_schema_field_t)CYAML_FIELD_UINT_PTR("cpu", OPT, struct cfg_task_raw, cpu);

@@ -377,7 +377,7 @@ int rtf_run_recover(const char *dir, FILE *out, struct rtf_recover_result *res,
 	/* per task: what the run was given and the kernel's view of its thread, from
 	 * the live file; what only the ended process knew is null */
 	for (unsigned i = 0; i < set->n_tasks; i++)
-		if (asprintf(&task_extra[i], "%s,\"budget_overruns\":null,"
+		if (asprintf(&task_extra[i], "%s,\"budget_overruns\":null,\"release_lead\":null,"
 			     "\"records_truncated\":null,\"unrecorded_jobs\":null,\"runaway\":null",
 			     i < lv.n_task && lv.task[i] ? lv.task[i]
 							  : ",\"assigned\":null,\"kernel\":null") < 0)

@@ -304,6 +304,14 @@ static char *task_extra(struct run_task *rt, bool report)
 		fprintf(m, ",\"budget_overruns\":%" PRIu64, atomic_load(&rt->dl_overruns));
 	else
 		fputs(",\"budget_overruns\":null", m);
+	/* release_lead: what the spin to l cost, and the wake-ups it did not anticipate */
+	if (rt->task->release_lead_ns)
+		fprintf(m, ",\"release_lead\":{\"auto\":%s,\"lead_ns\":%" PRId64
+			",\"spin_ns\":%" PRId64 ",\"late\":%" PRIu64 "}",
+			rt->task->release_lead_ns == RTF_LEAD_AUTO ? "true" : "false",
+			rt->lead_ns, rt->lead_spin_ns, rt->lead_late);
+	else
+		fputs(",\"release_lead\":null", m);
 	fprintf(m, ",\"records_truncated\":%s,\"unrecorded_jobs\":%" PRIu64 ",\"runaway\":%s",
 		atomic_load(&rt->unrecorded) ? "true" : "false", atomic_load(&rt->unrecorded),
 		atomic_load(&rt->abandoned) ? "true" : "false");
@@ -473,6 +481,26 @@ static void live_write(struct exec *x)
 }
 
 /* 1. scheduler: prepare (vet, configure, assign), admit, the task table */
+/* release_lead spins at the thread's own priority: under SCHED_DEADLINE the spin
+ * would run on the job's runtime (and the CBS could throttle the job before l) */
+static int lead_vet(const struct rtf_taskset *set, struct rtf_diag *diag)
+{
+	for (unsigned i = 0; i < set->n_tasks; i++) {
+		const struct rtf_task *t = &set->tasks[i];
+		if (!t->release_lead_ns || t->as.policy != SCHED_DEADLINE)
+			continue;
+		char key[128];
+		snprintf(key, sizeof(key), "tasks.%s.release_lead", t->name);
+		return rtf_diag_set(diag, RTF_E_CONFIG, set->path, rtf_config_line(set, key),
+				    "tasks.%s.release_lead: cannot run under scheduler '%s' "
+				    "(SCHED_DEADLINE): the spin to each arrival would consume the "
+				    "job's runtime; use a fixed-priority scheduler (rm, dm, fifo) "
+				    "or drop release_lead",
+				    t->name, set->scheduler);
+	}
+	return 0;
+}
+
 static enum exec_next step_scheduler(struct exec *x)
 {
 	struct run *r = x->r;
@@ -538,6 +566,8 @@ static enum exec_next step_scheduler(struct exec *x)
 	/* --best-effort runs every thread SCHED_OTHER: no ceiling (its lock would fail
 	 * with EINVAL in the first critical section); refused before anything runs */
 	if ((x->rc = rtf_locks_vet(x->set, r->ctx.best_effort, x->diag)) < 0)
+		return EXEC_BAD;
+	if ((x->rc = lead_vet(x->set, x->diag)) < 0)
 		return EXEC_BAD;
 	/* the locks need the assigned priorities (ceilings); refused before any output */
 	size_t *caps = calloc(r->n ? r->n : 1, sizeof(*caps));

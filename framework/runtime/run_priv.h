@@ -121,6 +121,11 @@ struct run_task {
 	_Atomic size_t n;       /* records written (release) */
 	_Atomic uint64_t jobs, late, skipped, dropped, unrecorded;
 	_Atomic uint64_t dl_overruns; /* SIGXCPU of SCHED_FLAG_DL_OVERRUN (rtf_run_on_dl_overrun) */
+	/* release_lead (run_thread.c): the wall time spun to l, and the jobs whose thread
+	 * woke after l all the same; the task's thread writes them, main reads after join */
+	int64_t lead_spin_ns;
+	uint64_t lead_late;
+	int64_t lead_ns; /* the lead in effect at the end (auto: adapted) */
 	_Atomic int64_t cur_job; /* job in progress, -1 none */
 	_Atomic int phase;      /* enum rtf_run_phase */
 	int job_rc;             /* a job's error (<0), read after the thread is done */

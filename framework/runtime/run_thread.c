@@ -9,6 +9,15 @@
  *   Per job: s = now, c0 = thread CPU clock, job(), c1, f = now, cpu = sched_getcpu();
  *   c = c1 - c0, so preemption is excluded (the paper's execution time), and reading
  *   s before c0 and f after c1 keeps c <= f - s.
+ *   release_lead (a task's option, 0 by default): the thread sleeps to l - lead
+ *   instead, then spins reading the clock until l, so that the wake-up's own delay
+ *   (the timer interrupt, leaving idle, the switch) is spent before l rather than
+ *   after it: the technique of Xenomai's timer gravity and of KVM's
+ *   lapic_timer_advance_ns (which also spins to the deadline). The job still never
+ *   starts before l. The cost is CPU time at the task's priority, up to lead per job
+ *   (lead_spin_ns), that the analysis does not count; a wake-up later than l all
+ *   the same is counted (lead_late). Refused under SCHED_DEADLINE (run.c), where the
+ *   spin would consume the job's runtime.
  *
  * When a job k is due (l_k <= now) the loop decides:
  *   on_overrun: continue   it runs, however late (the next one follows at once)
@@ -214,6 +223,14 @@ static void release_loop(struct run_task *rt)
 	const int64_t T = t->period_ns, D = t->deadline_ns, t0 = r->t0;
 	const int64_t base = t0 + t->offset_ns;
 	const bool skip_mode = t->on_overrun == RTF_OVERRUN_SKIP;
+	/* release_lead (< T, config.c); auto: the largest of the last RTF_LEAD_WINDOW
+	 * wake-up delays (wake minus the programmed l - lead), at most T / 4 */
+	const bool lead_auto = t->release_lead_ns == RTF_LEAD_AUTO;
+	const bool leading = t->release_lead_ns != 0;
+	int64_t lead = lead_auto ? 0 : t->release_lead_ns;
+	int64_t lead_w[RTF_LEAD_WINDOW] = { 0 };
+	unsigned lead_i = 0;
+	rt->lead_ns = lead;
 	int64_t skip_first = 0, skip_count = 0;
 	/* sporadic: l_{k+1} = l_k + gap drawn in [T, max], the same stream as simulate's */
 	const bool sporadic = t->arrival == RTF_ARRIVAL_SPORADIC;
@@ -231,7 +248,7 @@ static void release_loop(struct run_task *rt)
 		if (now < l) {
 			flush_skips(rt, &skip_first, &skip_count);
 			atomic_store_explicit(&rt->phase, RTF_PH_SLEEP, memory_order_relaxed);
-			int rc = rtf_sleep_until(l, &r->stop_flag);
+			int rc = rtf_sleep_until(l - lead, &r->stop_flag);
 			atomic_store_explicit(&rt->phase, RTF_PH_LOOP, memory_order_relaxed);
 			if (rc == -EINTR) { /* a stop: look at the end of the run again */
 				k--; /* the same release again (l_sp unchanged, no new draw) */
@@ -244,6 +261,28 @@ static void release_loop(struct run_task *rt)
 				break;
 			}
 			now = rtf_now_ns();
+			if (leading) {
+				const int64_t due = l - lead;
+				if (lead_auto) {
+					lead_w[lead_i++ % RTF_LEAD_WINDOW] = now - due;
+					int64_t m = 0;
+					for (unsigned i = 0; i < RTF_LEAD_WINDOW; i++)
+						m = lead_w[i] > m ? lead_w[i] : m;
+					lead = m < T / RTF_LEAD_AUTO_CAP_DIV ? m
+									: T / RTF_LEAD_AUTO_CAP_DIV;
+				}
+				if (now < l) { /* on time: spin to l (at most lead) */
+					const int64_t woke = now;
+					do {
+						rtf_cpu_relax();
+						now = rtf_now_ns();
+					} while (now < l);
+					rt->lead_spin_ns += now - woke;
+				} else {
+					rt->lead_late++;
+				}
+				rt->lead_ns = lead;
+			}
 			end = rtf_run_end_eff(r);
 		}
 		/* job k is released: l <= now */

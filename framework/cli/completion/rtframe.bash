@@ -25,7 +25,8 @@ _rtframe_set_keys() {
 	local t
 	for t in $(awk '/^[[:space:]]*-[[:space:]]*name:/ { print $NF }' "$file"); do
 		printf 'tasks.%s.%s\n' "$t" kind= "$t" period= "$t" deadline= "$t" wcet= "$t" \
-			offset= "$t" cpu= "$t" priority= "$t" on_overrun= "$t" bcet= "$t" jitter=
+			offset= "$t" cpu= "$t" priority= "$t" on_overrun= "$t" bcet= "$t" jitter= \
+			"$t" release_lead=
 	done
 }
 

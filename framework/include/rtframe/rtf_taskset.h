@@ -73,6 +73,12 @@ struct rtf_assign {
 	                         * 0 = most urgent; -1 for dynamic-priority policies */
 };
 
+/* release_lead: auto (the largest of the last RTF_LEAD_WINDOW wake-up delays of the
+ * task's thread, at most T / RTF_LEAD_AUTO_CAP_DIV) */
+#define RTF_LEAD_AUTO (-1)
+#define RTF_LEAD_WINDOW 64
+#define RTF_LEAD_AUTO_CAP_DIV 4
+
 struct rtf_task {
 	char *name;
 	const struct rtf_task_kind *kind;
@@ -83,6 +89,9 @@ struct rtf_task {
 	int64_t offset_ns;      /* first arrival relative to the run's t0 */
 	int64_t jitter_ns;      /* release jitter J (analysis only) */
 	int64_t blocking_ns;    /* blocking term B (analysis only) */
+	int64_t release_lead_ns; /* run only, 0 off: the thread wakes this long before l
+	                          * and spins to l (run_thread.c); < T, fixed priority;
+	                          * RTF_LEAD_AUTO: adapted to the measured wake-ups */
 	int priority;           /* `priority:` as written (fifo: sched_priority, nice: nice) */
 	bool has_priority;
 	int cpu;                /* `cpu:` pin, -1 when not given */

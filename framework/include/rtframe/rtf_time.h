@@ -43,6 +43,17 @@ static inline int64_t rtf_now_ns(void)
 	return rtf_ts_to_ns(&ts);
 }
 
+/* One step of a busy-wait: the CPU's spin-loop hint (x86 pause, arm yield), which
+ * lets a sibling hyperthread run and saves power; nothing elsewhere. */
+static inline void rtf_cpu_relax(void)
+{
+#if defined(__x86_64__) || defined(__i386__)
+	__builtin_ia32_pause();
+#elif defined(__aarch64__) || (defined(__arm__) && __ARM_ARCH >= 7)
+	__asm__ __volatile__("yield" ::: "memory");
+#endif
+}
+
 /* CPU time consumed by the calling thread, in ns. */
 static inline int64_t rtf_thread_cpu_ns(void)
 {
