@@ -719,7 +719,8 @@ RTF_TEST(release_lead_never_starts_a_job_before_its_arrival_and_reports_the_spin
 }
 
 /* under SCHED_DEADLINE the spin would run on the job's runtime: refused as bad input,
- * naming the file, the line and the key, before anything is created */
+ * naming the file, the line and the key, before anything is created, by run and by
+ * compare before its first variant; check warns */
 RTF_TEST(cli_release_lead_under_edf_is_refused_naming_the_line)
 {
 	static const char y[] = "name: leadedf\n"
@@ -739,6 +740,18 @@ RTF_TEST(cli_release_lead_under_edf_is_refused_naming_the_line)
 	RTF_EQ_INT(rc, 2);
 	RTF_HAS_STR(out, "leadedf.yaml:9: tasks.a.release_lead: cannot run under scheduler 'edf'");
 	struct stat st;
+	RTF_ASSERT(stat(dir, &st) < 0);
+	/* check says so too (the set itself is valid: exit 0, and the warning) */
+	rc = rtf_test_cli(out, sizeof(out), "check %s", cfg);
+	RTF_EQ_INT(rc, 0);
+	RTF_HAS_STR(out, "warning: run would refuse this set on this machine: ");
+	RTF_HAS_STR(out, "tasks.a.release_lead: cannot run under scheduler 'edf'");
+	/* and compare refuses the edf variant before any variant runs */
+	snprintf(dir, sizeof(dir), "%s/leadedf.cmp", rtf_test_tmpdir());
+	rc = rtf_test_cli(out, sizeof(out), "compare %s --schedulers rm,edf --no-trace --out %s",
+			  cfg, dir);
+	RTF_EQ_INT(rc, 2);
+	RTF_HAS_STR(out, "tasks.a.release_lead: cannot run under scheduler 'edf'");
 	RTF_ASSERT(stat(dir, &st) < 0);
 }
 

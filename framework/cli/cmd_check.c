@@ -112,9 +112,11 @@ static const char help[] =
 	"    Limits of a run (rtframe run --help, LIMITS): the last line is the memory a\n"
 	"    run of the set locks (\"memory a run locks: records ..., task stacks ...,\n"
 	"    LTTng buffers ... per CPU\"; --json: \"memory\" and \"max_tasks\"). A set\n"
-	"    with more tasks than a run takes, or whose memory is above what this\n"
-	"    machine lets rtframe lock, gets \"rtframe check: warning: run would\n"
-	"    refuse this set on this machine: ...\" on stderr.\n"
+	"    with more tasks than a run takes, whose memory is above what this\n"
+	"    machine lets rtframe lock, or that the run refuses once the scheduler\n"
+	"    assigned it (a ceiling protocol without SCHED_FIFO/RR threads, a\n"
+	"    release_lead under SCHED_DEADLINE), gets \"rtframe check: warning: run\n"
+	"    would refuse this set on this machine: ...\" on stderr.\n"
 	"\n"
 	"    Chains (a set with chains:): per chain three worst-case bounds for\n"
 	"    implicit communication, from the response times R above and T, each\n"
@@ -307,8 +309,9 @@ static int check_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 		printf("\nmemory a run locks: %s\n", line);
 	}
 	struct rtf_diag ld = { .msg = "" };
-	if (rtf_run_check_tasks(set, 0, &ld) < 0 ||
-	    rtf_run_check_memory(set, 0, true, false, &ld) < 0)
+	/* (rtf_run_vet needs the assignment, which the analysis made) */
+	if ((arc == 0 && rtf_run_vet(set, false, &ld) < 0) ||
+	    rtf_run_check_tasks(set, 0, &ld) < 0 || rtf_run_check_memory(set, 0, true, false, &ld) < 0)
 		fprintf(stderr, "rtframe check: warning: run would refuse this set on this machine: %s\n",
 			ld.msg);
 	rtf_check_report_free(&rep);

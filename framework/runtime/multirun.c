@@ -82,8 +82,9 @@ static int check_assign(const struct rtf_mr_opts *o, struct rtf_taskset *set,
 		rc = rtf_sched_cpus_present(set, &ctx, d);
 	if (rc == 0 && !ctx.best_effort)
 		rc = rtf_sched_admit(*ops_out, set, &ctx, d);
-	/* a protocol the run would refuse (ceiling under edf or --best-effort) */
-	return rc < 0 ? rc : rtf_locks_vet(set, ctx.best_effort, d);
+	/* what the run would refuse (a ceiling under edf or --best-effort, a
+	 * release_lead under SCHED_DEADLINE) */
+	return rc < 0 ? rc : rtf_run_vet(set, ctx.best_effort, d);
 }
 
 /* compare --simulate: what rtframe simulate does first, and a simulator model

@@ -103,6 +103,10 @@ void rtf_run_memory_describe(const struct rtf_run_memory *m, char *buf, size_t l
 /* What the run may lock here (see above), and its name ("MemAvailable" or
  * "RLIMIT_MEMLOCK (ulimit -l)"); UINT64_MAX when there is no limit to apply. */
 uint64_t rtf_run_memory_limit(bool best_effort, const char **what);
+/* After the scheduler's assign: what the run refuses in the assigned set, with diag
+ * FILE:LINE (RTF_E_CONFIG): a ceiling protocol without SCHED_FIFO/RR threads
+ * (rtf_locks_vet), a release_lead under SCHED_DEADLINE. 0 when it runs. */
+int rtf_run_vet(const struct rtf_taskset *set, bool best_effort, struct rtf_diag *diag);
 /* The task limit (max_tasks 0: the default): 0, or -E2BIG with diag FILE:LINE. */
 int rtf_run_check_tasks(const struct rtf_taskset *set, unsigned max_tasks, struct rtf_diag *diag);
 /* The memory check: 0, or -ENOMEM with diag naming the estimate and the limit. */

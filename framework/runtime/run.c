@@ -501,6 +501,12 @@ static int lead_vet(const struct rtf_taskset *set, struct rtf_diag *diag)
 	return 0;
 }
 
+int rtf_run_vet(const struct rtf_taskset *set, bool best_effort, struct rtf_diag *diag)
+{
+	int rc = lead_vet(set, diag);
+	return rc < 0 ? rc : rtf_locks_vet(set, best_effort, diag);
+}
+
 static enum exec_next step_scheduler(struct exec *x)
 {
 	struct run *r = x->r;
@@ -564,10 +570,9 @@ static enum exec_next step_scheduler(struct exec *x)
 				 x->set->resources[k].name);
 	}
 	/* --best-effort runs every thread SCHED_OTHER: no ceiling (its lock would fail
-	 * with EINVAL in the first critical section); refused before anything runs */
-	if ((x->rc = rtf_locks_vet(x->set, r->ctx.best_effort, x->diag)) < 0)
-		return EXEC_BAD;
-	if ((x->rc = lead_vet(x->set, x->diag)) < 0)
+	 * with EINVAL in the first critical section), and no release_lead under
+	 * SCHED_DEADLINE; refused before anything runs */
+	if ((x->rc = rtf_run_vet(x->set, r->ctx.best_effort, x->diag)) < 0)
 		return EXEC_BAD;
 	/* the locks need the assigned priorities (ceilings); refused before any output */
 	size_t *caps = calloc(r->n ? r->n : 1, sizeof(*caps));
