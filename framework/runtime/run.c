@@ -480,7 +480,6 @@ static void live_write(struct exec *x)
 		return;
 }
 
-/* 1. scheduler: prepare (vet, configure, assign), admit, the task table */
 /* release_lead spins at the thread's own priority: under SCHED_DEADLINE the spin
  * would run on the job's runtime (and the CBS could throttle the job before l) */
 static int lead_vet(const struct rtf_taskset *set, struct rtf_diag *diag)
@@ -507,6 +506,7 @@ int rtf_run_vet(const struct rtf_taskset *set, bool best_effort, struct rtf_diag
 	return rc < 0 ? rc : rtf_locks_vet(set, best_effort, diag);
 }
 
+/* 1. scheduler: prepare (vet, configure, assign), admit, the task table */
 static enum exec_next step_scheduler(struct exec *x)
 {
 	struct run *r = x->r;
