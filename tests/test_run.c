@@ -665,6 +665,20 @@ RTF_TEST(continue_mode_runs_late_jobs_and_the_run_still_ends)
 	rtf_recset_free(&rs);
 }
 
+/* `rtframe CMD CONFIG ARGS --no-trace --out DIR`, DIR named `name` in the temp
+ * directory, for a command that must refuse before it creates anything: its exit
+ * status (its output in out), and DIR must not exist afterwards. */
+static int cli_refused(char *out, size_t cap, const char *cmd, const char *cfg,
+		       const char *args, const char *name)
+{
+	char dir[PATH_MAX];
+	snprintf(dir, sizeof(dir), "%s/%s", rtf_test_tmpdir(), name);
+	int rc = rtf_test_cli(out, cap, "%s %s %s --no-trace --out %s", cmd, cfg, args, dir);
+	struct stat st;
+	RTF_ASSERT(stat(dir, &st) < 0);
+	return rc;
+}
+
 /* release_lead: each thread sleeps to l - lead and spins to l, so no job starts before
  * its arrival; summary.json says what the spin cost and how often it was late; a task
  * without it has release_lead null. auto adapts the lead, at most T / 4. */
@@ -734,25 +748,18 @@ RTF_TEST(cli_release_lead_under_edf_is_refused_naming_the_line)
 				"    release_lead: 100us\n"
 				"    load: {exec: 100us}\n";
 	const char *cfg = rtf_test_write_tmp("leadedf.yaml", y);
-	char out[16384], dir[PATH_MAX];
-	snprintf(dir, sizeof(dir), "%s/leadedf.out", rtf_test_tmpdir());
-	int rc = rtf_test_cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
-	RTF_EQ_INT(rc, 2);
+	char out[16384];
+	RTF_EQ_INT(cli_refused(out, sizeof(out), "run", cfg, "", "leadedf.out"), 2);
 	RTF_HAS_STR(out, "leadedf.yaml:9: tasks.a.release_lead: cannot run under scheduler 'edf'");
-	struct stat st;
-	RTF_ASSERT(stat(dir, &st) < 0);
 	/* check says so too (the set itself is valid: exit 0, and the warning) */
-	rc = rtf_test_cli(out, sizeof(out), "check %s", cfg);
-	RTF_EQ_INT(rc, 0);
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "check %s", cfg), 0);
 	RTF_HAS_STR(out, "warning: run would refuse this set on this machine: ");
 	RTF_HAS_STR(out, "tasks.a.release_lead: cannot run under scheduler 'edf'");
 	/* and compare refuses the edf variant before any variant runs */
-	snprintf(dir, sizeof(dir), "%s/leadedf.cmp", rtf_test_tmpdir());
-	rc = rtf_test_cli(out, sizeof(out), "compare %s --schedulers rm,edf --no-trace --out %s",
-			  cfg, dir);
-	RTF_EQ_INT(rc, 2);
+	RTF_EQ_INT(cli_refused(out, sizeof(out), "compare", cfg, "--schedulers rm,edf",
+			       "leadedf.cmp"),
+		   2);
 	RTF_HAS_STR(out, "tasks.a.release_lead: cannot run under scheduler 'edf'");
-	RTF_ASSERT(stat(dir, &st) < 0);
 }
 
 /* ------------------------------------------------------------ faults */
@@ -1630,13 +1637,9 @@ RTF_TEST(cli_edf_admission_failure_is_reported_before_anything_runs)
 				"  - {name: b, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n"
 				"  - {name: c, kind: load, period: 10ms, wcet: 9ms, load: {exec: 1ms}}\n";
 	const char *cfg = rtf_test_write_tmp("toobig.yaml", y);
-	char out[16384], dir[PATH_MAX];
-	snprintf(dir, sizeof(dir), "%s/toobig.out", rtf_test_tmpdir());
-	int rc = rtf_test_cli(out, sizeof(out), "run %s --no-trace --out %s", cfg, dir);
-	RTF_EQ_INT(rc, 1);
+	char out[16384];
+	RTF_EQ_INT(cli_refused(out, sizeof(out), "run", cfg, "", "toobig.out"), 1);
 	RTF_HAS_STR(out, "bandwidth");
-	struct stat st;
-	RTF_ASSERT(stat(dir, &st) < 0);
 }
 
 /* ------------------------------------------- cpusets on a fake cgroup v2 tree */
