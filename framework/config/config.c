@@ -978,22 +978,22 @@ void rtf_taskset_print(FILE *out, const struct rtf_taskset *set)
 		const struct rtf_task *t = &set->tasks[i];
 		if (!t->release_lead_ns)
 			continue;
-		char a[32], cap[32], key[128];
-		rtf_duration_format(t->release_lead_ns, a, sizeof(a));
-		rtf_duration_format(t->period_ns / RTF_LEAD_AUTO_CAP_DIV, cap, sizeof(cap));
+		/* the value as written, and how long before l the thread wakes */
+		char a[32], when[160], key[128];
+		if (t->release_lead_ns == RTF_LEAD_AUTO) {
+			char cap[32];
+			rtf_duration_format(t->period_ns / RTF_LEAD_AUTO_CAP_DIV, cap, sizeof(cap));
+			snprintf(a, sizeof(a), "auto");
+			snprintf(when, sizeof(when), "before each arrival l by the largest of its "
+				 "last %d wake-up delays (at most %s)", RTF_LEAD_WINDOW, cap);
+		} else {
+			rtf_duration_format(t->release_lead_ns, a, sizeof(a));
+			snprintf(when, sizeof(when), "%s before each arrival l", a);
+		}
 		snprintf(key, sizeof(key), "tasks.%s.release_lead", t->name);
-		if (t->release_lead_ns == RTF_LEAD_AUTO)
-			fprintf(out, "  note: %s:%d: %s: auto: at run its thread wakes before each "
-				"arrival l by the largest of its last %d wake-up delays (at most "
-				"%s) and spins to l at its priority, CPU time that the analysis and "
-				"simulate do not count\n",
-				set->path ? set->path : "-", rtf_config_line(set, key), key,
-				RTF_LEAD_WINDOW, cap);
-		else
-			fprintf(out, "  note: %s:%d: %s: %s: at run its thread wakes %s before "
-				"each arrival l and spins to l at its priority, CPU time that the "
-				"analysis and simulate do not count\n",
-				set->path ? set->path : "-", rtf_config_line(set, key), key, a, a);
+		fprintf(out, "  note: %s:%d: %s: %s: at run its thread wakes %s and spins to l "
+			"at its priority, CPU time that the analysis and simulate do not count\n",
+			set->path ? set->path : "-", rtf_config_line(set, key), key, a, when);
 	}
 	for (unsigned r = 0; r < set->n_resources; r++) {
 		bool used = false;
