@@ -23,7 +23,10 @@
  *          paper's model: reduced, euler) - the code path `rtframe run` executes,
  *          minus the release timing. Jobs run back to back on a SCHED_OTHER thread;
  *          the median job time over --jobs jobs per repetition, then the median of
- *          the repetitions. speedup = median(threads 1) / median(threads K).
+ *          the repetitions. speedup = median(threads 1) / median(threads K). The
+ *          thread counts alternate within each repetition (1 K 1 K ...), and
+ *          speedup_pairs gives each repetition's own ratio (1 over K, measured
+ *          back to back) for an interval on the speedup.
  *          With --fifo P the task thread runs at SCHED_FIFO P from the first job on,
  *          as `rtframe run` raises it after thread_init, so the kind's OpenMP helpers
  *          adopt that priority on the first job exactly as in a real run (and are
@@ -32,7 +35,8 @@
  *          task, and no CPU monopolised by back-to-back real-time work).
  *     {"bench": "plant", "work": "fleet", "fleet": N, "threads": K, "jobs": J,
  *      "reps": R, "policy": "SCHED_FIFO 50", "us_per_job": x,
- *      "ns_per_drone_step": y, "speedup": s}
+ *      "ns_per_drone_step": y, "speedup": s, "speedup_pairs": [s1, s2, ...]}
+ *     (speedup_pairs is empty on the 1-thread line)
  *
  * Only wall-clock medians are reported for the fleet (CPU time would hide a lost
  * core); ns_per_step_cpu is the thread's CPU time, for comparison on a loaded
@@ -252,27 +256,40 @@ static int bench_fleet(const char *config, unsigned reps, unsigned jobs, const u
 	char policy[32] = "SCHED_OTHER";
 	if (fifo > 0)
 		snprintf(policy, sizeof(policy), "SCHED_FIFO %d", fifo);
+	unsigned tcount[2] = { 1, max_threads }, nt = max_threads > 1 ? 2u : 1u;
 	for (unsigned f = 0; f < n_fleets; f++) {
-		double base = 0;
-		unsigned tcount[2] = { 1, max_threads };
-		for (unsigned i = 0; i < (max_threads > 1 ? 2u : 1u); i++) {
-			double v[MAX_REPS];
-			/* fewer jobs for big fleets: about the same time per repetition */
-			unsigned j = fleets[f] >= 100000 ? (jobs + 3) / 4 : jobs;
-			if (j < 10)
-				j = 10;
-			for (unsigned r = 0; r < reps; r++) {
-				int rc = fleet_once(config, fleets[f], tcount[i], j, fifo, &v[r]);
+		double v[2][MAX_REPS];
+		/* fewer jobs for big fleets: about the same time per repetition */
+		unsigned j = fleets[f] >= 100000 ? (jobs + 3) / 4 : jobs;
+		if (j < 10)
+			j = 10;
+		/* the thread counts alternate within each repetition (1 K 1 K ...), so a
+		 * change of the machine's speed between minutes falls on both alike and
+		 * repetition r of the two is a pair measured back to back */
+		for (unsigned r = 0; r < reps; r++)
+			for (unsigned i = 0; i < nt; i++) {
+				int rc = fleet_once(config, fleets[f], tcount[i], j, fifo, &v[i][r]);
 				if (rc)
 					return rc;
 			}
-			double m = median(v, reps);
+		double base = 0;
+		for (unsigned i = 0; i < nt; i++) {
+			char pairs[MAX_REPS * 12 + 4] = "";
+			size_t o = 0;
+			for (unsigned r = 0; i > 0 && r < reps; r++)
+				o += (size_t)snprintf(pairs + o, sizeof(pairs) - o, "%s%.3f",
+						      r ? ", " : "", v[0][r] / v[i][r]);
+			double sorted[MAX_REPS];
+			memcpy(sorted, v[i], sizeof(double) * reps);
+			double m = median(sorted, reps);
 			if (i == 0)
 				base = m;
 			printf("{\"bench\": \"plant\", \"work\": \"fleet\", \"fleet\": %u, "
 			       "\"threads\": %u, \"jobs\": %u, \"reps\": %u, \"policy\": \"%s\", "
-			       "\"us_per_job\": %.3f, \"ns_per_drone_step\": %.3f, \"speedup\": %.3f}\n",
-			       fleets[f], tcount[i], j, reps, policy, m, m * 1e3 / fleets[f], base / m);
+			       "\"us_per_job\": %.3f, \"ns_per_drone_step\": %.3f, \"speedup\": %.3f, "
+			       "\"speedup_pairs\": [%s]}\n",
+			       fleets[f], tcount[i], j, reps, policy, m, m * 1e3 / fleets[f], base / m,
+			       pairs);
 			fflush(stdout);
 		}
 	}

@@ -82,6 +82,49 @@ def ratio(a, b):
     return a / b
 
 
+def median_ci(values, conf=0.90):
+    """A distribution-free confidence interval for the median of values: the order
+    statistics (x_(k), x_(n+1-k)) with the largest k whose coverage
+    1 - 2 P(Bin(n, 1/2) < k) is at least conf (the sign test's interval; it assumes
+    only independent draws). Returns (lo, hi, coverage), or None when n is too small
+    for any interval to reach conf (n < 5 at 90 %)."""
+    v = sorted(x for x in values if x is not None)
+    n = len(v)
+    best = None
+    for k in range(1, n // 2 + 1):
+        below = sum(math.comb(n, j) for j in range(k)) / 2.0 ** n  # P(Bin(n, 1/2) < k)
+        cover = 1.0 - 2.0 * below
+        if cover < conf:
+            break
+        best = (v[k - 1], v[n - k], cover)
+    return best
+
+
+def paired_verdict(pairs, conf=0.90):
+    """Per-pair ratios a_i / b_i of runs measured back to back (the host's state drifts
+    between minutes, not within a pair): ratio_verdict of them against 1.0."""
+    return ratio_verdict([a / b for a, b in pairs if a is not None and b], 1.0, conf)
+
+
+def ratio_verdict(r, ref, conf=0.90, what="ratio"):
+    """A text for the report on per-pair ratios r: their median, its confidence
+    interval (median_ci) and whether the interval settles the comparison with ref;
+    and the median itself. (None, None) without ratios."""
+    r = [x for x in r if x is not None]
+    if not r:
+        return None, None
+    m = statistics.median(r)
+    ci = median_ci(r, conf)
+    if ci is None:
+        return "per-pair %s median %.2f over %d pair(s), too few for an interval" % (
+            what, m, len(r)), m
+    lo, hi, cover = ci
+    verdict = ("below %g" % ref if hi < ref else "above %g" % ref if lo > ref
+               else "spans %g: within run-to-run noise" % ref)
+    return "per-pair %s median %.2f, %.0f %% CI %.2f..%.2f over %d pairs: %s" % (
+        what, m, 100 * cover, lo, hi, len(r), verdict), m
+
+
 # ---------------------------------------------------------------- processes
 
 CHILD = {"pid": None}   # the child run() waits for: its threads are ours, not foreign
@@ -484,9 +527,12 @@ class Bench:
     # ------------------------------------------------------------ 1. release precision
     def step_release(self):
         s = self.new_step("release", 1, "Release precision vs cyclictest")
-        reps = 1 if self.quick else 3
-        dur = 2 if self.quick else 10
-        s.settings = {"periods_us": [1000, 25000], "duration_s": dur, "reps_per_side": reps,
+        # many short runs rather than a few long ones: the host's wake-up latency
+        # drifts from minute to minute, and each run of a side is paired with the
+        # cyclictest run measured right after it (per-pair ratios, paired_verdict)
+        reps = 1 if self.quick else 8
+        durs = {1000: 2, 25000: 2} if self.quick else {1000: 5, 25000: 10}
+        s.settings = {"periods_us": [1000, 25000], "duration_s": durs, "reps_per_side": reps,
                       "priority": 80, "policy": "SCHED_FIFO", "cpu": self.cpu,
                       "rtframe": "bench/configs/release.yaml (load, exec 10us, fifo 80), "
                                  "traced (the default: LTTng and the kernel trace), "
@@ -494,8 +540,10 @@ class Bench:
                                  "with release_lead: auto (wakes early, spins to l)",
                       "cyclictest": "-m -p 80 -i PERIOD -D DUR -q -a CPU --mainaffinity "
                                     "OTHER -v -N (every sample, in ns)",
-                      "order": "A C L B A C L B A C L B (rtframe traced, untraced, "
-                               "traced with release_lead: auto, cyclictest)"}
+                      "order": "A C L B repeated reps_per_side times (rtframe traced, "
+                               "untraced, traced with release_lead: auto, cyclictest); "
+                               "run i of each rtframe side is paired with cyclictest's "
+                               "run i"}
         target = "p99 ratio <= 1.0"
         if not self.root:
             s.skip("1 ms, 25 ms", "release latency", "needs root (SCHED_FIFO 80, mlockall)")
@@ -505,6 +553,7 @@ class Bench:
             s.notes.append("cyclictest not installed (Debian package rt-tests)")
         for period in (1000, 25000):
             case = "%g ms" % (period / 1000)
+            dur = durs[period]
             A, B, C, L, errs = [], [], [], [], []
             for i in range(reps):
                 # A: as a user runs it (LTTng and the kernel trace on); C: neither;
@@ -551,18 +600,22 @@ class Bench:
             if not A:
                 s.skip(case, "release latency", errs[0] if errs else "no run")
                 continue
+            def paired(side):  # the p99 of run i of side against cyclictest's run i
+                return paired_verdict([(x["p99"], y["p99"]) for x, y in zip(side, B)])[0]
             for q in ("p50", "p99", "max"):
                 a = med([x[q] for x in A]) / 1e3
                 b = med([x[q] for x in B]) / 1e3 if B else None
                 rt = ratio(a, b)
                 s.row(case, "release latency %s" % q, a, "us", "cyclictest", b,
                       target if q == "p99" else None,
-                      (rt <= 1.0) if (q == "p99" and rt is not None) else None)
+                      (rt <= 1.0) if (q == "p99" and rt is not None) else None,
+                      note=paired(A) if q == "p99" else None)
             for q in ("p50", "p99"):
                 if C:
                     s.row(case, "release latency %s, untraced (--no-trace --kernel-trace off)"
                           % q, med([x[q] for x in C]) / 1e3, "us", "cyclictest",
-                          med([x[q] for x in B]) / 1e3 if B else None)
+                          med([x[q] for x in B]) / 1e3 if B else None,
+                          note=paired(C) if q == "p99" else None)
             if L:
                 spin = med([x["spin_ns_per_job"] or 0 for x in L]) / 1e3
                 for q in ("p50", "p99"):
@@ -572,7 +625,8 @@ class Bench:
                     s.row(case, "release latency %s, release_lead: auto (spins %.1f us "
                           "per job)" % (q, spin), a, "us", "cyclictest", b,
                           target if q == "p99" else None,
-                          (rt <= 1.0) if (q == "p99" and rt is not None) else None)
+                          (rt <= 1.0) if (q == "p99" and rt is not None) else None,
+                          note=paired(L) if q == "p99" else None)
                 s.row(case, "release_lead: auto, wake-ups after l all the same",
                       "%.1f %%" % (100.0 * med([(x["lead_late"] or 0) / x["n"] for x in L])),
                       "", None, None, show_ratio=False)
@@ -590,7 +644,13 @@ class Bench:
         s.notes.append("Latency = start_ns - arrival_ns of every job (rtframe) and "
                        "wake-up minus programmed expiry of every loop (cyclictest), same "
                        "nearest-rank percentiles; each figure is the median of the "
-                       "per-run percentiles. Both hold /dev/cpu_dma_latency at 0 and "
+                       "per-run percentiles, and its ratio the ratio of those medians. "
+                       "The p99 rows add the per-pair ratios: run i of the side over "
+                       "cyclictest's run i, measured seconds apart, their median and a "
+                       "distribution-free interval for it (the sign test's order "
+                       "statistics); an interval that spans 1.0 means this run cannot "
+                       "tell the two apart, whatever the verdict of the ratio of medians. "
+                       "Both hold /dev/cpu_dma_latency at 0 and "
                        "mlockall; both sleep with clock_nanosleep(TIMER_ABSTIME). "
                        "release_lead: auto (a task option, off by default) sleeps to l "
                        "minus the largest of the last 64 wake-up delays and spins to l: "
@@ -1199,7 +1259,9 @@ class Bench:
                     s.row("fleet %d, %s" % (x["fleet"], pol),
                           "speedup %d threads vs 1" % x["threads"], x["speedup"], "x",
                           target=">= 1.7" if rt else None,
-                          met=(x["speedup"] >= 1.7) if rt else None)
+                          met=(x["speedup"] >= 1.7) if rt else None,
+                          note=ratio_verdict(x.get("speedup_pairs") or [], 1.7,
+                                             what="speedup")[0])
         if len(policies) > 1:
             s.notes.append("Fleet under SCHED_FIFO 50: the task thread is raised after "
                            "thread_init and its OpenMP helpers adopt the priority on the "
