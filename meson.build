@@ -23,6 +23,9 @@ thread_dep = dependency('threads')
 dl_dep = cc.find_library('dl', required : false)
 cyaml_dep = dependency('libcyaml', required : true)
 yaml_dep = dependency('yaml-0.1', required : true)
+# /proc/config.gz, for the preemption model a run reports (framework/runtime/environment.c);
+# without zlib only /boot/config-RELEASE is read
+zlib_dep = dependency('zlib', required : false)
 
 openmp_dep = dependency('openmp', required : get_option('openmp'))
 if not openmp_dep.found()
@@ -79,6 +82,7 @@ endforeach
 conf.set10('RTF_HAVE_BABELTRACE2', have_bt2)
 conf.set10('RTF_HAVE_KTRACE', have_ktrace)
 conf.set10('RTF_HAVE_OPENMP', openmp_dep.found())
+conf.set10('RTF_HAVE_ZLIB', zlib_dep.found())
 # Helper programs run by absolute path found here, never looked up in PATH at run time
 # (README, "Security"); '' when not found (then only RTF_GNUPLOT / RTF_LTTNG_SESSIOND).
 gnuplot = find_program('gnuplot', required : false)

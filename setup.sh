@@ -29,7 +29,7 @@ done
 packages=(build-essential pkg-config meson ninja-build libcyaml-dev libyaml-dev
 	liblttng-ust-dev liblttng-ctl-dev lttng-tools babeltrace2 libbabeltrace2-dev
 	gnuplot-nox rt-tests rt-app clang libclang-rt-14-dev python3 chromium
-	libtracefs-dev libtraceevent-dev libtracecmd-dev trace-cmd)
+	libtracefs-dev libtraceevent-dev libtracecmd-dev trace-cmd zlib1g-dev)
 
 sudo=""
 [ "$(id -u)" -ne 0 ] && sudo=sudo

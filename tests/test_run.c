@@ -33,6 +33,7 @@
 #include "rtf_chains.h"
 #include "rtf_config.h"
 #include "rtf_cpuset.h"
+#include "rtf_env.h"
 #include "rtf_json.h"
 #include "rtf_record.h"
 #include "rtf_run.h"
@@ -1219,7 +1220,58 @@ RTF_TEST(cli_summary_names_kernel_and_machine)
 	RTF_ASSERT(uname(&u) == 0 && kernel && kernel->str && machine && machine->str);
 	RTF_HAS_STR(kernel->str, u.release);
 	RTF_EQ_STR(machine->str, u.machine);
+	/* the preemption model, one of the names, and where it was read whenever known */
+	struct jm *pm = jm_get(env, "preempt_mode"), *pf = jm_get(env, "preempt_mode_from");
+	RTF_ASSERT(pm && pm->str && pf && pf->str);
+	static const char *const modes[] = { "none", "voluntary", "full", "lazy", "rt" };
+	bool known = false;
+	for (size_t i = 0; i < sizeof(modes) / sizeof(modes[0]); i++)
+		known |= strcmp(pm->str, modes[i]) == 0;
+	if (known)
+		RTF_ASSERT(strcmp(pf->str, "unknown") != 0);
+	else
+		RTF_EQ_STR(pm->str, "unknown");
 	summary_free(sum);
+}
+
+/* the preemption model's three sources, each from its own text form */
+RTF_TEST(env_preempt_mode_is_read_from_debugfs_the_command_line_or_the_config)
+{
+	char m[16];
+	/* debugfs sched/preempt: the current model in parentheses */
+	RTF_ASSERT(rtf_env_preempt_from_debugfs("none voluntary (full) lazy", m, sizeof(m)));
+	RTF_EQ_STR(m, "full");
+	RTF_ASSERT(rtf_env_preempt_from_debugfs("(none) voluntary full", m, sizeof(m)));
+	RTF_EQ_STR(m, "none");
+	RTF_ASSERT(!rtf_env_preempt_from_debugfs("none voluntary full", m, sizeof(m)));
+	RTF_ASSERT(!rtf_env_preempt_from_debugfs("none (bogus) full", m, sizeof(m)));
+	RTF_ASSERT(!rtf_env_preempt_from_debugfs("none () full", m, sizeof(m)));
+	/* the command line: a whole preempt=MODE token, the last one, before "--" */
+	RTF_ASSERT(rtf_env_preempt_from_cmdline("BOOT_IMAGE=/vmlinuz ro preempt=full quiet\n", m,
+						sizeof(m)));
+	RTF_EQ_STR(m, "full");
+	RTF_ASSERT(rtf_env_preempt_from_cmdline("preempt=none quiet preempt=voluntary", m,
+						sizeof(m)));
+	RTF_EQ_STR(m, "voluntary");
+	RTF_ASSERT(!rtf_env_preempt_from_cmdline("quiet -- preempt=full", m, sizeof(m)));
+	RTF_ASSERT(!rtf_env_preempt_from_cmdline("quiet preempt=fullx", m, sizeof(m)));
+	RTF_ASSERT(!rtf_env_preempt_from_cmdline("quiet xpreempt=full", m, sizeof(m)));
+	RTF_ASSERT(!rtf_env_preempt_from_cmdline("console=ttyS0 quiet", m, sizeof(m)));
+	/* a config line: only the model options, exactly */
+	static const char *const yes[][2] = {
+		{ "CONFIG_PREEMPT_NONE=y\n", "none" },   { "CONFIG_PREEMPT_VOLUNTARY=y", "voluntary" },
+		{ "CONFIG_PREEMPT=y\n", "full" },	   { "CONFIG_PREEMPT_LAZY=y", "lazy" },
+		{ "CONFIG_PREEMPT_RT=y\r\n", "rt" },
+	};
+	for (size_t i = 0; i < sizeof(yes) / sizeof(yes[0]); i++) {
+		RTF_ASSERT(rtf_env_preempt_from_config(yes[i][0], m, sizeof(m)));
+		RTF_EQ_STR(m, yes[i][1]);
+	}
+	static const char *const no[] = { "CONFIG_PREEMPT_DYNAMIC=y", "CONFIG_PREEMPTION=y",
+					  "CONFIG_PREEMPT_COUNT=y", "# CONFIG_PREEMPT is not set",
+					  "CONFIG_PREEMPT_NONE=n", "CONFIG_PREEMPT_NONE_BUILD=y" };
+	for (size_t i = 0; i < sizeof(no) / sizeof(no[0]); i++)
+		RTF_ASSERT(!rtf_env_preempt_from_config(no[i], m, sizeof(m)));
 }
 
 /* Run mixed-rm for 20 s into tmp/NAME, send sig once it has started, and check the

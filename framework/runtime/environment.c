@@ -9,7 +9,12 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include "rtf_build.h"
 #include "rtf_json.h"
+
+#if RTF_HAVE_ZLIB
+#include <zlib.h>
+#endif
 
 #ifndef SCHED_DEADLINE
 #define SCHED_DEADLINE 6
@@ -64,6 +69,124 @@ void rtf_env_end(struct rtf_env *e)
 			      : -1;
 }
 
+/* --- the preemption model ------------------------------------------------------ */
+
+static bool mode_name_ok(const char *m)
+{
+	return !strcmp(m, "none") || !strcmp(m, "voluntary") || !strcmp(m, "full") ||
+	       !strcmp(m, "lazy");
+}
+
+bool rtf_env_preempt_from_debugfs(const char *line, char *mode, size_t len)
+{
+	/* "none voluntary (full) lazy": the current model is the one in parentheses */
+	const char *a = strchr(line, '('), *b = a ? strchr(a, ')') : NULL;
+	if (!a || !b || b - a - 1 <= 0 || (size_t)(b - a - 1) >= len)
+		return false;
+	memcpy(mode, a + 1, (size_t)(b - a - 1));
+	mode[b - a - 1] = '\0';
+	return mode_name_ok(mode);
+}
+
+bool rtf_env_preempt_from_cmdline(const char *cmdline, char *mode, size_t len)
+{
+	/* the last preempt=MODE before a lone "--" (what follows it goes to init) wins,
+	 * as in the kernel's own parsing */
+	bool found = false;
+	for (const char *p = cmdline; *p;) {
+		while (*p == ' ' || *p == '\t' || *p == '\n')
+			p++;
+		size_t n = strcspn(p, " \t\n");
+		if (n == 2 && !strncmp(p, "--", 2))
+			break;
+		if (n > 8 && !strncmp(p, "preempt=", 8) && n - 8 < len) {
+			char m[16];
+			if (n - 8 < sizeof(m)) {
+				memcpy(m, p + 8, n - 8);
+				m[n - 8] = '\0';
+				if (mode_name_ok(m)) {
+					snprintf(mode, len, "%s", m);
+					found = true;
+				}
+			}
+		}
+		p += n;
+	}
+	return found;
+}
+
+bool rtf_env_preempt_from_config(const char *line, char *mode, size_t len)
+{
+	/* the build's model: exactly one of these is =y (CONFIG_PREEMPT_DYNAMIC,
+	 * _BUILD, _COUNT, _RCU, CONFIG_PREEMPTION are not models) */
+	static const char *const map[][2] = {
+		{ "CONFIG_PREEMPT_NONE=y", "none" },	{ "CONFIG_PREEMPT_VOLUNTARY=y", "voluntary" },
+		{ "CONFIG_PREEMPT=y", "full" },		{ "CONFIG_PREEMPT_LAZY=y", "lazy" },
+		{ "CONFIG_PREEMPT_RT=y", "rt" },
+	};
+	size_t n = strcspn(line, "\r\n");
+	for (size_t i = 0; i < sizeof(map) / sizeof(map[0]); i++)
+		if (strlen(map[i][0]) == n && !strncmp(line, map[i][0], n)) {
+			snprintf(mode, len, "%s", map[i][1]);
+			return true;
+		}
+	return false;
+}
+
+/* The build's model from /boot/config-RELEASE, else /proc/config.gz (with zlib). */
+static bool preempt_from_build(const char *release, char *mode, size_t len)
+{
+	char path[160], line[256];
+	snprintf(path, sizeof(path), "/boot/config-%s", release);
+	FILE *f = fopen(path, "r");
+	bool found = false;
+	if (f) {
+		while (!found && fgets(line, sizeof(line), f))
+			found = rtf_env_preempt_from_config(line, mode, len);
+		fclose(f);
+		if (found)
+			return true;
+	}
+#if RTF_HAVE_ZLIB
+	gzFile z = gzopen("/proc/config.gz", "rb");
+	if (z) {
+		while (!found && gzgets(z, line, (int)sizeof(line)))
+			found = rtf_env_preempt_from_config(line, mode, len);
+		gzclose(z);
+	}
+#endif
+	return found;
+}
+
+/* The model the kernel runs with now, and where that was read. A PREEMPT_DYNAMIC
+ * kernel switches at boot (preempt=) or at run time (debugfs); the others are what
+ * they were built as. */
+static void preempt_mode(struct rtf_env *e, const struct utsname *u)
+{
+	char m[16] = "", line[4096]; /* a whole command line (2048 bytes at most on x86) */
+	const char *from = "unknown";
+	bool dyn = strstr(u->version, "PREEMPT_DYNAMIC") != NULL;
+	if (read_i64("/sys/kernel/realtime") == 1 || strstr(u->version, "PREEMPT_RT")) {
+		snprintf(m, sizeof(m), "rt");
+		from = "kernel version";
+	} else if (dyn && read_line("/sys/kernel/debug/sched/preempt", line, sizeof(line)) &&
+		   rtf_env_preempt_from_debugfs(line, m, sizeof(m))) {
+		from = "debugfs sched/preempt";
+	} else if (dyn && read_line("/proc/cmdline", line, sizeof(line)) &&
+		   rtf_env_preempt_from_cmdline(line, m, sizeof(m))) {
+		from = "kernel command line";
+	} else if (preempt_from_build(u->release, m, sizeof(m))) {
+		from = "kernel config"; /* for a dynamic kernel: its default, not overridden */
+	} else if (!dyn && strstr(u->version, "PREEMPT")) {
+		snprintf(m, sizeof(m), "full");
+		from = "kernel version";
+	} else {
+		snprintf(m, sizeof(m), "unknown");
+	}
+	snprintf(e->preempt_mode, sizeof(e->preempt_mode), "%s", m);
+	snprintf(e->preempt_from, sizeof(e->preempt_from), "%s", from);
+}
+
 void rtf_env_capture(struct rtf_env *e, const cpu_set_t *run_cpus)
 {
 	memset(e, 0, sizeof(*e));
@@ -85,9 +208,12 @@ void rtf_env_capture(struct rtf_env *e, const cpu_set_t *run_cpus)
 			snprintf(e->preempt, sizeof(e->preempt), "PREEMPT");
 		else
 			snprintf(e->preempt, sizeof(e->preempt), "none");
+		preempt_mode(e, &u);
 	} else {
 		snprintf(e->kernel, sizeof(e->kernel), "unknown");
 		snprintf(e->preempt, sizeof(e->preempt), "unknown");
+		snprintf(e->preempt_mode, sizeof(e->preempt_mode), "unknown");
+		snprintf(e->preempt_from, sizeof(e->preempt_from), "unknown");
 	}
 	e->rt_runtime_us = read_i64("/proc/sys/kernel/sched_rt_runtime_us");
 	e->rt_period_us = read_i64("/proc/sys/kernel/sched_rt_period_us");
@@ -229,6 +355,10 @@ void rtf_env_write_members(const struct rtf_env *e, FILE *out)
 	rtf_json_str(out, e->kernel);
 	fprintf(out, ",\"preemption\":");
 	rtf_json_str(out, e->preempt);
+	fprintf(out, ",\"preempt_mode\":");
+	rtf_json_str(out, e->preempt_mode);
+	fprintf(out, ",\"preempt_mode_from\":");
+	rtf_json_str(out, e->preempt_from);
 	fprintf(out, ",\"sched_rt_runtime_us\":%lld,\"sched_rt_period_us\":%lld,\"governor\":",
 		(long long)e->rt_runtime_us, (long long)e->rt_period_us);
 	rtf_json_str(out, e->governor);

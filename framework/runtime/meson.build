@@ -54,11 +54,12 @@ runtime_sources = files('origin.c', 'plugin.c', 'prefault.c', 'run.c', 'run_thre
   'summary_chains.c', 'summary_control.c', 'cpuset.c', 'stream.c', 'recover.c', 'limits.c')
 runtime_lib = static_library('rtf_runtime', runtime_sources,
   include_directories : runtime_room_inc,
-  dependencies : [thread_dep, m_dep, openmp_dep, cyaml_dep, yaml_dep, trace_extra_deps])
+  dependencies : [thread_dep, m_dep, openmp_dep, cyaml_dep, yaml_dep, trace_extra_deps,
+                  zlib_dep])
 runtime_dep = declare_dependency(link_with : runtime_lib,
   include_directories : [runtime_inc],
   dependencies : [config_dep, trace_dep, core_dep, sched_dep, tasks_dep, tcc_dep,
-                  thread_dep, dl_dep, m_dep, openmp_dep])
+                  thread_dep, dl_dep, m_dep, openmp_dep, zlib_dep])
 
 # the Trace Compass data-driven analysis of the rtframe events (README, "Trace events")
 install_data('tracecompass/rtframe-jobs.xml', install_dir : get_option('datadir') / 'rtframe')

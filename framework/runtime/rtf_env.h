@@ -1,6 +1,7 @@
 /* rtf_env.h - the machine a run ran on, checked and kept (summary.json "environment").
  *
- * rtf_env_capture() (before the run) reads the kernel release and preemption model,
+ * rtf_env_capture() (before the run) reads the kernel release and preemption model
+ * (the build's, and the mode a PREEMPT_DYNAMIC kernel runs with),
  * sched_rt_runtime_us/period_us, each run CPU's frequency governor, SMT, isolcpus and
  * nohz_full, and the virtualization; rtf_env_sample_rt() (before, during and after the
  * run, never on a task's thread) adds every other process's real-time threads that may
@@ -30,6 +31,14 @@ struct rtf_env_rt {
 struct rtf_env {
 	char kernel[96];
 	char preempt[32];       /* "PREEMPT_RT", "PREEMPT", "PREEMPT_DYNAMIC", "none", "unknown" */
+	/* the model it runs with: "none" (kernel code runs on to its next preemption
+	 * point, however long, before a woken real-time thread gets the CPU),
+	 * "voluntary" (and at might_sleep points), "full" (anywhere outside locks and
+	 * disabled interrupts), "lazy" (full for real-time threads), "rt" (PREEMPT_RT),
+	 * "unknown"; and where it was read: "debugfs sched/preempt", "kernel command
+	 * line", "kernel config" (/boot/config-RELEASE, /proc/config.gz), "kernel
+	 * version", "unknown" */
+	char preempt_mode[16], preempt_from[32];
 	int64_t rt_runtime_us, rt_period_us; /* -1 unknown; runtime -1 also means unlimited */
 	char governor[64];      /* of the run's CPUs: one name, "mixed: a,b", "none" */
 	int smt;                /* 1 active, 0 not, -1 unknown */
@@ -45,6 +54,13 @@ struct rtf_env {
 };
 
 void rtf_env_capture(struct rtf_env *e, const cpu_set_t *run_cpus);
+/* The preemption model's parsers, each true with mode set when line names one:
+ * debugfs's sched/preempt ("none voluntary (full) lazy"), the kernel command line
+ * (its last preempt=MODE before "--"), a kernel config line (CONFIG_PREEMPT_NONE=y
+ * and the like; "rt" for CONFIG_PREEMPT_RT=y). */
+bool rtf_env_preempt_from_debugfs(const char *line, char *mode, size_t len);
+bool rtf_env_preempt_from_cmdline(const char *cmdline, char *mode, size_t len);
+bool rtf_env_preempt_from_config(const char *line, char *mode, size_t len);
 /* Add real-time threads of other processes (not this one) allowed on the run's CPUs. */
 void rtf_env_sample_rt(struct rtf_env *e);
 /* At the end of the run: the steal time since rtf_env_capture(). */
