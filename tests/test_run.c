@@ -1274,6 +1274,138 @@ RTF_TEST(env_preempt_mode_is_read_from_debugfs_the_command_line_or_the_config)
 		RTF_ASSERT(!rtf_env_preempt_from_config(no[i], m, sizeof(m)));
 }
 
+/* The CPUs a thread may run on, from /proc/PID/task/TID/status; false if gone. */
+static bool thread_cpus(pid_t pid, const char *tid, cpu_set_t *set, char *comm, size_t len)
+{
+	char p[512], line[256];
+	snprintf(p, sizeof(p), "/proc/%d/task/%s/comm", (int)pid, tid);
+	FILE *f = fopen(p, "r");
+	if (!f || !fgets(comm, (int)len, f)) {
+		if (f)
+			fclose(f);
+		return false;
+	}
+	fclose(f);
+	comm[strcspn(comm, "\n")] = '\0';
+	snprintf(p, sizeof(p), "/proc/%d/task/%s/status", (int)pid, tid);
+	if (!(f = fopen(p, "r")))
+		return false;
+	bool ok = false;
+	CPU_ZERO(set);
+	while (!ok && fgets(line, sizeof(line), f)) {
+		if (strncmp(line, "Cpus_allowed_list:", 18) != 0)
+			continue;
+		ok = true;
+		for (char *c = line + 18; *c && *c != '\n';) {
+			while (*c == ' ' || *c == '\t' || *c == ',')
+				c++;
+			char *e;
+			long a = strtol(c, &e, 10), b = a;
+			if (e == c)
+				break;
+			if (*e == '-')
+				b = strtol(e + 1, &e, 10);
+			for (long k = a; k <= b && k < CPU_SETSIZE; k++)
+				CPU_SET((int)k, set);
+			c = e;
+		}
+	}
+	fclose(f);
+	return ok;
+}
+
+/* With every task pinned and a CPU left over, rtframe's own threads (the main
+ * thread, the record stream's writer) run on the others, as cyclictest's
+ * --mainaffinity; the task thread keeps its CPU; summary.json names them. An
+ * unpinned task leaves every thread alone (null). */
+RTF_TEST(cli_own_threads_keep_off_the_pinned_tasks_cpus)
+{
+	cpu_set_t own;
+	RTF_ASSERT(sched_getaffinity(0, sizeof(own), &own) == 0);
+	if (geteuid() != 0 || CPU_COUNT(&own) < 2) {
+		printf("skipped: needs root (SCHED_FIFO) and two CPUs\n");
+		return;
+	}
+	int last = -1;
+	for (int c = 0; c < CPU_SETSIZE; c++)
+		if (CPU_ISSET(c, &own))
+			last = c;
+	char y[512], dir[PATH_MAX];
+	snprintf(y, sizeof(y),
+		 "name: hk\nduration: 2s\nscheduler: fifo\ntasks:\n"
+		 "  - {name: tick, kind: load, period: 10ms, wcet: 1ms, priority: 50, cpu: %d,\n"
+		 "     load: {exec: 100us}}\n", last);
+	const char *cfg = rtf_test_write_tmp("hk.yaml", y);
+	snprintf(dir, sizeof(dir), "%s/hk", rtf_test_tmpdir());
+	pid_t pid = fork();
+	RTF_ASSERT(pid >= 0);
+	if (pid == 0) {
+		int devnull = open("/dev/null", O_WRONLY);
+		dup2(devnull, 1);
+		dup2(devnull, 2);
+		execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--no-trace", "--kernel-trace",
+		      "off", "--quiet", "--out", dir, (char *)NULL);
+		_exit(127);
+	}
+	/* mid-run (the writer exists from the start, the release comes after the
+	 * threads' set-up): look at every thread of the process */
+	for (int i = 0; i < 200 && !exists(dir, "config.yaml"); i++)
+		usleep(50 * 1000);
+	usleep(1000 * 1000);
+	char tp[64];
+	snprintf(tp, sizeof(tp), "/proc/%d/task", (int)pid);
+	DIR *d = opendir(tp);
+	RTF_ASSERT(d != NULL);
+	bool seen_main = false, seen_stream = false, seen_task = false;
+	struct dirent *e;
+	while ((e = readdir(d))) {
+		if (e->d_name[0] == '.')
+			continue;
+		cpu_set_t cs;
+		char comm[32];
+		if (!thread_cpus(pid, e->d_name, &cs, comm, sizeof(comm)))
+			continue;
+		if (strcmp(comm, "tick") == 0) {
+			seen_task = true;
+			RTF_EQ_INT(CPU_COUNT(&cs), 1);
+			RTF_ASSERT(CPU_ISSET(last, &cs));
+		} else if (atoi(e->d_name) == pid || strcmp(comm, "rtf-stream") == 0) {
+			seen_main |= atoi(e->d_name) == pid;
+			seen_stream |= strcmp(comm, "rtf-stream") == 0;
+			if (CPU_ISSET(last, &cs))
+				rtf_test_fail(__FILE__, __LINE__,
+					      "thread %s (%s) may run on the task's CPU %d", e->d_name,
+					      comm, last);
+		}
+	}
+	closedir(d);
+	int st;
+	RTF_EQ_INT(waitpid(pid, &st, 0), pid);
+	RTF_ASSERT(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+	RTF_ASSERT(seen_main && seen_stream && seen_task);
+	struct jm *sum = read_summary(dir), *hk = jm_get(sum, "housekeeping_cpus");
+	RTF_ASSERT(hk && hk->t == JM_ARR);
+	RTF_EQ_INT(hk->n, CPU_COUNT(&own) - 1);
+	for (size_t i = 0; i < hk->n; i++) {
+		int c = (int)hk->items[i].num;
+		RTF_ASSERT(c != last && CPU_ISSET(c, &own));
+	}
+	summary_free(sum);
+	/* a task that may run anywhere: nothing moves */
+	char out[4096];
+	cfg = rtf_test_write_tmp("hk-global.yaml",
+				 "name: hk\nduration: 100ms\nscheduler: fifo\ntasks:\n"
+				 "  - {name: tick, kind: load, period: 10ms, wcet: 1ms, priority: 50,\n"
+				 "     load: {exec: 100us}}\n");
+	snprintf(dir, sizeof(dir), "%s/hk-global", rtf_test_tmpdir());
+	RTF_EQ_INT(rtf_test_cli(out, sizeof(out), "run %s --no-trace --quiet --out %s", cfg, dir),
+		   0);
+	sum = read_summary(dir);
+	hk = jm_get(sum, "housekeeping_cpus");
+	RTF_ASSERT(hk && hk->t == JM_NULL);
+	summary_free(sum);
+}
+
 /* Run mixed-rm for 20 s into tmp/NAME, send sig once it has started, and check the
  * run ended like a ^C: exit 1, summary.json "interrupted", instances.csv complete. */
 static void signal_mid_run(int sig, const char *name)

@@ -23,7 +23,9 @@
  *      runs thread_init, then the plugin's apply ("create, then raise"), reads back
  *      the kernel's view and waits at a gate. Only when every thread applied its
  *      policy is a common t0 chosen; if any failed, no task releases at all.
- *   6. the watchdog (SCHED_FIFO above every task), then the release.
+ *   6. when every task is pinned and CPUs are left over, rtframe's own threads move
+ *      to those (step_housekeeping, summary.json "housekeeping_cpus"); then the
+ *      watchdog (SCHED_FIFO above every task), then the release.
  *   7. the main thread stays SCHED_OTHER: it shows the progress line, turns SIGINT,
  *      SIGTERM, SIGHUP or SIGQUIT into "stop releasing" and wakes sleeping threads for it.
  *   8. join, stop tracing, write kernel/trace.dat and remove the ftrace instance
@@ -418,6 +420,10 @@ struct exec {
 	struct rtf_diag kt_diag;
 	struct rtf_ktrace_stats kst;
 	const char *stopped_in; /* the start-up step a stop signal ended, NULL none */
+	/* housekeeping (step_housekeeping): the CPUs rtframe's own threads were moved
+	 * to, and the main thread's affinity before, restored at the end */
+	bool hk_on;
+	cpu_set_t hk, hk_saved;
 	char session[64];       /* the LTTng session's name, for the live file */
 };
 
@@ -1068,6 +1074,39 @@ static enum exec_next step_threads(struct exec *x)
 	return EXEC_GO;
 }
 
+/* 6a. housekeeping. When every task is pinned to a CPU (as.cpu >= 0: fixed by the
+ * set or by the scheduler's assign) and CPUs of this process's own set are left
+ * over, rtframe's own non-real-time threads are kept on those: the main thread
+ * (progress, stop requests, the environment samples, the results), the record
+ * stream's writer, and the threads the main thread creates from here on (the
+ * watchdog). This is what cyclictest's --mainaffinity does for its main thread:
+ * on a kernel without full preemption (environment.preempt_mode none or
+ * voluntary) a system call of theirs on a task's CPU, a write(2) or an fdatasync,
+ * delays the task's wake-up until it reaches a preemption point, and on any kernel
+ * their wake-ups and cache traffic are on that CPU. Task threads, their OpenMP
+ * teams and libraries' own threads keep their affinity. Best effort: when the
+ * kernel refuses, nothing moves and summary.json says null. The main thread gets
+ * its affinity back in exec_finish (compare and sweep run again from it). */
+static void step_housekeeping(struct exec *x)
+{
+	cpu_set_t own, hk;
+	if (sched_getaffinity(0, sizeof(own), &own) < 0)
+		return;
+	hk = own;
+	for (unsigned i = 0; i < x->r->n; i++) {
+		int c = x->set->tasks[i].as.cpu;
+		if (c < 0 || c >= CPU_SETSIZE)
+			return; /* a task that may run on any CPU: none is free of tasks */
+		CPU_CLR(c, &hk);
+	}
+	if (CPU_COUNT(&hk) == 0 || sched_setaffinity(0, sizeof(hk), &hk) < 0)
+		return;
+	x->hk_saved = own;
+	x->hk = hk;
+	x->hk_on = true;
+	(void)rtf_run_stream_affinity(x->r, &hk); /* a refusal leaves the writer as it was */
+}
+
 /* 6. the watchdog (SCHED_FIFO above every task, else SCHED_OTHER), then the release;
  * called with r->mu held (step_threads), which it releases */
 static void step_release(struct exec *x)
@@ -1431,6 +1470,17 @@ static char *top_extra_json(struct exec *x, const char *kt_why)
 		x->dma_fd >= 0 ? "true" : "false", x->opts->seed, r->t0);
 	/* released: the tasks got their start; false when a stop signal ended the
 	 * start-up in step "interrupted_in" (kinds, records, trace, prefault, threads) */
+	fputs(",\"housekeeping_cpus\":", tx);
+	if (x->hk_on) {
+		for (int c = 0, first = 1; c < CPU_SETSIZE; c++)
+			if (CPU_ISSET(c, &x->hk)) {
+				fprintf(tx, first ? "[%d" : ",%d", c);
+				first = 0;
+			}
+		fputc(']', tx);
+	} else {
+		fputs("null", tx);
+	}
 	fprintf(tx, ",\"released\":%s,\"interrupted_in\":", r->go == 1 ? "true" : "false");
 	rtf_json_str_or_null(tx, x->stopped_in);
 	bool rec = x->res->kernel_traced;
@@ -1728,6 +1778,8 @@ static int exec_finish(struct exec *x, enum exec_next how)
 	}
 	if (x->dma_fd >= 0)
 		close(x->dma_fd);
+	if (x->hk_on)
+		(void)sched_setaffinity(0, sizeof(x->hk_saved), &x->hk_saved);
 	if (x->locked)
 		munlockall();
 	rtf_rundir_close(&x->rd);
@@ -1780,6 +1832,7 @@ int rtf_run_execute(struct rtf_taskset *set, const struct rtf_run_opts *opts,
 	if (next == EXEC_GO)
 		next = step_threads(&x);
 	if (next == EXEC_GO) {
+		step_housekeeping(&x);
 		step_release(&x);
 		step_wait(&x);
 		next = EXEC_TRACE;

@@ -198,6 +198,9 @@ struct run {
 int rtf_run_stream_open(struct run *r, int dir_fd);
 int rtf_run_stream_start(struct run *r);
 int rtf_run_stream_stop(struct run *r);
+/* Moves the writer thread to cpus (housekeeping, run.c); 0 or -errno, 0 when there
+ * is no writer. */
+int rtf_run_stream_affinity(struct run *r, const cpu_set_t *cpus);
 /* The writer's flush policy (stream.c), a pure function so that it can be tested:
  * after a pass at now_ns, true when appended bytes are not yet durable (*dirty) and
  * the last fdatasync (or the file's creation) was RTF_RUN_STREAM_SYNC_NS or more

@@ -280,6 +280,14 @@ int rtf_run_stream_start(struct run *r)
 	return rc;
 }
 
+int rtf_run_stream_affinity(struct run *r, const cpu_set_t *cpus)
+{
+	struct run_stream *s = r->stream;
+	if (!s || !s->created)
+		return 0;
+	return -pthread_setaffinity_np(s->th, sizeof(*cpus), cpus);
+}
+
 uint64_t rtf__run_stream_syncs(struct run *r, int64_t *first_after_open_ns)
 {
 	struct run_stream *s = r->stream;
