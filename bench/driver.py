@@ -119,8 +119,8 @@ def ratio_verdict(r, ref, conf=0.90, what="ratio"):
         return "per-pair %s median %.2f over %d pair(s), too few for an interval" % (
             what, m, len(r)), m
     lo, hi, cover = ci
-    verdict = ("below %g" % ref if hi < ref else "above %g" % ref if lo > ref
-               else "spans %g: within run-to-run noise" % ref)
+    verdict = ("below %.1f" % ref if hi < ref else "above %.1f" % ref if lo > ref
+               else "spans %.1f: within run-to-run noise" % ref)
     return "per-pair %s median %.2f, %.0f %% CI %.2f..%.2f over %d pairs: %s" % (
         what, m, 100 * cover, lo, hi, len(r), verdict), m
 
