@@ -1468,8 +1468,7 @@ static char *top_extra_json(struct exec *x, const char *kt_why)
 		"\"seed\":%" PRIu64 ",\"t0_monotonic_ns\":%" PRId64,
 		r->ctx.best_effort ? "true" : "false", x->locked ? "true" : "false",
 		x->dma_fd >= 0 ? "true" : "false", x->opts->seed, r->t0);
-	/* released: the tasks got their start; false when a stop signal ended the
-	 * start-up in step "interrupted_in" (kinds, records, trace, prefault, threads) */
+	/* the CPUs rtframe's own threads were kept on (step_housekeeping), or null */
 	fputs(",\"housekeeping_cpus\":", tx);
 	if (x->hk_on) {
 		for (int c = 0, first = 1; c < CPU_SETSIZE; c++)
@@ -1481,6 +1480,8 @@ static char *top_extra_json(struct exec *x, const char *kt_why)
 	} else {
 		fputs("null", tx);
 	}
+	/* released: the tasks got their start; false when a stop signal ended the
+	 * start-up in step "interrupted_in" (kinds, records, trace, prefault, threads) */
 	fprintf(tx, ",\"released\":%s,\"interrupted_in\":", r->go == 1 ? "true" : "false");
 	rtf_json_str_or_null(tx, x->stopped_in);
 	bool rec = x->res->kernel_traced;
