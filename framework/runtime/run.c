@@ -256,6 +256,18 @@ static int write_config(struct rtf_rundir *rd, const struct rtf_taskset *set,
 	return rtf_rundir_commit(rd, f, "config.yaml", diag);
 }
 
+/* A CPU set as a JSON array of CPU numbers, "[0,2]"; "[]" for NULL. */
+static void json_cpu_list(FILE *m, const cpu_set_t *cpus)
+{
+	fputc('[', m);
+	for (int c = 0, first = 1; cpus && c < CPU_SETSIZE; c++)
+		if (CPU_ISSET(c, cpus)) {
+			fprintf(m, first ? "%d" : ",%d", c);
+			first = 0;
+		}
+	fputc(']', m);
+}
+
 /* ",\"assigned\":{...},\"kernel\":{...}": what the task was given, known from its
  * release on (also in the live file, for rtframe recover) */
 static void task_sched_json(FILE *m, struct run_task *rt)
@@ -272,16 +284,12 @@ static void task_sched_json(FILE *m, struct run_task *rt)
 		fprintf(m,
 			",\"kernel\":{\"policy\":\"%s\",\"policy_id\":%u,\"priority\":%u,\"nice\":%d,"
 			"\"runtime_ns\":%" PRIu64 ",\"deadline_ns\":%" PRIu64 ",\"period_ns\":%" PRIu64
-			",\"flags\":%" PRIu64 ",\"cpus\":[",
+			",\"flags\":%" PRIu64 ",\"cpus\":",
 			rtf_sched_policy_name((int)k->sched_policy), k->sched_policy,
 			k->sched_priority, k->sched_nice, k->sched_runtime, k->sched_deadline,
 			k->sched_period, k->sched_flags);
-		for (int c = 0, first = 1; rt->cpus_rc == 0 && c < CPU_SETSIZE; c++)
-			if (CPU_ISSET(c, &rt->cpus)) {
-				fprintf(m, first ? "%d" : ",%d", c);
-				first = 0;
-			}
-		fputs("]}", m);
+		json_cpu_list(m, rt->cpus_rc == 0 ? &rt->cpus : NULL);
+		fputc('}', m);
 	} else {
 		fputs(",\"kernel\":null", m);
 	}
@@ -1470,16 +1478,10 @@ static char *top_extra_json(struct exec *x, const char *kt_why)
 		x->dma_fd >= 0 ? "true" : "false", x->opts->seed, r->t0);
 	/* the CPUs rtframe's own threads were kept on (step_housekeeping), or null */
 	fputs(",\"housekeeping_cpus\":", tx);
-	if (x->hk_on) {
-		for (int c = 0, first = 1; c < CPU_SETSIZE; c++)
-			if (CPU_ISSET(c, &x->hk)) {
-				fprintf(tx, first ? "[%d" : ",%d", c);
-				first = 0;
-			}
-		fputc(']', tx);
-	} else {
+	if (x->hk_on)
+		json_cpu_list(tx, &x->hk);
+	else
 		fputs("null", tx);
-	}
 	/* released: the tasks got their start; false when a stop signal ended the
 	 * start-up in step "interrupted_in" (kinds, records, trace, prefault, threads) */
 	fprintf(tx, ",\"released\":%s,\"interrupted_in\":", r->go == 1 ? "true" : "false");
@@ -1555,14 +1557,9 @@ static char *domains_json(struct exec *x)
 			fputs(first ? "{\"task\":" : ",{\"task\":", m);
 			first = 0;
 			rtf_json_str(m, rt->task->name);
-			fputs(",\"affinity\":[", m);
-			for (int c = 0, f2 = 1; rt->created && rt->cpus_rc == 0 && c < CPU_SETSIZE;
-			     c++)
-				if (CPU_ISSET(c, &rt->cpus)) {
-					fprintf(m, f2 ? "%d" : ",%d", c);
-					f2 = 0;
-				}
-			fputs("]}", m);
+			fputs(",\"affinity\":", m);
+			json_cpu_list(m, rt->created && rt->cpus_rc == 0 ? &rt->cpus : NULL);
+			fputc('}', m);
 		}
 		fputs("]}", m);
 	}
