@@ -99,15 +99,13 @@ bool rtf_env_preempt_from_cmdline(const char *cmdline, char *mode, size_t len)
 		size_t n = strcspn(p, " \t\n");
 		if (n == 2 && !strncmp(p, "--", 2))
 			break;
-		if (n > 8 && !strncmp(p, "preempt=", 8) && n - 8 < len) {
-			char m[16];
-			if (n - 8 < sizeof(m)) {
-				memcpy(m, p + 8, n - 8);
-				m[n - 8] = '\0';
-				if (mode_name_ok(m)) {
-					snprintf(mode, len, "%s", m);
-					found = true;
-				}
+		char m[16];
+		if (n > 8 && n - 8 < sizeof(m) && !strncmp(p, "preempt=", 8)) {
+			memcpy(m, p + 8, n - 8);
+			m[n - 8] = '\0';
+			if (mode_name_ok(m)) {
+				snprintf(mode, len, "%s", m);
+				found = true;
 			}
 		}
 		p += n;
