@@ -471,10 +471,10 @@ static int bench_kernel_added(bool quick)
 	}
 	sp.sched_priority = 0;
 	sched_setscheduler(0, SCHED_OTHER, &sp);
-	rtf_ktrace_destroy(kt); /* nothing written: the recording is not the point */
-	close(on_fd);
+	close(on_fd); /* first: an open file of the instance keeps it from being removed */
 	close(mk_fd);
 	close(ss_fd);
+	rtf_ktrace_destroy(kt); /* nothing written: the recording is not the point */
 	int64_t r50[AM_N], r99[AM_N], f50[AM_N], f99[AM_N];
 	for (int m = 0; m < AM_N; m++) {
 		r50[m] = pct_i64(rel[m], n[m], 50);

@@ -375,6 +375,57 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	RTF_ASSERT(!instance_exists(inst));
 }
 
+/* tracefs file rel (through a private mount), its first len - 1 bytes into buf */
+static void tracefs_read(const char *rel, char *buf, size_t len)
+{
+	char mnt[600], p[800];
+	snprintf(mnt, sizeof(mnt), "%s/tfs", rtf_test_tmpdir());
+	mkdir(mnt, 0755);
+	RTF_EQ_INT(mount("nodev", mnt, "tracefs", 0, NULL), 0);
+	snprintf(p, sizeof(p), "%s/%s", mnt, rel);
+	size_t n = 0;
+	char *s = rtf_test_slurp(p, &n);
+	umount2(mnt, MNT_DETACH);
+	RTF_ASSERT(s);
+	snprintf(buf, len, "%s", s);
+	free(s);
+}
+
+/* The instance is made without the global option record-cmd (ktrace.c,
+ * create_instance), so the kernel does not copy the name of every task it records
+ * into its saved_cmdlines on the release path; the option is as it was after the run,
+ * and trace.dat names the task threads all the same (rtf_ktrace_name_thread). */
+RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
+{
+	char before[8], after[8], dir[600], cmd[1024];
+	tracefs_read("options/record-cmd", before, sizeof(before));
+	static const char yaml[] = "name: why-cmd\n"
+				   "duration: 300ms\n"
+				   "scheduler: rm\n"
+				   "cpus: [0]\n"
+				   "tasks:\n"
+				   "  - {name: rtfcmdprobe7, kind: load, period: 10ms, wcet: 2ms,\n"
+				   "     load: {exec: 1ms}}\n";
+	RTF_EQ_INT(run_set("why-cmd", yaml, NULL, dir, sizeof(dir)), 0);
+	char *s = summary_of(dir);
+	RTF_HAS_STR(s, "\"kernel_trace\":{\"mode\":\"auto\",\"recorded\":true");
+	free(s);
+	tracefs_read("options/record-cmd", after, sizeof(after));
+	RTF_EQ_STR(after, before);
+	static char cmdlines[1 << 16];
+	tracefs_read("saved_cmdlines", cmdlines, sizeof(cmdlines));
+	RTF_ASSERT(!strstr(cmdlines, "rtfcmdprobe7"));
+	/* every job's marker is listed under the task thread's name */
+	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
+		 "grep 'rtframe job 0 ' | grep -vc 'rtfcmdprobe7-'", dir);
+	rtf_test_run(cmd, out, sizeof(out));
+	RTF_EQ_INT(atoi(out), 0);
+	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
+		 "grep -c 'rtfcmdprobe7-.*rtframe job 0 '", dir);
+	rtf_test_run(cmd, out, sizeof(out));
+	RTF_CMP_INT(atoi(out), >=, 25);
+}
+
 /* A dropped job (on_overrun: skip) never runs: it has a "skip" marker instead of a
  * "job" marker, one per job summary.json counts as skipped. */
 RTF_TEST(skipped_jobs_get_a_skip_marker)

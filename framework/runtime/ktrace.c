@@ -2,7 +2,8 @@
  * and the trace written in trace-cmd's trace.dat format (version 6, trace-cmd.dat.v6(5)).
  *
  * Guarantees (see rtf_ktrace.h): only the instance "rtframe-PID" is touched, never the
- * global buffer; it is removed by rtf_ktrace_destroy() or, from a signal handler or
+ * global buffer (one global option, record-cmd, is off while the instance is made and
+ * back on right after, create_instance); it is removed by rtf_ktrace_destroy() or, from a signal handler or
  * atexit, by rtf_ktrace_emergency_cleanup(); tracefs is unmounted again when this file
  * mounted it (and nobody else uses it). The file is written to a temporary file next
  * to PATH and renamed only when complete (rtf__outfile). Markers are one write(2) of a line formatted on the stack.
@@ -94,12 +95,42 @@ struct rtf_ktrace {
 	int marker_fd;
 	int ncpus;
 	cpu_set_t cpus;
+	FILE *comm_f;              /* "TID COMM" lines for trace.dat (comm_stream) */
+	char *comm_buf;
+	size_t comm_len;
 };
+
+static FILE *comm_stream(struct rtf_ktrace *kt)
+{
+	if (!kt->comm_f)
+		kt->comm_f = open_memstream(&kt->comm_buf, &kt->comm_len);
+	return kt->comm_f;
+}
+
+void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm)
+{
+	FILE *f = kt && tid > 0 && comm && comm[0] ? comm_stream(kt) : NULL;
+	if (f) /* as the kernel keeps it: 15 characters */
+		fprintf(f, "%d %.15s\n", (int)tid, comm);
+}
 
 /* For rtf_ktrace_emergency_cleanup(): the live instance's directory. */
 static char live_dir[PATH_MAX];
 static volatile sig_atomic_t live;
 static volatile int live_marker_fd = -1;
+/* options/record-cmd while create_instance() has it off (cmd_restore set) */
+static char record_cmd_path[PATH_MAX];
+static volatile sig_atomic_t cmd_restore;
+
+static void write_flag(const char *path, const char *v) /* async-signal-safe */
+{
+	int fd = open(path, O_WRONLY | O_CLOEXEC);
+	if (fd >= 0) {
+		ssize_t w = write(fd, v, 1);
+		(void)w;
+		close(fd);
+	}
+}
 
 static void mark(struct rtf_ktrace *kt, struct mbuf *m)
 {
@@ -172,6 +203,10 @@ const char *rtf_ktrace_dir(const struct rtf_ktrace *kt)
 
 void rtf_ktrace_emergency_cleanup(void)
 {
+	if (cmd_restore) { /* a signal inside create_instance() */
+		cmd_restore = 0;
+		write_flag(record_cmd_path, "1");
+	}
 	if (!live)
 		return;
 	live = 0;
@@ -185,12 +220,7 @@ void rtf_ktrace_emergency_cleanup(void)
 	if (n + 12 < sizeof(p)) {
 		memcpy(p, live_dir, n);
 		memcpy(p + n, "/tracing_on", 12);
-		int fd = open(p, O_WRONLY | O_CLOEXEC);
-		if (fd >= 0) {
-			ssize_t w = write(fd, "0", 1);
-			(void)w;
-			close(fd);
-		}
+		write_flag(p, "0");
 	}
 	rmdir(live_dir);
 }
@@ -254,6 +284,41 @@ int rtf_ktrace_sweep_dead(FILE *msg)
 	return sweep_stale(tdir, msg);
 }
 
+/* The instance, made while the global option record-cmd is off; the option is put
+ * back as soon as it exists. An instance takes its options from the global ones when
+ * it is made, and record-cmd is a top-level option that an instance cannot set itself.
+ * Made with it on, every event the instance records would have the kernel copy the
+ * command names of the tasks on the next sched_switch and wake-up into the global
+ * saved_cmdlines table: cold cache lines on the release path of every job, about half
+ * of what the kernel trace adds to a job's release on this kind of VM (bench step 3).
+ * The names are in sched_switch's and sched_waking's own fields anyway, and
+ * rtf_ktrace_finish() adds the run's threads to trace.dat's table. The option is
+ * touched only when it is on, and put back only by the one who turned it off: another
+ * tracer or another run that starts meanwhile finds it off and leaves it alone. */
+static struct tracefs_instance *create_instance(const char *tdir, const char *name)
+{
+	char v[4] = "";
+	snprintf(record_cmd_path, sizeof(record_cmd_path), "%s/options/record-cmd", tdir);
+	int fd = open(record_cmd_path, O_RDONLY | O_CLOEXEC);
+	if (fd >= 0) {
+		ssize_t r = read(fd, v, sizeof(v) - 1);
+		v[r > 0 ? r : 0] = '\0';
+		close(fd);
+	}
+	if (v[0] == '1') {
+		cmd_restore = 1;
+		write_flag(record_cmd_path, "0");
+	}
+	struct tracefs_instance *inst = tracefs_instance_create(name);
+	int e = errno;
+	if (cmd_restore) {
+		write_flag(record_cmd_path, "1");
+		cmd_restore = 0;
+	}
+	errno = e;
+	return inst;
+}
+
 static const char *const events[][2] = {
 	{ "sched", "sched_switch" },      { "sched", "sched_waking" },
 	{ "sched", "sched_wakeup" },      { "sched", "sched_migrate_task" },
@@ -313,7 +378,7 @@ int rtf_ktrace_start(struct rtf_ktrace **out, const cpu_set_t *cpus, size_t buf_
 			tracefs_instance_free(old);
 		}
 	}
-	kt->inst = tracefs_instance_create(kt->name);
+	kt->inst = create_instance(tdir, kt->name);
 	if (!kt->inst) {
 		int e = errno ? errno : EIO;
 		rc = rtf_diag_set(diag, -e, NULL, 0, "cannot create ftrace instance %s: %s",
@@ -416,6 +481,9 @@ void rtf_ktrace_destroy(struct rtf_ktrace *kt)
 	if (!kt)
 		return;
 	remove_instance(kt, false);
+	if (kt->comm_f)
+		fclose(kt->comm_f);
+	free(kt->comm_buf);
 	free(kt);
 }
 
@@ -573,9 +641,11 @@ static uint64_t stat_field(const char *stats, const char *key)
 	return p ? strtoull(p + strlen(key), NULL, 10) : 0;
 }
 
-/* Real-time threads of the machine, as markers (the reader names their policy). */
-static void mark_rt_threads(struct rtf_ktrace *kt)
+/* Real-time threads of the machine, as markers (the reader names their policy), and
+ * "TID COMM" lines of them and of this process's threads to names (NULL: none). */
+static void mark_rt_threads(struct rtf_ktrace *kt, FILE *names)
 {
+	const int self = (int)getpid();
 	/* markers are recorded only from the instance's CPUs: write them from there */
 	cpu_set_t saved;
 	bool moved = sched_getaffinity(0, sizeof(saved), &saved) == 0 &&
@@ -594,10 +664,9 @@ static void mark_rt_threads(struct rtf_ktrace *kt)
 				continue;
 			int tid = atoi(te->d_name);
 			int pol = sched_getscheduler(tid);
-			if (pol != SCHED_FIFO && pol != SCHED_RR && pol != 6 /* SCHED_DEADLINE */)
+			bool rt = pol == SCHED_FIFO || pol == SCHED_RR || pol == 6 /* DEADLINE */;
+			if (!rt && (!names || atoi(e->d_name) != self))
 				continue;
-			struct sched_param sp = { 0 };
-			sched_getparam(tid, &sp);
 			char cp[600], comm[32] = "";
 			snprintf(cp, sizeof(cp), "/proc/%s/task/%s/comm", e->d_name, te->d_name);
 			FILE *f = fopen(cp, "r");
@@ -606,6 +675,12 @@ static void mark_rt_threads(struct rtf_ktrace *kt)
 					comm[strcspn(comm, "\n")] = '\0';
 				fclose(f);
 			}
+			if (names && comm[0])
+				fprintf(names, "%d %s\n", tid, comm);
+			if (!rt)
+				continue;
+			struct sched_param sp = { 0 };
+			sched_getparam(tid, &sp);
 			for (char *c = comm; *c; c++)
 				if (*c == ' ')
 					*c = '_';
@@ -632,7 +707,15 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 		      struct rtf_diag *diag)
 {
 	memset(st, 0, sizeof(*st));
-	mark_rt_threads(kt);
+	/* trace.dat's command names: the kernel's saved_cmdlines (which the instance
+	 * does not add to, create_instance) and the threads named here */
+	mark_rt_threads(kt, comm_stream(kt));
+	if (kt->comm_f) {
+		fclose(kt->comm_f);
+		kt->comm_f = NULL;
+	}
+	const char *names = kt->comm_buf;
+	size_t names_len = names ? kt->comm_len : 0;
 	tracefs_trace_off(kt->inst);
 	const char *tdir = tracefs_tracing_dir();
 	long psz = sysconf(_SC_PAGESIZE);
@@ -662,7 +745,14 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 	put_u32(&o, 0); /* kallsyms: none (no function tracing) */
 	put_u32(&o, 0); /* printk formats: none */
 	snprintf(p, sizeof(p), "%s/saved_cmdlines", tdir);
-	put_file(&o, NULL, p, 0);
+	size_t kn = 0;
+	char *kcmd = slurp(p, &kn);
+	if (!kcmd)
+		kn = 0;
+	put_u64(&o, kn + names_len);
+	put(&o, kcmd, kn);
+	put(&o, names, names_len);
+	free(kcmd);
 	put_u32(&o, (uint32_t)kt->ncpus);
 	put(&o, "flyrecord", 10);
 	long table = ftell(o.f);
@@ -747,6 +837,7 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f) { }
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l) { }
+void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm) { }
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag)
 {

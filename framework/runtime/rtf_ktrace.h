@@ -3,7 +3,9 @@
  * rtf_ktrace_start() (main thread, before the first release) uses tracefs (mounting it
  * when it is not mounted, and unmounting it again at the end), removes instances left
  * by dead rtframe processes, creates its own instance "instances/rtframe-PID" (never the
- * global buffer), limits it to the run's CPUs, sizes its buffers, sets the clock to
+ * global buffer; made while the global option record-cmd is off, which is put back
+ * right after, so the kernel does not copy task names into its saved_cmdlines on every
+ * job's release path), limits it to the run's CPUs, sizes its buffers, sets the clock to
  * CLOCK_MONOTONIC (so kernel timestamps and instance records share one timeline), and
  * enables sched_switch, sched_waking (sched_wakeup only where there is no sched_waking),
  * sched_migrate_task, irq_handler_entry/exit and softirq_entry/exit (those the kernel
@@ -93,7 +95,13 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f);
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l_rel_ns);
-/* Stop recording, note the machine's real-time threads, write the trace. */
+/* A thread's name for trace.dat's table of command names (main thread, before
+ * finish): the instance does not fill the kernel's (see create_instance in ktrace.c),
+ * so the run names its task threads, which are gone when finish looks at /proc. */
+void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm);
+/* Stop recording, note the machine's real-time threads, write the trace; its table of
+ * command names is the kernel's saved_cmdlines, the threads named with
+ * rtf_ktrace_name_thread, this process's threads and the machine's real-time ones. */
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag);
 /* Remove the instance, unmount tracefs when start mounted it, free. NULL: nothing. */
