@@ -1388,24 +1388,35 @@ class Bench:
         """`rtframe simulate` as a user runs it: instances.csv written, and --no-records."""
         conf = self.cfg("sim20.yaml")
         args = []  # 100 s simulated, about 0.8 M jobs: start-up is not what is measured
-        for no_rec, tgt in ((False, 5e6), (True, 20e6)):
+        # the default copies the schedule's repeating hyperperiods (simulate --help);
+        # --no-repeat simulates every instant: the engine's own speed, no target
+        for no_rec, every, tgt in ((False, False, 5e6), (True, False, 20e6),
+                                   (False, True, None), (True, True, None)):
             rates = []
-            jobs = 0
+            jobs, rep = 0, None
             for i in range(1 if self.quick else 3):
-                out = os.path.join(self.work, "sim20-%s-%d" % ("nr" if no_rec else "csv", i))
+                out = os.path.join(self.work, "sim20-%s%s-%d" % (
+                    "nr" if no_rec else "csv", "-every" if every else "", i))
                 r = run([self.rtframe, "simulate", conf, "--out", out, "--force", "--quiet"] +
-                        args + (["--no-records"] if no_rec else []), self.work,
+                        args + (["--no-records"] if no_rec else []) +
+                        (["--no-repeat"] if every else []), self.work,
                         self.tag("simulate"), discard_stdout=True)
                 if r.rc != 0:
                     s.skip("rtframe simulate", "jobs/s", "exit %d: %s" % (r.rc, r.last_err()))
                     return
-                jobs = self.summary(out)["jobs"]
+                sm = self.summary(out)
+                jobs = sm["jobs"]
+                rep = (sm.get("simulation") or {}).get("repeated")
                 rates.append(jobs / r.wall_s)
-            case = "rtframe simulate, 20 tasks (%d jobs), %s" % (
-                jobs, "--no-records (summary only)" if no_rec else "instances.csv written")
+            case = "rtframe simulate, 20 tasks (%d jobs), %s%s" % (
+                jobs, "--no-records (summary only)" if no_rec else "instances.csv written",
+                ", --no-repeat (every instant simulated)" if every else "")
+            note = ("the schedule of the first %g ms repeats: copied %d times" % (
+                rep["period_ns"] / 1e6, rep["copies"]) if rep else "no hyperperiod copied")
             v = med(rates)
-            s.row(case, "jobs/s, whole command", v, "jobs/s", target=">= %g M/s" % (tgt / 1e6),
-                  met=v >= tgt if v is not None else None)
+            s.row(case, "jobs/s, whole command", v, "jobs/s",
+                  target=">= %g M/s" % (tgt / 1e6) if tgt else None,
+                  met=(v >= tgt if v is not None else None) if tgt else None, note=note)
 
     # ------------------------------------------------------------ 7. memory
     def step_memory(self):

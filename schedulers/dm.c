@@ -30,7 +30,8 @@ const struct rtf_sched_ops rtf_sched_dm = {
 	.version = RTF_SCHED_VERSION,
 	.name = "dm",
 	.summary = "deadline monotonic: SCHED_FIFO priorities by relative deadline",
-	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK,
+	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.assign = dm_assign,
 	.apply = dm_apply,
 	.sim_key = rtf_sim_key_rank,

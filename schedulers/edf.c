@@ -235,7 +235,7 @@ const struct rtf_sched_ops rtf_sched_edf = {
 	.version = RTF_SCHED_VERSION,
 	.name = "edf",
 	.summary = "earliest deadline first: SCHED_DEADLINE runtime=wcet, deadline, period",
-	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET,
+	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET | RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.wcet_reason = "the SCHED_DEADLINE runtime",
 	.assign = edf_assign,
 	.admit_ctx = edf_admit,

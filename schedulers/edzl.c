@@ -75,7 +75,8 @@ const struct rtf_sched_ops rtf_sched_edzl = {
 	.version = RTF_SCHED_VERSION,
 	.name = "edzl",
 	.summary = "EDF until zero laxity (simulation only: simulate, check, experiment)",
-	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET | RTF_SCHED_ZERO_LAXITY,
+	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET | RTF_SCHED_ZERO_LAXITY |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.wcet_reason = "laxity is computed from it",
 	.assign = edzl_assign,
 	.apply = NULL,

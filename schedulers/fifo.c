@@ -43,7 +43,8 @@ const struct rtf_sched_ops rtf_sched_fifo = {
 	.version = RTF_SCHED_VERSION,
 	.name = "fifo",
 	.summary = "SCHED_FIFO with each task's explicit `priority:` (1..99)",
-	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_TAKES_PRIORITY | RTF_SCHED_KEY_PER_TASK,
+	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_TAKES_PRIORITY | RTF_SCHED_KEY_PER_TASK |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.assign = fifo_assign,
 	.apply = fifo_apply,
 	.sim_key = rtf_sim_key_rank,

@@ -64,7 +64,8 @@ const struct rtf_sched_ops rtf_sched_gfp = {
 	.version = RTF_SCHED_VERSION,
 	.name = "gfp",
 	.summary = "global fixed priorities (gfp = gfp:rm, gfp:dm): SCHED_FIFO, no pinning",
-	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK,
+	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.configure = gfp_configure,
 	.assign = gfp_assign,
 	.apply = gfp_apply,

@@ -104,7 +104,8 @@ const struct rtf_sched_ops rtf_sched_pedf = {
 	.name = "pedf",
 	.summary = "partitioned EDF: first-fit/best-fit/worst-fit placement, SCHED_DEADLINE "
 		   "in one exclusive cpuset per CPU",
-	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET | RTF_SCHED_CPU_DOMAINS,
+	.flags = RTF_SCHED_DYNAMIC_EDF | RTF_SCHED_NEEDS_WCET | RTF_SCHED_CPU_DOMAINS |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.wcet_reason = "tasks are placed by utilization",
 	.assign = pedf_assign,
 	.admit_ctx = pedf_admit,

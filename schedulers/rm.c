@@ -37,7 +37,8 @@ const struct rtf_sched_ops rtf_sched_rm = {
 	.version = RTF_SCHED_VERSION,
 	.name = "rm",
 	.summary = "rate monotonic: SCHED_FIFO priorities by period (shorter = higher)",
-	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK,
+	.flags = RTF_SCHED_FIXED_PRIORITY | RTF_SCHED_KEY_PER_TASK |
+		 RTF_SCHED_SIM_SHIFT_INVARIANT,
 	.assign = rm_assign,
 	.apply = rm_apply,
 	.sim_key = rtf_sim_key_rank,

@@ -405,6 +405,88 @@ RTF_TEST(compact_records_hold_the_same_values)
 	RTF_EQ_INT(widened, 1);
 }
 
+/* Repetition (rtf_sim.h): copying a hyperperiod that ends idle gives exactly the
+ * records and counts of simulating every instant (opts.no_repeat), under every
+ * policy that says its schedule only shifts with the releases, on one and two CPUs,
+ * with skipped releases and a phase below its period, with full and compact records
+ * by task and full records in completion order; and it does repeat where it can (the
+ * copies are counted), and not where the set never idles at a hyperperiod's end. */
+RTF_TEST(repeated_hyperperiods_give_the_records_of_every_instant)
+{
+	static const char *const scheds[] = { "rm", "dm", "edf", "llf", "edzl", "gfp", "pedf" };
+	int cases = 0, repeated = 0, not_repeated = 0;
+	for (size_t k = 0; k < sizeof(scheds) / sizeof(scheds[0]); k++)
+		for (unsigned shape = 0; shape < 4; shape++)
+			for (unsigned mode = 0; mode < 3; mode++) {
+				if (shape == 3 && strcmp(scheds[k], "pedf") == 0)
+					continue; /* partitioning refuses an overloaded CPU */
+				struct fx f;
+				/* shape 0: U 0.9 on one CPU; 1: two CPUs, U 1.5; 2: a phase of 1 ms
+				 * (T 4) and a skipping task; 3: overloaded (U 1.25), never idle */
+				double C[] = { 1, 2, 3, 2 }, T[] = { 4, 8, 10, 20 };
+				double C3[] = { 2, 3 }, T3[] = { 4, 4 };
+				const unsigned ncpu = shape == 1 ? 2 : 1;
+				if (shape == 3)
+					fx_build(&f, 2, C3, T3, NULL, 1, 400);
+				else
+					fx_build(&f, 4, C, T, NULL, ncpu, 401);
+				if (shape == 1)
+					f.tasks[2].wcet_ns = 6 * MS;
+				if (shape == 2) {
+					f.tasks[0].offset_ns = 1 * MS;
+					f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
+				}
+				if (shape == 3)
+					f.tasks[1].on_overrun = RTF_OVERRUN_SKIP;
+				struct rtf_sim_opts o = { .records_by_task = mode < 2, .compact = mode == 1 };
+				struct rtf_sim_opts every = o;
+				every.no_repeat = true;
+				struct rtf_recset ra, rb;
+				struct rtf_sim_result a, b;
+				struct rtf_sim *sa = fx_simulate(&f, scheds[k], &o, &ra, &a);
+				struct rtf_sim *sb = fx_simulate(&f, scheds[k], &every, &rb, &b);
+				RTF_EQ_INT(b.repeat_copies, 0);
+				if (a.repeat_copies) {
+					repeated++;
+					RTF_CMP_INT(a.repeat_ns, >=, 20 * MS); /* a multiple of the lcm */
+					RTF_EQ_INT(a.repeat_ns % (20 * MS), 0);
+				} else {
+					not_repeated++;
+				}
+				RTF_EQ_INT(shape == 3 ? 0 : 1, a.repeat_copies > 0);
+				RTF_EQ_INT(a.jobs, b.jobs);
+				RTF_EQ_INT(a.misses, b.misses);
+				RTF_EQ_INT(a.skipped, b.skipped);
+				RTF_EQ_INT(a.dropped, b.dropped);
+				RTF_EQ_INT(a.preemptions, b.preemptions);
+				RTF_EQ_INT(a.migrations, b.migrations);
+				RTF_EQ_INT(a.events, b.events);
+				RTF_EQ_INT(a.end_ns, b.end_ns);
+				RTF_EQ_INT(a.first_miss_ns, b.first_miss_ns);
+				RTF_EQ_INT(a.records_by_task, b.records_by_task);
+				for (unsigned t = 0; t < a.n_tasks; t++)
+					RTF_EQ_INT(memcmp(&a.task[t], &b.task[t], sizeof(a.task[t])), 0);
+				RTF_EQ_INT(ra.n, rb.n);
+				RTF_CMP_INT(ra.n, >, 100);
+				if (mode == 1)
+					RTF_ASSERT(ra.jrec && rb.jrec);
+				size_t na, nb;
+				char *ca = csv_of(&ra, &na), *cb = csv_of(&rb, &nb);
+				RTF_EQ_INT(na, nb);
+				RTF_EQ_INT(memcmp(ca, cb, na), 0);
+				free(ca);
+				free(cb);
+				cases++;
+				rtf_recset_free(&ra);
+				rtf_recset_free(&rb);
+				rtf_sim_destroy(sa);
+				rtf_sim_destroy(sb);
+			}
+	RTF_EQ_INT(cases, 7 * 4 * 3 - 3);
+	RTF_EQ_INT(repeated, 7 * 3 * 3);
+	RTF_EQ_INT(not_repeated, 6 * 3);
+}
+
 static int key_calls;
 
 static int64_t counting_rank_key(const struct rtf_sim_job *job, int64_t now_ns)
@@ -754,6 +836,40 @@ RTF_TEST(cli_simulate_no_records_counts_the_same)
 	jm_free(&b);
 	free(ja);
 	free(jb);
+}
+
+/* --no-repeat simulates every instant: the same instances.csv byte for byte, and
+ * summary.json's simulation.repeated says what the default copied (null here). */
+RTF_TEST(cli_simulate_repeats_hyperperiods_unless_told_not_to)
+{
+	const char *rf = rtf_test_rtframe(), *tmp = rtf_test_tmpdir();
+	char y[512], p[512];
+	snprintf(y, sizeof(y), "%s/rep.yaml", tmp);
+	FILE *f = fopen(y, "w");
+	RTF_ASSERT(f);
+	fputs("name: rep\nduration: 2s\nscheduler: edf\ntasks:\n"
+	      "  - {name: a, kind: load, period: 4ms, wcet: 1ms, load: {exec: 1ms}}\n"
+	      "  - {name: b, kind: load, period: 10ms, wcet: 3ms, load: {exec: 1ms}}\n"
+	      "  - {name: c, kind: load, period: 25ms, wcet: 9ms, load: {exec: 1ms}}\n", f);
+	RTF_EQ_INT(fclose(f), 0);
+	RTF_EQ_INT(sh("%s simulate %s --out %s/rep1 --quiet", rf, y, tmp), 0);
+	RTF_EQ_INT(sh("%s simulate %s --out %s/rep2 --quiet --no-repeat", rf, y, tmp), 0);
+	snprintf(p, sizeof(p), "%s/rep1/instances.csv", tmp);
+	char *a = slurp(p);
+	snprintf(p, sizeof(p), "%s/rep2/instances.csv", tmp);
+	char *b = slurp(p);
+	RTF_EQ_STR(a, b);
+	RTF_CMP_INT(strlen(a), >, 500 * 20);
+	free(a);
+	free(b);
+	snprintf(p, sizeof(p), "%s/rep1/summary.json", tmp);
+	a = slurp(p);
+	RTF_HAS_STR(a, "\"repeated\":{\"period_ns\":100000000,\"copies\":19}");
+	free(a);
+	snprintf(p, sizeof(p), "%s/rep2/summary.json", tmp);
+	b = slurp(p);
+	RTF_HAS_STR(b, "\"repeated\":null");
+	free(b);
 }
 
 RTF_TEST(cli_simulate_writes_a_run_directory)

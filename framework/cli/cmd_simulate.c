@@ -40,7 +40,7 @@ static const char help[] =
 	"    rtframe simulate CONFIG [--scheduler NAME[:ARG]] [--duration D]\n"
 	"                     [--etm wcet|uniform|trace:RUN] [--seed N] [--out DIR]\n"
 	"                     [--force] [--set KEY=VALUE]... [--plugin FILE.so]...\n"
-	"                     [--prio-range LO-HI] [--no-records] [--quiet]\n"
+	"                     [--prio-range LO-HI] [--no-records] [--no-repeat] [--quiet]\n"
 	"\n"
 	"DESCRIPTION\n"
 	"    A preemptive discrete-event simulation of the YAML task set CONFIG on its\n"
@@ -72,7 +72,8 @@ static const char help[] =
 	"                     start = first dispatch, exec = the job's execution time\n"
 	"      summary.json   mode \"simulate\", real_time false, per task the usual\n"
 	"                     counts and distributions plus \"preemptions\" and\n"
-	"                     \"migrations\"; top level \"simulation\": etm, seed, events\n"
+	"                     \"migrations\"; top level \"simulation\": etm, seed, events,\n"
+	"                     repeated ({\"period_ns\": B, \"copies\": N} or null)\n"
 	"\n"
 	"    Execution-time models (--etm):\n"
 	"      wcet           every job runs its task's wcet (default)\n"
@@ -83,7 +84,18 @@ static const char help[] =
 	"                     behaviour replayed under another policy or load\n"
 	"    Random draws come from one splitmix64 stream per task, seeded by --seed and\n"
 	"    the task's name: the same seed gives the same simulation, on any machine.\n"
+	"\n"	"    A periodic schedule repeats: with --etm wcet, every offset below its\n"
+	"    period and a policy whose schedule only shifts when all releases do (all\n"
+	"    but pd2 and plugins that do not say so), the state at a multiple B of the\n"
+	"    hyperperiod (the least common multiple of the periods) at which every CPU\n"
+	"    is idle with nothing pending is the state at 0, so the schedule of [0, B)\n"
+	"    repeats until releases stop (Leung & Merrill 1980). The simulator then\n"
+	"    copies [0, B)'s jobs and counts, shifted, for every whole B before the\n"
+	"    duration and simulates only the rest; the files are byte for byte those\n"
+	"    of simulating every instant (--no-repeat), and summary.json's\n"
+	"    simulation.repeated says what was copied.\n"
 	"\n"
+
 	"OPTIONS\n"
 	"    --scheduler NAME[:ARG]  use this scheduler instead of the file's\n"
 	"    --duration D            releases during D (e.g. 10s) instead of the file's\n"
@@ -100,6 +112,8 @@ static const char help[] =
 	"                            simulations); the summary has every count, its\n"
 	"                            exec/response/latency and srts are null and its\n"
 	"                            utilization_measured 0\n"
+	"    --no-repeat             simulate every instant, also where the schedule\n"
+	"                            is known to repeat (see DESCRIPTION)\n"
 	"    --quiet                 no console summary\n"
 	"    -h, --help              show this text\n"
 	"\n"
@@ -236,7 +250,7 @@ static int simulate_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 {
 	struct sim_cli o = { .etm_spec = "wcet", .seed = 1, .prio_lo = RTF_PRIO_MIN_DEFAULT,
 			     .prio_hi = RTF_PRIO_MAX_DEFAULT };
-	bool force = false, quiet = false, no_records = false;
+	bool force = false, quiet = false, no_records = false, no_repeat = false;
 	int rc = RTF_EXIT_USAGE;
 	struct rtf_diag diag = { .msg = "" };
 	struct rtf_taskset *set = NULL;
@@ -249,6 +263,7 @@ static int simulate_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 		{ "--force", false, .flag = &force },
 		{ "--quiet", false, .flag = &quiet },
 		{ "--no-records", false, .flag = &no_records },
+		{ "--no-repeat", false, .flag = &no_repeat },
 		{ "--duration", true, .fn = opt_duration },
 		{ "--etm", true, .str = &o.etm_spec },
 		{ "--seed", true, .fn = opt_seed },
@@ -299,7 +314,7 @@ static int simulate_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 		goto out;
 	}
 	struct rtf_sim_opts so = { .duration_ns = set->duration_ns, .seed = seed, .etm = etm,
-				   .trace = trace_path ? &trace : NULL };
+				   .trace = trace_path ? &trace : NULL, .no_repeat = no_repeat };
 	sr.no_records = no_records;
 	struct early_dir early = { .rd = &rd, .out = out, .force = force, .set = set };
 	bool early_on = parent_exists(out) &&

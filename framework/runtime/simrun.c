@@ -172,12 +172,16 @@ int rtf_simrun_exec(struct rtf_simrun *sr, const struct rtf_taskset *set,
 			return -ENOMEM;
 		}
 	}
+	char rep[96] = "null";
+	if (sr->res.repeat_copies)
+		snprintf(rep, sizeof(rep), "{\"period_ns\":%" PRId64 ",\"copies\":%" PRIu64 "}",
+			 sr->res.repeat_ns, sr->res.repeat_copies);
 	snprintf(sr->top, sizeof(sr->top),
 		 ",\"simulation\":{\"etm\":\"%s\",\"seed\":%" PRIu64 ",\"events\":%" PRIu64
 		 ",\"preemptions\":%" PRIu64 ",\"migrations\":%" PRIu64
-		 ",\"wall_s\":%.6f},\"seed\":%" PRIu64,
+		 ",\"repeated\":%s,\"wall_s\":%.6f},\"seed\":%" PRIu64,
 		 rtf_etm_name(so->etm), so->seed, sr->res.events, sr->res.preemptions,
-		 sr->res.migrations, sr->wall_s, so->seed);
+		 sr->res.migrations, rep, sr->wall_s, so->seed);
 	sr->meta = (struct rtf_summary_meta){
 		.mode = "simulate",
 		.scheduler = set->scheduler,

@@ -35,6 +35,17 @@
  * or displaces the running job with the largest key. Promoted jobs never displace
  * each other; a CPU that frees up goes to the earliest deadline among them. A running job's laxity does not change, so only waiting jobs get promoted.
  *
+ * Repetition: under a scheduler whose schedule only shifts when every release does
+ * (RTF_SCHED_SIM_SHIFT_INVARIANT), with execution times that do not vary
+ * (--etm wcet), no scheduler hooks, no stop option and no horizon, and every offset
+ * smaller than its period, the state at a multiple B of the hyperperiod H (the least
+ * common multiple of the periods) at which every CPU is idle and no job is pending
+ * is the state at 0 shifted by B: the schedule of [0, B) repeats on [B, 2B), ...
+ * (Leung & Merrill 1980). The engine then copies [0, B)'s records and counts, shifted,
+ * for every whole B before the duration, and simulates only what is left (the end of
+ * the run, where releases stop). The records and counts are those of simulating
+ * every instant (tests compare both); opts.no_repeat simulates every instant.
+ *
  * Pfair (RTF_SCHED_SIM_PFAIR, pd2) is simulated quantum by quantum instead, by
  * sim_pfair.c (see there). Neither rule exists in the body simulator (sim_locks.c),
  * so a set that needs it (rtf_sim_needs_phases) is refused under such a policy.
@@ -105,6 +116,8 @@ struct rtf_sim_opts {
 	                         * value not fit one (a response of 2^32 ns or more,
 	                         * say), all go to rs->rec. Else ignored (rs->jrec stays
 	                         * NULL) */
+	bool no_repeat;         /* simulate every instant, even where the schedule is
+	                         * known to repeat (see "Repetition" above) */
 };
 
 struct rtf_sim_task_stats {
@@ -126,6 +139,9 @@ struct rtf_sim_result {
 	bool records_by_task;   /* the records are in records_by_task order, with record
 	                         * task i the set's task i (the option was honoured) */
 	int64_t first_miss_ns;  /* deadline of the first miss, -1 when none */
+	int64_t repeat_ns;      /* the schedule of [0, repeat_ns) was copied repeat_copies
+	                         * times instead of simulated (0, 0: not) */
+	uint64_t repeat_copies;
 	unsigned n_tasks;
 	const struct rtf_sim_task_stats *task; /* per task of the set; owned by the engine,
 	                                        * valid until its next run or destroy */

@@ -947,6 +947,128 @@ static void compact_by_task(struct rtf_sim *s)
 	s->rs->n = n;
 }
 
+/* ---- repetition (rtf_sim.h) -------------------------------------------------- */
+
+static int64_t gcd64(int64_t a, int64_t b)
+{
+	while (b) {
+		int64_t r = a % b;
+		a = b;
+		b = r;
+	}
+	return a;
+}
+
+/* The hyperperiod when the schedule may repeat (see rtf_sim.h), else 0; so large a
+ * one that two do not fit in the duration counts as none. */
+static int64_t repeat_hyperperiod(const struct rtf_sim *s, const struct rtf_sim_opts *o,
+				  int64_t dur)
+{
+	const struct rtf_sched_ops *ops = s->ops;
+	if (o->no_repeat || o->stop_at_first_miss || o->stop_at_idle || o->horizon_ns > 0 ||
+	    s->etm != RTF_ETM_WCET || !RTF_SCHED_FLAG(ops, RTF_SCHED_SIM_SHIFT_INVARIANT, 5u) ||
+	    RTF_SCHED_HAS(ops, on_release, 1u) || RTF_SCHED_HAS(ops, on_complete, 1u) ||
+	    s->n == 0)
+		return 0;
+	int64_t h = 1;
+	for (unsigned i = 0; i < s->n; i++) {
+		const struct stask *t = &s->tk[i];
+		if (t->off < 0 || t->off >= t->T || dur / t->T >= (int64_t)UINT32_MAX)
+			return 0; /* (compact records hold job indices below 2^32) */
+		int64_t q = t->T / gcd64(h, t->T);
+		if (h > dur / 2 / q)
+			return 0;
+		h *= q;
+	}
+	return h;
+}
+
+/* Every CPU idle and no job released or pending: the state of time 0. */
+static int all_idle(const struct rtf_sim *s)
+{
+	for (unsigned i = 0; i < s->n; i++)
+		if (s->tk[i].state != ST_IDLE || s->tk[i].pending)
+			return 0;
+	return 1;
+}
+
+/* The schedule of [0, b) repeats: copy its records and counts, shifted, w - 1 times,
+ * and move the calendar and the tasks' release indices to w b. */
+static int repeat_schedule(struct rtf_sim *s, int64_t b, int64_t w)
+{
+	const uint64_t copies = (uint64_t)(w - 1);
+	size_t room = 0;
+	if (s->rs && !s->by_task && rtf_recset_reserve(s->rs, s->rs->n * (size_t)w) < 0)
+		return -ENOMEM;
+	const size_t n0 = s->rs ? s->rs->n : 0; /* completion order: [0, n0) is [0, b) */
+	for (unsigned i = 0; i < s->n; i++) {
+		struct stask *t = &s->tk[i];
+		const int64_t per = b / t->T; /* releases of task i in each copy */
+		if (s->rs && s->by_task) {
+			const size_t cnt = t->rec_at - room;
+			for (uint64_t c = 1; c <= copies; c++)
+				for (size_t r = room; r < room + cnt; r++) {
+					if (s->jrec) {
+						struct rtf_jobrec x = s->jrec[r];
+						x.job += (uint32_t)((int64_t)c * per);
+						s->jrec[t->rec_at++] = x;
+					} else {
+						struct rtf_record x = s->rs->rec[r];
+						const int64_t d = (int64_t)c * b;
+						x.job += (int64_t)c * per;
+						x.arrival_ns += d;
+						x.start_ns += d;
+						x.end_ns += d;
+						x.deadline_ns += d;
+						s->rs->rec[t->rec_at++] = x;
+					}
+				}
+			room = t->rec_end;
+		}
+		t->next_k += (int64_t)copies * per;
+		struct rtf_sim_task_stats *st = &s->st[i];
+		st->jobs *= (uint64_t)w;
+		st->misses *= (uint64_t)w;
+		st->skipped *= (uint64_t)w;
+		st->preemptions *= (uint64_t)w;
+		st->migrations *= (uint64_t)w;
+	}
+	if (s->rs && !s->by_task)
+		for (uint64_t c = 1; c <= copies; c++)
+			for (size_t r = 0; r < n0; r++) {
+				struct rtf_record x = s->rs->rec[r];
+				const int64_t d = (int64_t)c * b;
+				x.job += (int64_t)c * (b / s->tk[x.task].T);
+				x.arrival_ns += d;
+				x.start_ns += d;
+				x.end_ns += d;
+				x.deadline_ns += d;
+				s->rs->rec[s->rs->n++] = x;
+			}
+	struct rtf_sim_result *res = s->res;
+	res->jobs *= (uint64_t)w;
+	res->misses *= (uint64_t)w;
+	res->skipped *= (uint64_t)w;
+	res->preemptions *= (uint64_t)w;
+	res->migrations *= (uint64_t)w;
+	res->events *= (uint64_t)w;
+	res->repeat_ns = b;
+	res->repeat_copies = copies;
+	/* the calendar: every group w - 1 copies on, off it if that is past the end */
+	unsigned k = 0;
+	for (unsigned e = 0; e < s->rel.n; e++) {
+		struct hent h = s->rel.a[e];
+		struct rgroup *g = &s->grp[h.idx];
+		g->next_k += (int64_t)copies * (b / g->T);
+		h.key = g->off + g->next_k * g->T;
+		if (h.key < s->dur)
+			s->rel.a[k++] = h;
+	}
+	s->rel.n = k;
+	heap_heapify(&s->rel);
+	return 0;
+}
+
 /* The first task that needs the body simulator, or -1. */
 static int first_phased_task(const struct rtf_taskset *set)
 {
@@ -1034,6 +1156,9 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 	struct stask *const tk = s->tk;
 	int64_t now = 0;
 	int busy = 0;
+	/* repetition (rtf_sim.h): the next multiple of the hyperperiod to look at */
+	const int64_t hyper = repeat_hyperperiod(s, o, dur);
+	int64_t look_at = hyper > 0 ? hyper : INF;
 	for (;;) {
 		/* the next event instant */
 		int64_t t = s->rel.n ? s->rel.a[0].key : INF;
@@ -1054,6 +1179,20 @@ int rtf_sim_exec(struct rtf_sim *s, const struct rtf_taskset *set,
 			for (unsigned i = 0; i < n; i++)
 				if (tk[i].state != ST_IDLE && tk[i].job.deadline_ns < t)
 					t = tk[i].job.deadline_ns;
+		if (t >= look_at) { /* everything before the multiple look_at is done */
+			const int64_t b = look_at, w = dur / b;
+			look_at = INF;
+			if (!all_idle(s))
+				look_at = (t / hyper + 1) * hyper; /* the next one after t */
+			else if (w >= 2 && (rc = repeat_schedule(s, b, w)) < 0)
+				return rc;
+			else if (w >= 2) {
+				now += (w - 1) * b;
+				continue; /* the calendar moved on */
+			}
+			if (look_at != INF && dur / look_at < 2)
+				look_at = INF; /* no whole copy would fit any more */
+		}
 		if (t == INF)
 			break;
 		if (t > horizon) {

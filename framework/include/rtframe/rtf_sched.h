@@ -76,6 +76,13 @@
 					    * now), so it is called once per task and
 					    * not at every release (a static priority
 					    * rank, rtf_sim_key_rank) */
+#define RTF_SCHED_SIM_SHIFT_INVARIANT (1u << 11) /* simulator: releasing every job
+					    * the same time later delays the whole schedule
+					    * by that time (sim_key orders jobs by a static
+					    * rank, an absolute deadline or a laxity, never
+					    * by the clock itself), so a periodic set's
+					    * schedule repeats after a hyperperiod that ends
+					    * with every CPU idle (sim.c copies it) */
 
 /* SCHED_FIFO band used when --prio-range is not given: leaves 1..9 below for
  * helpers and 90..99 above for the system's own threads (e.g. watchdogs). */
