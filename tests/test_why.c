@@ -14,6 +14,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <sched.h>
+#include <dirent.h>
 #include <signal.h>
 #include <stdatomic.h>
 #include <sys/mman.h>
@@ -375,6 +376,25 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	RTF_ASSERT(!instance_exists(inst));
 }
 
+/* Does an ftrace instance of another rtframe process exist? */
+static bool other_rtframe_instance(void)
+{
+	char mnt[600], p[800];
+	snprintf(mnt, sizeof(mnt), "%s/tfs", rtf_test_tmpdir());
+	mkdir(mnt, 0755);
+	RTF_EQ_INT(mount("nodev", mnt, "tracefs", 0, NULL), 0);
+	snprintf(p, sizeof(p), "%s/instances", mnt);
+	DIR *d = opendir(p);
+	bool other = false;
+	struct dirent *e;
+	while (d && (e = readdir(d)))
+		other |= strncmp(e->d_name, "rtframe-", 8) == 0;
+	if (d)
+		closedir(d);
+	umount2(mnt, MNT_DETACH);
+	return other;
+}
+
 /* tracefs file rel (through a private mount), its first len - 1 bytes into buf */
 static void tracefs_read(const char *rel, char *buf, size_t len)
 {
@@ -397,16 +417,19 @@ static void tracefs_read(const char *rel, char *buf, size_t len)
  * and trace.dat names the task threads all the same (rtf_ktrace_name_thread). */
 RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
 {
-	char before[8], after[8], dir[600], cmd[1024];
+	char before[8], after[8], dir[600], cmd[1024], task[16], yaml[512];
 	tracefs_read("options/record-cmd", before, sizeof(before));
-	static const char yaml[] = "name: why-cmd\n"
-				   "duration: 300ms\n"
-				   "scheduler: rm\n"
-				   "cpus: [0]\n"
-				   "tasks:\n"
-				   "  - {name: rtfcmdprobe7, kind: load, period: 10ms, wcet: 2ms,\n"
-				   "     load: {exec: 1ms}}\n";
+	/* a name no earlier run can have left in saved_cmdlines */
+	snprintf(task, sizeof(task), "rtfc%d", (int)getpid());
+	snprintf(yaml, sizeof(yaml),
+		 "name: why-cmd\nduration: 300ms\nscheduler: rm\ncpus: [0]\ntasks:\n"
+		 "  - {name: %s, kind: load, period: 10ms, wcet: 2ms, load: {exec: 1ms}}\n",
+		 task);
+	/* another run recording at the same time (a parallel test) keeps the option as
+	 * it is (ktrace.c), and this run's instance then records names */
+	bool alone = !other_rtframe_instance();
 	RTF_EQ_INT(run_set("why-cmd", yaml, NULL, dir, sizeof(dir)), 0);
+	alone = alone && !other_rtframe_instance();
 	char *s = summary_of(dir);
 	RTF_HAS_STR(s, "\"kernel_trace\":{\"mode\":\"auto\",\"recorded\":true");
 	free(s);
@@ -414,14 +437,15 @@ RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
 	RTF_EQ_STR(after, before);
 	static char cmdlines[1 << 16];
 	tracefs_read("saved_cmdlines", cmdlines, sizeof(cmdlines));
-	RTF_ASSERT(!strstr(cmdlines, "rtfcmdprobe7"));
+	if (alone && strcmp(before, "1\n") == 0)
+		RTF_ASSERT(!strstr(cmdlines, task));
 	/* every job's marker is listed under the task thread's name */
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep 'rtframe job 0 ' | grep -vc 'rtfcmdprobe7-'", dir);
+		 "grep 'rtframe job 0 ' | grep -vc ' %s-'", dir, task);
 	rtf_test_run(cmd, out, sizeof(out));
 	RTF_EQ_INT(atoi(out), 0);
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep -c 'rtfcmdprobe7-.*rtframe job 0 '", dir);
+		 "grep -c ' %s-.*rtframe job 0 '", dir, task);
 	rtf_test_run(cmd, out, sizeof(out));
 	RTF_CMP_INT(atoi(out), >=, 25);
 }

@@ -294,7 +294,29 @@ int rtf_ktrace_sweep_dead(FILE *msg)
  * The names are in sched_switch's and sched_waking's own fields anyway, and
  * rtf_ktrace_finish() adds the run's threads to trace.dat's table. The option is
  * touched only when it is on, and put back only by the one who turned it off: another
- * tracer or another run that starts meanwhile finds it off and leaves it alone. */
+ * tracer or another run that starts meanwhile finds it off and leaves it alone. Nor
+ * is it touched while another rtframe run records: the kernel applies the option to
+ * the enabled events of every instance when it is put back, which would give that
+ * run's instance the names (and their cost) again; this run then pays it instead. */
+static bool other_run_recording(const char *tdir)
+{
+	char p[PATH_MAX];
+	snprintf(p, sizeof(p), "%s/instances", tdir);
+	DIR *d = opendir(p);
+	if (!d)
+		return false;
+	bool other = false;
+	struct dirent *e;
+	while (!other && (e = readdir(d))) {
+		int pid;
+		char tail;
+		other = sscanf(e->d_name, "rtframe-%d%c", &pid, &tail) == 1 && pid > 0 &&
+			pid != (int)getpid() && (kill(pid, 0) == 0 || errno == EPERM);
+	}
+	closedir(d);
+	return other;
+}
+
 static struct tracefs_instance *create_instance(const char *tdir, const char *name)
 {
 	char v[4] = "";
@@ -305,7 +327,7 @@ static struct tracefs_instance *create_instance(const char *tdir, const char *na
 		v[r > 0 ? r : 0] = '\0';
 		close(fd);
 	}
-	if (v[0] == '1') {
+	if (v[0] == '1' && !other_run_recording(tdir)) {
 		cmd_restore = 1;
 		write_flag(record_cmd_path, "0");
 	}
