@@ -361,6 +361,13 @@ static int simulate_main(int argc, char **argv, struct rtf_cli_taskset *ts)
 		 * misses there, as tcc counts them): one answer per run */
 		printf("simulated %s: %" PRIu64 " preemptions, %" PRIu64 " migrations (%s, %.3f s)\n",
 		       d, res->preemptions, res->migrations, ops->name, sr.wall_s);
+		if (res->repeat_copies) {
+			char b[32];
+			rtf_duration_human(res->repeat_ns, b, sizeof(b));
+			printf("the schedule of the first %s repeats: copied %" PRIu64 " times, "
+			       "not simulated again (--no-repeat simulates every instant)\n",
+			       b, res->repeat_copies);
+		}
 	}
 	printf("simulation written to %s\n", rd.path);
 	rc = fflush(stdout) == 0 ? RTF_EXIT_OK : RTF_EXIT_FAIL;
