@@ -448,6 +448,17 @@ RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
 		 "grep -c ' %s-.*rtframe job 0 '", dir, task);
 	rtf_test_run(cmd, out, sizeof(out));
 	RTF_CMP_INT(atoi(out), >=, 25);
+	/* one name per PID: the kernel's table keeps PIDs reused since under their old
+	 * names, and libtraceevent must not read a PID twice (it corrupted memory that
+	 * LeakSanitizer then tripped over) */
+	snprintf(cmd, sizeof(cmd), "trace-cmd dump --cmd-lines %s/kernel/trace.dat 2>&1 | "
+		 "awk 'NR > 1 && NF { print $1 }' | sort | uniq -d | wc -l", dir);
+	rtf_test_run(cmd, out, sizeof(out));
+	RTF_EQ_INT(atoi(out), 0);
+	snprintf(cmd, sizeof(cmd), "trace-cmd dump --cmd-lines %s/kernel/trace.dat 2>&1 | "
+		 "grep -c '^[0-9]* %s$'", dir, task);
+	rtf_test_run(cmd, out, sizeof(out));
+	RTF_EQ_INT(atoi(out), 1);
 }
 
 /* A dropped job (on_overrun: skip) never runs: it has a "skip" marker instead of a

@@ -599,6 +599,73 @@ static void put_file(struct out *o, const char *tag, const char *path, int sz4)
 	free(b);
 }
 
+static int cmp_int(const void *a, const void *b)
+{
+	int x = *(const int *)a, y = *(const int *)b;
+	return (x > y) - (x < y);
+}
+
+/* Lines "PID COMM" of text [p, end) appended to out when PID is not in
+ * skip[0..sorted) (sorted), nor, with own, among the lines kept from this text, which
+ * are appended to skip (room for every line is there). */
+static void put_lines(FILE *out, const char *p, const char *end, int *skip, size_t *n,
+		      size_t sorted, bool own)
+{
+	while (p < end) {
+		const char *nl = memchr(p, '\n', (size_t)(end - p));
+		const char *e = nl ? nl : end;
+		char *q;
+		long pid = strtol(p, &q, 10);
+		int ip = (int)pid;
+		if (q > p && q < e && *q == ' ' && pid > 0 && pid <= INT_MAX &&
+		    !bsearch(&ip, skip, sorted, sizeof(*skip), cmp_int)) {
+			bool dup = false;
+			for (size_t i = sorted; own && i < *n && !dup; i++)
+				dup = skip[i] == ip;
+			if (!dup) {
+				fwrite(p, 1, (size_t)(e - p), out);
+				fputc('\n', out);
+				skip[(*n)++] = ip;
+			}
+		}
+		p = nl ? nl + 1 : end;
+	}
+}
+
+/* trace.dat's table of command names: one line per PID, the run's own names (mine)
+ * first, then the kernel's saved_cmdlines without the PIDs they name. The kernel's
+ * table keeps the names of PIDs long gone (a PID reused since has another name), and
+ * libtraceevent, which why and trace-cmd read the table with, must not get one PID
+ * twice. Returns the table (malloc'd, its length in *len), NULL when out of memory. */
+static char *cmdline_table(const char *kern, size_t kn, const char *mine, size_t mn,
+			   size_t *len)
+{
+	size_t lines = 1;
+	for (size_t i = 0; i < kn; i++)
+		lines += kern[i] == '\n';
+	for (size_t i = 0; i < mn; i++)
+		lines += mine[i] == '\n';
+	int *pids = malloc(lines * sizeof(*pids));
+	char *buf = NULL;
+	FILE *out = pids ? open_memstream(&buf, len) : NULL;
+	if (!out) {
+		free(pids);
+		return NULL;
+	}
+	size_t n = 0;
+	if (mine) /* a few lines: each checked against those kept */
+		put_lines(out, mine, mine + mn, pids, &n, 0, true);
+	qsort(pids, n, sizeof(*pids), cmp_int);
+	if (kern) /* the kernel's own table names a PID once */
+		put_lines(out, kern, kern + kn, pids, &n, n, false);
+	free(pids);
+	if (fclose(out) != 0) {
+		free(buf);
+		return NULL;
+	}
+	return buf;
+}
+
 static int cmp_str(const void *a, const void *b)
 {
 	return strcmp(*(char *const *)a, *(char *const *)b);
@@ -769,11 +836,10 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 	snprintf(p, sizeof(p), "%s/saved_cmdlines", tdir);
 	size_t kn = 0;
 	char *kcmd = slurp(p, &kn);
-	if (!kcmd)
-		kn = 0;
-	put_u64(&o, kn + names_len);
-	put(&o, kcmd, kn);
-	put(&o, names, names_len);
+	char *cmds = cmdline_table(kcmd, kcmd ? kn : 0, names, names_len, &kn);
+	put_u64(&o, cmds ? kn : 0);
+	put(&o, cmds, cmds ? kn : 0);
+	free(cmds);
 	free(kcmd);
 	put_u32(&o, (uint32_t)kt->ncpus);
 	put(&o, "flyrecord", 10);
