@@ -482,6 +482,34 @@ RTF_TEST(repeated_hyperperiods_give_the_records_of_every_instant)
 				rtf_sim_destroy(sa);
 				rtf_sim_destroy(sb);
 			}
+	/* records in completion order into a recset whose own task table comes first
+	 * (the set's task i is its task i + 1): the copies shift job indices by their
+	 * own task's period */
+	{
+		struct fx f;
+		double C[] = { 1, 2, 3, 2 }, T[] = { 4, 8, 10, 20 };
+		fx_build(&f, 4, C, T, NULL, 1, 401);
+		const struct rtf_sched_ops *ops = fx_assign(&f, "rm");
+		struct rtf_sim_opts o = { 0 }, every = { .no_repeat = true };
+		struct rtf_recset ra, rb;
+		struct rtf_sim_result a, b;
+		struct rtf_diag d = { .msg = "" };
+		struct rtf_sim *sim = rtf_sim_create();
+		RTF_ASSERT(sim);
+		rtf_recset_init(&ra);
+		rtf_recset_init(&rb);
+		RTF_EQ_INT(rtf_recset_task(&ra, "other"), 0);
+		RTF_EQ_INT(rtf_recset_task(&rb, "other"), 0);
+		RTF_EQ_INT(rtf_sim_exec(sim, &f.set, ops, &o, &ra, &a, &d), 0);
+		RTF_CMP_INT(a.repeat_copies, >, 0);
+		RTF_EQ_INT(rtf_sim_exec(sim, &f.set, ops, &every, &rb, &b, &d), 0);
+		RTF_EQ_INT(ra.n, rb.n);
+		for (size_t i = 0; i < ra.n; i++)
+			RTF_EQ_INT(memcmp(&ra.rec[i], &rb.rec[i], sizeof(ra.rec[i])), 0);
+		rtf_recset_free(&ra);
+		rtf_recset_free(&rb);
+		rtf_sim_destroy(sim);
+	}
 	RTF_EQ_INT(cases, 7 * 4 * 3 - 3);
 	RTF_EQ_INT(repeated, 7 * 3 * 3);
 	RTF_EQ_INT(not_repeated, 6 * 3);

@@ -1033,18 +1033,28 @@ static int repeat_schedule(struct rtf_sim *s, int64_t b, int64_t w)
 		st->preemptions *= (uint64_t)w;
 		st->migrations *= (uint64_t)w;
 	}
-	if (s->rs && !s->by_task)
+	/* completion order: a record names its task by its index in the recset, which
+	 * need not be the set's (a recset with tasks of its own) */
+	int64_t *per_rec = NULL;
+	if (s->rs && !s->by_task && n0) {
+		if (!(per_rec = calloc(s->rs->n_tasks ? s->rs->n_tasks : 1, sizeof(*per_rec))))
+			return -ENOMEM;
+		for (unsigned i = 0; i < s->n; i++)
+			per_rec[s->tk[i].rec_task] = b / s->tk[i].T;
+	}
+	if (per_rec)
 		for (uint64_t c = 1; c <= copies; c++)
 			for (size_t r = 0; r < n0; r++) {
 				struct rtf_record x = s->rs->rec[r];
 				const int64_t d = (int64_t)c * b;
-				x.job += (int64_t)c * (b / s->tk[x.task].T);
+				x.job += (int64_t)c * per_rec[x.task];
 				x.arrival_ns += d;
 				x.start_ns += d;
 				x.end_ns += d;
 				x.deadline_ns += d;
 				s->rs->rec[s->rs->n++] = x;
 			}
+	free(per_rec);
 	struct rtf_sim_result *res = s->res;
 	res->jobs *= (uint64_t)w;
 	res->misses *= (uint64_t)w;
