@@ -414,7 +414,7 @@ static void tracefs_read(const char *rel, char *buf, size_t len)
 /* The instance is made without the global option record-cmd (ktrace.c,
  * create_instance), so the kernel does not copy the name of every task it records
  * into its saved_cmdlines on the release path; the option is as it was after the run,
- * and trace.dat names the task threads all the same (rtf_ktrace_name_thread). */
+ * and every job's marker is recorded all the same. */
 RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
 {
 	char before[8], after[8], dir[600], cmd[1024], task[16], yaml[512];
@@ -435,30 +435,15 @@ RTF_TEST(kernel_trace_leaves_record_cmd_and_saved_cmdlines_alone)
 	free(s);
 	tracefs_read("options/record-cmd", after, sizeof(after));
 	RTF_EQ_STR(after, before);
-	static char cmdlines[1 << 16];
+	static char cmdlines[1 << 20];
 	tracefs_read("saved_cmdlines", cmdlines, sizeof(cmdlines));
 	if (alone && strcmp(before, "1\n") == 0)
 		RTF_ASSERT(!strstr(cmdlines, task));
-	/* every job's marker is listed under the task thread's name */
+	/* the recording is whole all the same: a marker for every job of the task */
 	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep 'rtframe job 0 ' | grep -vc ' %s-'", dir, task);
-	rtf_test_run(cmd, out, sizeof(out));
-	RTF_EQ_INT(atoi(out), 0);
-	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
-		 "grep -c ' %s-.*rtframe job 0 '", dir, task);
+		 "grep -c 'rtframe job 0 '", dir);
 	rtf_test_run(cmd, out, sizeof(out));
 	RTF_CMP_INT(atoi(out), >=, 25);
-	/* one name per PID: the kernel's table keeps PIDs reused since under their old
-	 * names, and libtraceevent must not read a PID twice (it corrupted memory that
-	 * LeakSanitizer then tripped over) */
-	snprintf(cmd, sizeof(cmd), "trace-cmd dump --cmd-lines %s/kernel/trace.dat 2>&1 | "
-		 "awk 'NR > 1 && NF { print $1 }' | sort | uniq -d | wc -l", dir);
-	rtf_test_run(cmd, out, sizeof(out));
-	RTF_EQ_INT(atoi(out), 0);
-	snprintf(cmd, sizeof(cmd), "trace-cmd dump --cmd-lines %s/kernel/trace.dat 2>&1 | "
-		 "grep -c '^[0-9]* %s$'", dir, task);
-	rtf_test_run(cmd, out, sizeof(out));
-	RTF_EQ_INT(atoi(out), 1);
 }
 
 /* A dropped job (on_overrun: skip) never runs: it has a "skip" marker instead of a

@@ -95,24 +95,7 @@ struct rtf_ktrace {
 	int marker_fd;
 	int ncpus;
 	cpu_set_t cpus;
-	FILE *comm_f;              /* "TID COMM" lines for trace.dat (comm_stream) */
-	char *comm_buf;
-	size_t comm_len;
 };
-
-static FILE *comm_stream(struct rtf_ktrace *kt)
-{
-	if (!kt->comm_f)
-		kt->comm_f = open_memstream(&kt->comm_buf, &kt->comm_len);
-	return kt->comm_f;
-}
-
-void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm)
-{
-	FILE *f = kt && tid > 0 && comm && comm[0] ? comm_stream(kt) : NULL;
-	if (f) /* as the kernel keeps it: 15 characters */
-		fprintf(f, "%d %.15s\n", (int)tid, comm);
-}
 
 /* For rtf_ktrace_emergency_cleanup(): the live instance's directory. */
 static char live_dir[PATH_MAX];
@@ -291,8 +274,9 @@ int rtf_ktrace_sweep_dead(FILE *msg)
  * command names of the tasks on the next sched_switch and wake-up into the global
  * saved_cmdlines table: cold cache lines on the release path of every job, about half
  * of what the kernel trace adds to a job's release on this kind of VM (bench step 3).
- * The names are in sched_switch's and sched_waking's own fields anyway, and
- * rtf_ktrace_finish() adds the run's threads to trace.dat's table. The option is
+ * The names are in sched_switch's and sched_waking's own fields anyway (trace-cmd
+ * report learns them from there as it goes; a thread's own events before its first
+ * sched_switch show as <...> or under its process's name). The option is
  * touched only when it is on, and put back only by the one who turned it off: another
  * tracer or another run that starts meanwhile finds it off and leaves it alone. Nor
  * is it touched while another rtframe run records: the kernel applies the option to
@@ -503,9 +487,6 @@ void rtf_ktrace_destroy(struct rtf_ktrace *kt)
 	if (!kt)
 		return;
 	remove_instance(kt, false);
-	if (kt->comm_f)
-		fclose(kt->comm_f);
-	free(kt->comm_buf);
 	free(kt);
 }
 
@@ -599,73 +580,6 @@ static void put_file(struct out *o, const char *tag, const char *path, int sz4)
 	free(b);
 }
 
-static int cmp_int(const void *a, const void *b)
-{
-	int x = *(const int *)a, y = *(const int *)b;
-	return (x > y) - (x < y);
-}
-
-/* Lines "PID COMM" of text [p, end) appended to out when PID is not in
- * skip[0..sorted) (sorted), nor, with own, among the lines kept from this text, which
- * are appended to skip (room for every line is there). */
-static void put_lines(FILE *out, const char *p, const char *end, int *skip, size_t *n,
-		      size_t sorted, bool own)
-{
-	while (p < end) {
-		const char *nl = memchr(p, '\n', (size_t)(end - p));
-		const char *e = nl ? nl : end;
-		char *q;
-		long pid = strtol(p, &q, 10);
-		int ip = (int)pid;
-		if (q > p && q < e && *q == ' ' && pid > 0 && pid <= INT_MAX &&
-		    !bsearch(&ip, skip, sorted, sizeof(*skip), cmp_int)) {
-			bool dup = false;
-			for (size_t i = sorted; own && i < *n && !dup; i++)
-				dup = skip[i] == ip;
-			if (!dup) {
-				fwrite(p, 1, (size_t)(e - p), out);
-				fputc('\n', out);
-				skip[(*n)++] = ip;
-			}
-		}
-		p = nl ? nl + 1 : end;
-	}
-}
-
-/* trace.dat's table of command names: one line per PID, the run's own names (mine)
- * first, then the kernel's saved_cmdlines without the PIDs they name. The kernel's
- * table keeps the names of PIDs long gone (a PID reused since has another name), and
- * libtraceevent, which why and trace-cmd read the table with, must not get one PID
- * twice. Returns the table (malloc'd, its length in *len), NULL when out of memory. */
-static char *cmdline_table(const char *kern, size_t kn, const char *mine, size_t mn,
-			   size_t *len)
-{
-	size_t lines = 1;
-	for (size_t i = 0; i < kn; i++)
-		lines += kern[i] == '\n';
-	for (size_t i = 0; i < mn; i++)
-		lines += mine[i] == '\n';
-	int *pids = malloc(lines * sizeof(*pids));
-	char *buf = NULL;
-	FILE *out = pids ? open_memstream(&buf, len) : NULL;
-	if (!out) {
-		free(pids);
-		return NULL;
-	}
-	size_t n = 0;
-	if (mine) /* a few lines: each checked against those kept */
-		put_lines(out, mine, mine + mn, pids, &n, 0, true);
-	qsort(pids, n, sizeof(*pids), cmp_int);
-	if (kern) /* the kernel's own table names a PID once */
-		put_lines(out, kern, kern + kn, pids, &n, n, false);
-	free(pids);
-	if (fclose(out) != 0) {
-		free(buf);
-		return NULL;
-	}
-	return buf;
-}
-
 static int cmp_str(const void *a, const void *b)
 {
 	return strcmp(*(char *const *)a, *(char *const *)b);
@@ -730,11 +644,9 @@ static uint64_t stat_field(const char *stats, const char *key)
 	return p ? strtoull(p + strlen(key), NULL, 10) : 0;
 }
 
-/* Real-time threads of the machine, as markers (the reader names their policy), and
- * "TID COMM" lines of them and of this process's threads to names (NULL: none). */
-static void mark_rt_threads(struct rtf_ktrace *kt, FILE *names)
+/* Real-time threads of the machine, as markers (the reader names their policy). */
+static void mark_rt_threads(struct rtf_ktrace *kt)
 {
-	const int self = (int)getpid();
 	/* markers are recorded only from the instance's CPUs: write them from there */
 	cpu_set_t saved;
 	bool moved = sched_getaffinity(0, sizeof(saved), &saved) == 0 &&
@@ -753,9 +665,10 @@ static void mark_rt_threads(struct rtf_ktrace *kt, FILE *names)
 				continue;
 			int tid = atoi(te->d_name);
 			int pol = sched_getscheduler(tid);
-			bool rt = pol == SCHED_FIFO || pol == SCHED_RR || pol == 6 /* DEADLINE */;
-			if (!rt && (!names || atoi(e->d_name) != self))
+			if (pol != SCHED_FIFO && pol != SCHED_RR && pol != 6 /* SCHED_DEADLINE */)
 				continue;
+			struct sched_param sp = { 0 };
+			sched_getparam(tid, &sp);
 			char cp[600], comm[32] = "";
 			snprintf(cp, sizeof(cp), "/proc/%s/task/%s/comm", e->d_name, te->d_name);
 			FILE *f = fopen(cp, "r");
@@ -764,12 +677,6 @@ static void mark_rt_threads(struct rtf_ktrace *kt, FILE *names)
 					comm[strcspn(comm, "\n")] = '\0';
 				fclose(f);
 			}
-			if (names && comm[0])
-				fprintf(names, "%d %s\n", tid, comm);
-			if (!rt)
-				continue;
-			struct sched_param sp = { 0 };
-			sched_getparam(tid, &sp);
 			for (char *c = comm; *c; c++)
 				if (*c == ' ')
 					*c = '_';
@@ -796,15 +703,7 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 		      struct rtf_diag *diag)
 {
 	memset(st, 0, sizeof(*st));
-	/* trace.dat's command names: the kernel's saved_cmdlines (which the instance
-	 * does not add to, create_instance) and the threads named here */
-	mark_rt_threads(kt, comm_stream(kt));
-	if (kt->comm_f) {
-		fclose(kt->comm_f);
-		kt->comm_f = NULL;
-	}
-	const char *names = kt->comm_buf;
-	size_t names_len = names ? kt->comm_len : 0;
+	mark_rt_threads(kt);
 	tracefs_trace_off(kt->inst);
 	const char *tdir = tracefs_tracing_dir();
 	long psz = sysconf(_SC_PAGESIZE);
@@ -834,13 +733,7 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 	put_u32(&o, 0); /* kallsyms: none (no function tracing) */
 	put_u32(&o, 0); /* printk formats: none */
 	snprintf(p, sizeof(p), "%s/saved_cmdlines", tdir);
-	size_t kn = 0;
-	char *kcmd = slurp(p, &kn);
-	char *cmds = cmdline_table(kcmd, kcmd ? kn : 0, names, names_len, &kn);
-	put_u64(&o, cmds ? kn : 0);
-	put(&o, cmds, cmds ? kn : 0);
-	free(cmds);
-	free(kcmd);
+	put_file(&o, NULL, p, 0);
 	put_u32(&o, (uint32_t)kt->ncpus);
 	put(&o, "flyrecord", 10);
 	long table = ftell(o.f);
@@ -925,7 +818,6 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f) { }
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l) { }
-void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm) { }
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag)
 {

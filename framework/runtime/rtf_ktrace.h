@@ -95,13 +95,7 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f);
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l_rel_ns);
-/* A thread's name for trace.dat's table of command names (main thread, before
- * finish): the instance does not fill the kernel's (see create_instance in ktrace.c),
- * so the run names its task threads, which are gone when finish looks at /proc. */
-void rtf_ktrace_name_thread(struct rtf_ktrace *kt, pid_t tid, const char *comm);
-/* Stop recording, note the machine's real-time threads, write the trace; its table of
- * command names is the kernel's saved_cmdlines, the threads named with
- * rtf_ktrace_name_thread, this process's threads and the machine's real-time ones. */
+/* Stop recording, note the machine's real-time threads, write the trace. */
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag);
 /* Remove the instance, unmount tracefs when start mounted it, free. NULL: nothing. */

@@ -1261,9 +1261,6 @@ static void step_kernel_trace_end(struct exec *x)
 		int krc = rtf_rundir_subdir(&x->rd, "kernel", kdir, sizeof(kdir), &kd);
 		if (krc == 0) {
 			snprintf(kpath, sizeof(kpath), "%s/trace.dat", kdir);
-			for (unsigned i = 0; i < r->n; i++) /* the threads are gone by now */
-				rtf_ktrace_name_thread(r->kt, atomic_load(&r->t[i].tid),
-						       r->t[i].task->name);
 			krc = rtf_ktrace_finish(r->kt, kpath, &x->kst, &kd);
 		}
 		if (krc < 0) {
