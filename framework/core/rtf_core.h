@@ -33,6 +33,17 @@ int rtf__num_ullong(const char *s, const char *refuse, unsigned long long lo,
 /* Any finite strtod number that is the whole of s. 0 or -EINVAL. */
 int rtf__num_double(const char *s, double *out);
 
+/* Greatest common divisor (Euclid); gcd(a, 0) = a. */
+static inline int64_t rtf__gcd64(int64_t a, int64_t b)
+{
+	while (b) {
+		int64_t r = a % b;
+		a = b;
+		b = r;
+	}
+	return a;
+}
+
 /* ---- files, processes, policies (os.c) ----------------------------------------- */
 
 /* Levenshtein distance of a[0..la) and b[0..lb), both at most 64 characters;

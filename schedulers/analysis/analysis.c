@@ -36,16 +36,6 @@ static inline int64_t ceil_div(int64_t a, int64_t b) /* a >= 0, b > 0 */
 	return a / b + (a % b != 0);
 }
 
-static int64_t gcd64(int64_t a, int64_t b)
-{
-	while (b) {
-		int64_t t = a % b;
-		a = b;
-		b = t;
-	}
-	return a;
-}
-
 /* Unbounded unsigned integers as little-endian 32-bit limbs, just enough for the exact
  * fallback of rtf_util_cmp1: multiply by a 64-bit value, add, compare. */
 struct big {
@@ -159,7 +149,7 @@ int rtf_util_cmp1(unsigned n, const int64_t *C, const int64_t *T)
 			return 1; /* one task alone exceeds the processor */
 		if (!exact)
 			continue;
-		int64_t g = gcd64(L, T[i]), m;
+		int64_t g = rtf__gcd64(L, T[i]), m;
 		if (__builtin_mul_overflow(L / g, T[i], &m) || m > lim)
 			exact = 0;
 		else

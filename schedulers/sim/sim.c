@@ -949,16 +949,6 @@ static void compact_by_task(struct rtf_sim *s)
 
 /* ---- repetition (rtf_sim.h) -------------------------------------------------- */
 
-static int64_t gcd64(int64_t a, int64_t b)
-{
-	while (b) {
-		int64_t r = a % b;
-		a = b;
-		b = r;
-	}
-	return a;
-}
-
 /* The hyperperiod when the schedule may repeat (see rtf_sim.h), else 0; so large a
  * one that two do not fit in the duration counts as none. */
 static int64_t repeat_hyperperiod(const struct rtf_sim *s, const struct rtf_sim_opts *o,
@@ -975,7 +965,7 @@ static int64_t repeat_hyperperiod(const struct rtf_sim *s, const struct rtf_sim_
 		const struct stask *t = &s->tk[i];
 		if (t->off < 0 || t->off >= t->T || dur / t->T >= (int64_t)UINT32_MAX)
 			return 0; /* (compact records hold job indices below 2^32) */
-		int64_t q = t->T / gcd64(h, t->T);
+		int64_t q = t->T / rtf__gcd64(h, t->T);
 		if (h > dur / 2 / q)
 			return 0;
 		h *= q;
@@ -990,6 +980,18 @@ static int all_idle(const struct rtf_sim *s)
 		if (s->tk[i].state != ST_IDLE || s->tk[i].pending)
 			return 0;
 	return 1;
+}
+
+/* Record r of a copy dk jobs and d ns later. */
+static inline struct rtf_record shifted(const struct rtf_record *r, int64_t dk, int64_t d)
+{
+	struct rtf_record x = *r;
+	x.job += dk;
+	x.arrival_ns += d;
+	x.start_ns += d;
+	x.end_ns += d;
+	x.deadline_ns += d;
+	return x;
 }
 
 /* The schedule of [0, b) repeats: copy its records and counts, shifted, w - 1 times,
@@ -1013,14 +1015,9 @@ static int repeat_schedule(struct rtf_sim *s, int64_t b, int64_t w)
 						x.job += (uint32_t)((int64_t)c * per);
 						s->jrec[t->rec_at++] = x;
 					} else {
-						struct rtf_record x = s->rs->rec[r];
-						const int64_t d = (int64_t)c * b;
-						x.job += (int64_t)c * per;
-						x.arrival_ns += d;
-						x.start_ns += d;
-						x.end_ns += d;
-						x.deadline_ns += d;
-						s->rs->rec[t->rec_at++] = x;
+						s->rs->rec[t->rec_at++] =
+							shifted(&s->rs->rec[r], (int64_t)c * per,
+								(int64_t)c * b);
 					}
 				}
 			room = t->rec_end;
@@ -1045,14 +1042,9 @@ static int repeat_schedule(struct rtf_sim *s, int64_t b, int64_t w)
 	if (per_rec)
 		for (uint64_t c = 1; c <= copies; c++)
 			for (size_t r = 0; r < n0; r++) {
-				struct rtf_record x = s->rs->rec[r];
-				const int64_t d = (int64_t)c * b;
-				x.job += (int64_t)c * per_rec[x.task];
-				x.arrival_ns += d;
-				x.start_ns += d;
-				x.end_ns += d;
-				x.deadline_ns += d;
-				s->rs->rec[s->rs->n++] = x;
+				const struct rtf_record *x = &s->rs->rec[r];
+				s->rs->rec[s->rs->n++] =
+					shifted(x, (int64_t)c * per_rec[x->task], (int64_t)c * b);
 			}
 	free(per_rec);
 	struct rtf_sim_result *res = s->res;

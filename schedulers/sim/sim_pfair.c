@@ -48,6 +48,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rtf_core.h"
 #include "rtf_wide.h"
 
 #define INF INT64_MAX
@@ -79,16 +80,6 @@ static uint64_t fnv1a(const char *s)
 	for (; s && *s; s++)
 		h = (h ^ (unsigned char)*s) * UINT64_C(0x100000001b3);
 	return h;
-}
-
-static int64_t gcd64(int64_t a, int64_t b)
-{
-	while (b) {
-		int64_t r = a % b;
-		a = b;
-		b = r;
-	}
-	return a;
 }
 
 static int64_t cdiv(int64_t a, int64_t b) /* ceil(a / b), a >= 0, b > 0 */
@@ -259,7 +250,7 @@ static int setup(struct run *r, const struct rtf_taskset *set, const struct rtf_
 			return rtf_diag_set(d, -EINVAL, set->path, t->line,
 					    "task '%s': --etm uniform needs bcet with 0 < bcet <= wcet",
 					    t->name);
-		Q = gcd64(gcd64(gcd64(Q, t->wcet_ns), t->period_ns), t->offset_ns);
+		Q = rtf__gcd64(rtf__gcd64(rtf__gcd64(Q, t->wcet_ns), t->period_ns), t->offset_ns);
 	}
 	r->Q = Q > 0 ? Q : 1;
 	int64_t span = o->horizon_ns > 0 && o->horizon_ns < r->dur ? o->horizon_ns : r->dur;
