@@ -871,15 +871,12 @@ RTF_TEST(cli_simulate_no_records_counts_the_same)
 RTF_TEST(cli_simulate_repeats_hyperperiods_unless_told_not_to)
 {
 	const char *rf = rtf_test_rtframe(), *tmp = rtf_test_tmpdir();
-	char y[512], p[512];
-	snprintf(y, sizeof(y), "%s/rep.yaml", tmp);
-	FILE *f = fopen(y, "w");
-	RTF_ASSERT(f);
-	fputs("name: rep\nduration: 2s\nscheduler: edf\ntasks:\n"
-	      "  - {name: a, kind: load, period: 4ms, wcet: 1ms, load: {exec: 1ms}}\n"
-	      "  - {name: b, kind: load, period: 10ms, wcet: 3ms, load: {exec: 1ms}}\n"
-	      "  - {name: c, kind: load, period: 25ms, wcet: 9ms, load: {exec: 1ms}}\n", f);
-	RTF_EQ_INT(fclose(f), 0);
+	char p[512];
+	const char *y = rtf_test_write_tmp(
+		"rep.yaml", "name: rep\nduration: 2s\nscheduler: edf\ntasks:\n"
+			    "  - {name: a, kind: load, period: 4ms, wcet: 1ms, load: {exec: 1ms}}\n"
+			    "  - {name: b, kind: load, period: 10ms, wcet: 3ms, load: {exec: 1ms}}\n"
+			    "  - {name: c, kind: load, period: 25ms, wcet: 9ms, load: {exec: 1ms}}\n");
 	RTF_EQ_INT(sh("%s simulate %s --out %s/rep1 --quiet", rf, y, tmp), 0);
 	RTF_EQ_INT(sh("%s simulate %s --out %s/rep2 --quiet --no-repeat", rf, y, tmp), 0);
 	snprintf(p, sizeof(p), "%s/rep1/instances.csv", tmp);

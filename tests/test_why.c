@@ -273,17 +273,30 @@ static const char two_rm[] =
 	"    wcet: 10ms\n"
 	"    load: {exec: 8ms}\n";
 
-static bool instance_exists(const char *name)
+/* tracefs mounted privately at a directory of the test's (instances outlive a tracefs
+ * mount, so the tests look through their own); tracefs_unmount() after use. */
+static const char *tracefs_mount(void)
 {
-	/* instances outlive a tracefs mount: look through a private mount */
-	char mnt[600], p[800];
+	static char mnt[600];
 	snprintf(mnt, sizeof(mnt), "%s/tfs", rtf_test_tmpdir());
 	mkdir(mnt, 0755);
 	RTF_EQ_INT(mount("nodev", mnt, "tracefs", 0, NULL), 0);
+	return mnt;
+}
+
+static void tracefs_unmount(const char *mnt)
+{
+	umount2(mnt, MNT_DETACH);
+}
+
+static bool instance_exists(const char *name)
+{
+	char p[800];
+	const char *mnt = tracefs_mount();
 	snprintf(p, sizeof(p), "%s/instances/%s", mnt, name);
 	struct stat st;
 	bool e = stat(p, &st) == 0;
-	umount2(mnt, MNT_DETACH);
+	tracefs_unmount(mnt);
 	return e;
 }
 
@@ -379,10 +392,8 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 /* Does an ftrace instance of another rtframe process exist? */
 static bool other_rtframe_instance(void)
 {
-	char mnt[600], p[800];
-	snprintf(mnt, sizeof(mnt), "%s/tfs", rtf_test_tmpdir());
-	mkdir(mnt, 0755);
-	RTF_EQ_INT(mount("nodev", mnt, "tracefs", 0, NULL), 0);
+	char p[800];
+	const char *mnt = tracefs_mount();
 	snprintf(p, sizeof(p), "%s/instances", mnt);
 	DIR *d = opendir(p);
 	bool other = false;
@@ -391,21 +402,18 @@ static bool other_rtframe_instance(void)
 		other |= strncmp(e->d_name, "rtframe-", 8) == 0;
 	if (d)
 		closedir(d);
-	umount2(mnt, MNT_DETACH);
+	tracefs_unmount(mnt);
 	return other;
 }
 
 /* tracefs file rel (through a private mount), its first len - 1 bytes into buf */
 static void tracefs_read(const char *rel, char *buf, size_t len)
 {
-	char mnt[600], p[800];
-	snprintf(mnt, sizeof(mnt), "%s/tfs", rtf_test_tmpdir());
-	mkdir(mnt, 0755);
-	RTF_EQ_INT(mount("nodev", mnt, "tracefs", 0, NULL), 0);
+	char p[800];
+	const char *mnt = tracefs_mount();
 	snprintf(p, sizeof(p), "%s/%s", mnt, rel);
-	size_t n = 0;
-	char *s = rtf_test_slurp(p, &n);
-	umount2(mnt, MNT_DETACH);
+	char *s = rtf_test_slurp(p, NULL);
+	tracefs_unmount(mnt);
 	RTF_ASSERT(s);
 	snprintf(buf, len, "%s", s);
 	free(s);
