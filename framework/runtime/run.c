@@ -1198,7 +1198,7 @@ static void step_wait(struct exec *x)
 			progress_line(r, label, false, true);
 			next_print = now + 250 * RTF_NS_PER_MS;
 		}
-		struct timespec tick = { 0, 50 * 1000 * 1000 };
+		struct timespec tick = rtf_ns_to_ts(RTF_RUN_SUPERVISOR_TICK_NS);
 		nanosleep(&tick, NULL); /* EINTR on a stop signal: handled next round */
 	}
 	x->t_done = rtf_now_ns();

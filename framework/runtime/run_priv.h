@@ -62,6 +62,16 @@ void rtf_run_prefault(const volatile int *stop);
  * makes them durable (fdatasync): a power loss loses at most the records appended
  * in the last RTF_RUN_STREAM_SYNC_NS + RTF_RUN_STREAM_PERIOD_NS (stream.c). */
 #define RTF_RUN_STREAM_SYNC_NS (1000 * RTF_NS_PER_MS)
+/* How often the main thread (on the housekeeping CPUs) wakes while the tasks run, to
+ * look at stop requests, the progress line and other processes' real-time threads.
+ * 10 ms, as cyclictest's main thread does, rather than the 50 ms it was: on the VMs
+ * measured, a vCPU that slept 25 ms while every other vCPU slept too woke its task
+ * later than one whose sibling woke every 10 ms (release p99 at 25 ms, untraced,
+ * against cyclictest: 1.18x with 50 ms, 0.98x with 10 ms in the same 12 shuffled
+ * rounds; bench/run.sh step 1 runs its bench_release_loop peer without and with such
+ * a waker, bench/README.md). A wake-up costs a few microseconds of one housekeeping
+ * CPU, 100 times a second. */
+#define RTF_RUN_SUPERVISOR_TICK_NS (10 * RTF_NS_PER_MS)
 /* How long set-up (thread_init, apply) may take before the run is abandoned. */
 #define RTF_RUN_READY_TIMEOUT_NS (30 * RTF_NS_PER_S)
 
