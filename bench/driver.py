@@ -27,6 +27,7 @@ import glob
 import json
 import math
 import os
+import random
 import re
 import shutil
 import signal
@@ -379,6 +380,10 @@ def fmt(v, unit=""):
 
 # ---------------------------------------------------------------- the benchmark
 
+# the seed of step 1's per-round order of sides (recorded in its settings)
+RELEASE_ORDER_SEED = 1
+
+
 class Bench:
     def __init__(self, a):
         self.a = a
@@ -419,6 +424,35 @@ class Bench:
         cmd = [self.rtframe, "run", config, "--out", d, "--quiet"] + list(extra)
         r = run(cmd, self.work, os.path.basename(d), timeout=timeout, probe=probe)
         return r, d
+
+    def cyclictest(self, ct, period, dur, errs):
+        """cyclictest on the measured CPU, every sample in ns; None (and errs) if it failed."""
+        cmd = [ct, "-m", "-p", "80", "-i", str(period), "-D", str(dur), "-q",
+               "-a", str(self.cpu), "-v", "-N"]
+        if self.other_cpu is not None:
+            cmd += ["--mainaffinity=%d" % self.other_cpu]
+        r = run(cmd, self.work, self.tag("cyclictest-%d" % period))
+        v = [int(m.group(3)) for m in
+             (re.match(r"^\s*(\d+):\s*(\d+):\s*(-?\d+)\s*$", x)
+              for x in r.stdout.splitlines()) if m]
+        if r.rc != 0 or not v:
+            errs.append("cyclictest exit %d: %s" % (r.rc, r.last_err()))
+            return None
+        return v
+
+    def release_loop(self, exe, period, dur, waker, errs):
+        """bench_release_loop with release.yaml's job (exec 10 us), with or without a
+        waker every 10 ms on the other CPU; latencies in ns, None (and errs) if it failed."""
+        cmd = [exe, "--period", str(period), "--duration", str(dur), "--cpu", str(self.cpu),
+               "--priority", "80", "--exec", "10"]
+        if waker and self.other_cpu is not None:
+            cmd += ["--waker-cpu", str(self.other_cpu), "--waker-period", "10"]
+        r = run(cmd, self.work, self.tag("release-loop-%d%s" % (period, "-waker" if waker else "")))
+        v = [int(x) for x in r.stdout.split()] if r.rc == 0 else []
+        if not v:
+            errs.append("bench_release_loop exit %d: %s" % (r.rc, r.last_err()))
+            return None
+        return v
 
     @staticmethod
     def instances(d):
@@ -540,10 +574,17 @@ class Bench:
                                  "with release_lead: auto (wakes early, spins to l)",
                       "cyclictest": "-m -p 80 -i PERIOD -D DUR -q -a CPU --mainaffinity "
                                     "OTHER -v -N (every sample, in ns)",
-                      "order": "A C L B repeated reps_per_side times (rtframe traced, "
-                               "untraced, traced with release_lead: auto, cyclictest); "
-                               "run i of each rtframe side is paired with cyclictest's "
-                               "run i"}
+                      "loop": "bench_release_loop --period PERIOD --duration DUR --cpu CPU "
+                              "--priority 80 --exec 10 (the same 10 us job), without "
+                              "and with --waker-cpu OTHER --waker-period 10 (a thread "
+                              "waking every 10 ms on the other CPU, as cyclictest's "
+                              "main thread and rtframe's do)",
+                      "order": "every round runs each side once (rtframe traced, "
+                               "untraced, traced with release_lead: auto, the loop "
+                               "without and with its waker, cyclictest) in an order "
+                               "shuffled per round (random.Random(%d)), so no side "
+                               "always follows another; run i of each side is paired "
+                               "with cyclictest's run i" % RELEASE_ORDER_SEED}
         target = "p99 ratio <= 1.0"
         if not self.root:
             s.skip("1 ms, 25 ms", "release latency", "needs root (SCHED_FIFO 80, mlockall)")
@@ -551,16 +592,43 @@ class Bench:
         ct = shutil.which("cyclictest")
         if not ct:
             s.notes.append("cyclictest not installed (Debian package rt-tests)")
+        loop = self.exe("bench_release_loop")
+        if not loop:
+            s.notes.append("bench_release_loop not built: no loop peer")
+        order_rng = random.Random(RELEASE_ORDER_SEED)
         for period in (1000, 25000):
             case = "%g ms" % (period / 1000)
             dur = durs[period]
-            A, B, C, L, errs = [], [], [], [], []
+            A, B, C, L, R0, RW, errs = [], [], [], [], [], [], []
             for i in range(reps):
                 # A: as a user runs it (LTTng and the kernel trace on); C: neither;
-                # L: as A, with the task's release_lead: auto
+                # L: as A, with the task's release_lead: auto; R0 / RW: the loop
+                # without / with its waker; B: cyclictest
+                sides = [(A, []), (C, ["--no-trace", "--kernel-trace", "off"]),
+                         (L, ["--set", "tasks.tick.release_lead=auto"])]
+                if loop:
+                    sides += [(R0, None), (RW, None)]
+                if ct:
+                    sides += [(B, None)]
+                order_rng.shuffle(sides)
                 failed = False
-                for side, extra in ((A, []), (C, ["--no-trace", "--kernel-trace", "off"]),
-                                    (L, ["--set", "tasks.tick.release_lead=auto"])):
+                for side, extra in sides:
+                    if side is B:
+                        v = self.cyclictest(ct, period, dur, errs)
+                        if v is None:
+                            ct = None
+                        else:
+                            B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99),
+                                      "max": max(v)})
+                        continue
+                    if side is R0 or side is RW:
+                        v = self.release_loop(loop, period, dur, side is RW, errs)
+                        if v is None:
+                            loop = None
+                        else:
+                            side.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99),
+                                         "max": max(v)})
+                        continue
                     r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
                         "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
                         "--set", "tasks.tick.cpu=%d" % self.cpu] + extra)
@@ -581,22 +649,8 @@ class Bench:
                                  "lead_late": lead.get("late")})
                 if failed:
                     break
-                if ct:
-                    cmd = [ct, "-m", "-p", "80", "-i", str(period), "-D", str(dur), "-q",
-                           "-a", str(self.cpu), "-v", "-N"]
-                    if self.other_cpu is not None:
-                        cmd += ["--mainaffinity=%d" % self.other_cpu]
-                    r = run(cmd, self.work, self.tag("cyclictest-%d" % period))
-                    v = [int(m.group(3)) for m in
-                         (re.match(r"^\s*(\d+):\s*(\d+):\s*(-?\d+)\s*$", x)
-                          for x in r.stdout.splitlines()) if m]
-                    if r.rc != 0 or not v:
-                        errs.append("cyclictest exit %d: %s" % (r.rc, r.last_err()))
-                        ct = None
-                    else:
-                        B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99), "max": max(v)})
             s.raw[case] = {"rtframe": A, "cyclictest": B, "rtframe_untraced": C,
-                           "rtframe_release_lead_auto": L}
+                           "rtframe_release_lead_auto": L, "loop": R0, "loop_waker": RW}
             if not A:
                 s.skip(case, "release latency", errs[0] if errs else "no run")
                 continue
@@ -616,6 +670,15 @@ class Bench:
                           % q, med([x[q] for x in C]) / 1e3, "us", "cyclictest",
                           med([x[q] for x in B]) / 1e3 if B else None,
                           note=paired(C) if q == "p99" else None)
+            for side, what in ((R0, "bench_release_loop, the same job, no waker"),
+                               (RW, "bench_release_loop, the same job, a waker every "
+                                    "10 ms on the other CPU")):
+                if side:
+                    for q in ("p50", "p99"):
+                        s.row(case, "release latency %s, %s" % (q, what),
+                              med([x[q] for x in side]) / 1e3, "us", "cyclictest",
+                              med([x[q] for x in B]) / 1e3 if B else None,
+                              note=paired(side) if q == "p99" else None)
             if L:
                 spin = med([x["spin_ns_per_job"] or 0 for x in L]) / 1e3
                 for q in ("p50", "p99"):
@@ -655,7 +718,12 @@ class Bench:
                        "release_lead: auto (a task option, off by default) sleeps to l "
                        "minus the largest of the last 64 wake-up delays and spins to l: "
                        "it trades that spin (CPU time at the task's priority, the figure "
-                       "in its row) for release precision; cyclictest has no such mode.")
+                       "in its row) for release precision; cyclictest has no such mode. "
+                       "bench_release_loop is the smallest loop with the same job, run "
+                       "without and with a thread waking every 10 ms on the other CPU "
+                       "(what cyclictest's main thread does, and rtframe's): the two "
+                       "rows show what that waker alone is worth on this machine. The "
+                       "sides of a round run in a shuffled order.")
 
     # ------------------------------------------------------------ 2. rt-app
     def check_two_task(self):

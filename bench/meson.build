@@ -21,7 +21,11 @@ endif
 # `ninja -C BUILD bench-quick` (the CI smoke run, results under BUILD/bench-quick/).
 bench_plant_exe = executable('bench_plant', 'bench_plant.c',
   include_directories : inc, dependencies : [runtime_dep])
-bench_depends = [rtframe_exe, bench_plant_exe, bench_sim_exe, bench_analysis_exe] + tp_module_targets
+# the smallest periodic real-time loop, step 1's second peer for release latency
+bench_release_loop_exe = executable('bench_release_loop', 'bench_release_loop.c',
+  dependencies : [thread_dep])
+bench_depends = [rtframe_exe, bench_plant_exe, bench_sim_exe, bench_analysis_exe,
+  bench_release_loop_exe] + tp_module_targets
 if is_variable('bench_trace_exe')
   bench_depends += [bench_trace_exe]
 endif
