@@ -147,12 +147,19 @@ class RtMonitor(threading.Thread):
         self.stop = threading.Event()
 
     def sample(self):
-        me, child = os.getpid(), CHILD["pid"]
+        # the driver's own children are not foreign: the one run() waits for, and any
+        # started while this scan ran (a CHILD read once, before the scan, misses a
+        # short run started mid-scan, which made its own threads look foreign)
+        me = os.getpid()
         found = set()
         for pid in os.listdir("/proc"):
-            if not pid.isdigit() or int(pid) in (me, child):
+            if not pid.isdigit() or int(pid) in (me, CHILD["pid"]):
                 continue
             try:
+                with open("/proc/%s/stat" % pid) as f:
+                    pst = f.read()
+                if int(pst[pst.rindex(")") + 2:].split()[1]) == me:
+                    continue
                 with open("/proc/%s/cmdline" % pid, "rb") as f:
                     cmd = f.read().replace(b"\0", b" ").decode(errors="replace").strip()
                 if not cmd:
