@@ -72,6 +72,11 @@ def pct(values, p):
     return v[k - 1]
 
 
+def lat_stats(v):
+    """A run's latencies v (ns): sample count, p50, p99 and maximum."""
+    return {"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99), "max": max(v)}
+
+
 def med(values):
     v = [x for x in values if x is not None]
     return statistics.median(v) if v else None
@@ -625,16 +630,14 @@ class Bench:
                         if v is None:
                             ct = None
                         else:
-                            B.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99),
-                                      "max": max(v)})
+                            B.append(lat_stats(v))
                         continue
                     if side is R0 or side is RW:
                         v = self.release_loop(loop, period, dur, side is RW, errs)
                         if v is None:
                             loop = None
                         else:
-                            side.append({"n": len(v), "p50": pct(v, 50), "p99": pct(v, 99),
-                                         "max": max(v)})
+                            side.append(lat_stats(v))
                         continue
                     r, d = self.rtframe_run(self.cfg("release.yaml"), "release-%d" % period, [
                         "--duration", "%ds" % dur, "--set", "tasks.tick.period=%dus" % period,
@@ -646,8 +649,7 @@ class Bench:
                     lat = [x["start_ns"] - x["arrival_ns"] for x in self.instances(d)]
                     sm = self.summary(d)
                     lead = (sm.get("tasks") or [{}])[0].get("release_lead") or {}
-                    side.append({"n": len(lat), "p50": pct(lat, 50), "p99": pct(lat, 99),
-                                 "max": max(lat),
+                    side.append({**lat_stats(lat),
                                  "cpu_dma_latency_zero": sm.get("cpu_dma_latency_zero"),
                                  "memory_locked": sm.get("memory_locked"),
                                  "lead_ns": lead.get("lead_ns"),
