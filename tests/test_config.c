@@ -489,8 +489,8 @@ RTF_TEST(bad_integers)
 	expect_bad("bad-int-octal.yaml", ":11: tasks.a.probe.count: '010' has a leading zero");
 	expect_bad("bad-block-int-range.yaml",
 		   ":11: tasks.a.probe.count: 40000 is out of range -32768..32767");
-	expect_bad("bad-cpu-negative.yaml", ":9: tasks.a.cpu: -1 is out of range 0..4294967295");
-	expect_bad("bad-cpu-range.yaml", ":9: tasks.a.cpu: CPU 5000 is out of range 0..1023");
+	expect_bad("bad-cpu-negative.yaml", ":9: tasks.a.cpu: CPU -2 is out of range 0..1023 (or -1: not pinned)");
+	expect_bad("bad-cpu-range.yaml", ":9: tasks.a.cpu: CPU 5000 is out of range 0..1023 (or -1: not pinned)");
 }
 
 RTF_TEST(bad_cpus)
@@ -716,10 +716,11 @@ RTF_TEST(override_top_level_and_tasks)
 		{ "tasks.plant.period", "50ms", NULL },
 		{ "tasks.plant.priority", "7", NULL },
 		{ "tasks.plant.on_overrun", "continue", NULL },
+		{ "tasks.plant.cpu", "-1", NULL },               /* unpins (the file says 1) */
 		{ "tasks.idle.deadline", "500ms", NULL },       /* not in the file: added */
 		{ "tasks.ctl_2.other.n", "9", NULL },
 	};
-	struct rtf_taskset *s = load_ok_ov(fixture("good-full.yaml"), ov, 10);
+	struct rtf_taskset *s = load_ok_ov(fixture("good-full.yaml"), ov, 11);
 	RTF_EQ_INT(s->duration_ns, 5 * RTF_NS_PER_S);
 	RTF_EQ_STR(s->name, "renamed");
 	RTF_EQ_STR(s->scheduler, "tsched:3");
@@ -729,6 +730,7 @@ RTF_TEST(override_top_level_and_tasks)
 	RTF_EQ_INT(s->tasks[0].period_ns, 50 * RTF_NS_PER_MS);
 	RTF_EQ_INT(s->tasks[0].priority, 7);
 	RTF_EQ_INT(s->tasks[0].on_overrun, RTF_OVERRUN_CONTINUE);
+	RTF_EQ_INT(s->tasks[0].cpu, -1);
 	RTF_EQ_INT(s->tasks[2].deadline_ns, 500 * RTF_NS_PER_MS);
 	RTF_EQ_INT(((const struct other_block *)s->tasks[1].block)->n, 9);
 	/* untouched keys keep their lines */

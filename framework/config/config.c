@@ -352,16 +352,19 @@ static int resolve_task(struct load *L, unsigned i, int entry)
 		t->priority = *r->priority;
 		t->has_priority = true;
 	}
-	if (r->cpu) {
+	/* cpu: -1 is "not pinned", as when the key is absent, so that
+	 * `--set tasks.X.cpu=-1` can unpin a task the file pins */
+	if (r->cpu && *r->cpu != -1) {
 		snprintf(p, sizeof(p), "%s.cpu", path);
-		if (*r->cpu >= CPU_SETSIZE)
-			return at_key(L, entry, "cpu", p, "CPU %u is out of range 0..%d", *r->cpu,
+		if (*r->cpu < 0 || *r->cpu >= CPU_SETSIZE)
+			return at_key(L, entry, "cpu", p,
+				      "CPU %d is out of range 0..%d (or -1: not pinned)", *r->cpu,
 				      CPU_SETSIZE - 1);
 		bool listed = !L->set->cpus_given;
 		for (unsigned c = 0; !listed && c < L->set->n_cpus; c++)
 			listed = L->set->cpus[c] == (int)*r->cpu;
 		if (!listed)
-			return at_key(L, entry, "cpu", p, "CPU %u is not in the set's cpus",
+			return at_key(L, entry, "cpu", p, "CPU %d is not in the set's cpus",
 				      *r->cpu);
 		t->cpu = (int)*r->cpu;
 	}
@@ -732,7 +735,7 @@ struct save_task_text {
 	char period[32], deadline[32], wcet[32], bcet[32], offset[32], jitter[32],
 		blocking[32], release_lead[32];
 	int32_t priority;
-	uint32_t cpu;
+	int32_t cpu;
 	int overrun;
 };
 
@@ -836,7 +839,7 @@ int rtf_config_write(const struct rtf_taskset *set, FILE *out, struct rtf_diag *
 			r->priority = &x->priority;
 		}
 		if (t->cpu >= 0) {
-			x->cpu = (uint32_t)t->cpu;
+			x->cpu = (int32_t)t->cpu;
 			r->cpu = &x->cpu;
 		}
 		x->overrun = (int)t->on_overrun;

@@ -75,7 +75,7 @@ struct cfg_task_raw {
 	char *blocking;
 	char *release_lead;
 	int32_t *priority;
-	uint32_t *cpu;
+	int32_t *cpu; /* -1: not pinned, as when omitted */
 	int *on_overrun;               /* enum rtf_overrun */
 	int *arrival;                  /* enum rtf_arrival */
 	struct cfg_sporadic_raw *sporadic;

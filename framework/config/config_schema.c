@@ -87,7 +87,7 @@ void cfg_schema_build(struct cfg_schema *s)
 	*f++ = DUR("release_lead", release_lead);
 	*f++ = (cyaml_schema_field_t)CYAML_FIELD_INT_PTR("priority", OPT, struct cfg_task_raw,
 							 priority);
-	*f++ = (cyaml_schema_field_t)CYAML_FIELD_UINT_PTR("cpu", OPT, struct cfg_task_raw, cpu);
+	*f++ = (cyaml_schema_field_t)CYAML_FIELD_INT_PTR("cpu", OPT, struct cfg_task_raw, cpu);
 	*f++ = (cyaml_schema_field_t)CYAML_FIELD_ENUM_PTR("on_overrun", OPT | CYAML_FLAG_STRICT,
 							  struct cfg_task_raw, on_overrun,
 							  cfg_overrun_strings, 2);

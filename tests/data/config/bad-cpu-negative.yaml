@@ -6,6 +6,6 @@ tasks:
   - name: a
     kind: probe
     period: 10ms
-    cpu: -1
+    cpu: -2
     probe:
       gain: 1.5
