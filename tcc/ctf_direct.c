@@ -24,6 +24,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -32,6 +33,7 @@
 #include <unistd.h>
 
 #define NOT_MINE RTF__CTF_NOT_MINE
+#define CORRUPT RTF__CTF_CORRUPT
 #define MAX_FIELDS 64
 #define MAX_ALIASES 64
 #define MAX_STRUCTS 16
@@ -151,6 +153,16 @@ struct sclass {
 	struct rtf__ctf_field h_id, h_ts, h_xid, h_xts;
 };
 
+/* What the streams of one read came to, beyond "decoded": the first corruption
+ * found (why), and whether a stream holds something well-formed that the direct
+ * reader leaves to libbabeltrace2 (declined: discarded events, lost packets,
+ * several streams in one file), which is only acted on once every stream has been
+ * read to its end, so that a corruption anywhere is still found first. */
+struct verdict {
+	char why[400];
+	bool declined;
+};
+
 struct trace {
 	const char *path;
 	struct toks tk;
@@ -173,6 +185,7 @@ struct trace {
 	struct sclass sc[MAX_STREAM_CLASSES];
 	struct evclass **ev;
 	unsigned n_ev, cap_ev;
+	struct verdict *v;      /* shared by the traces of one read */
 };
 
 static bool tok_is(const struct trace *t, size_t i, const char *s)
@@ -889,6 +902,7 @@ static int read_metadata(struct trace *t)
 
 struct cursor {
 	struct trace *tr;
+	char *path;                     /* of the stream file, for messages */
 	const unsigned char *map;
 	size_t size;
 	size_t pkt;                     /* byte offset of the current packet */
@@ -1006,23 +1020,44 @@ static bool decode_fields(const unsigned char *p, uint64_t *pos, uint64_t limit,
 	return true;
 }
 
-/* Open the packet at c->pkt; false: not decodable. */
-static bool open_packet(struct cursor *c)
+/* A corruption of the stream at c's packet: the first one is kept in the verdict. */
+static int corrupt(struct cursor *c, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+static int corrupt(struct cursor *c, const char *fmt, ...)
+{
+	struct verdict *v = c->tr->v;
+	if (!v->why[0]) {
+		int n = snprintf(v->why, sizeof(v->why), "%s: packet at byte %zu: ", c->path,
+				 c->pkt);
+		if (n > 0 && (size_t)n < sizeof(v->why)) {
+			va_list ap;
+			va_start(ap, fmt);
+			vsnprintf(v->why + n, sizeof(v->why) - (size_t)n, fmt, ap);
+			va_end(ap);
+		}
+	}
+	return CORRUPT;
+}
+
+/* Open the packet at c->pkt: 0, CORRUPT (framing that no CTF reader can decode:
+ * the verdict says what) or NOT_MINE (a header shape this reader does not know). */
+static int open_packet(struct cursor *c)
 {
 	const unsigned char *p = c->map + c->pkt;
 	size_t avail = c->size - c->pkt;
 	if (avail > (SIZE_MAX >> 4))
-		return false;
+		return NOT_MINE;
 	uint64_t limit = (uint64_t)avail * 8, pos = 0;
 	struct trace *t = c->tr;
 	struct rtf__ctf_value hv[MAX_FIELDS], cv[MAX_FIELDS];
 	if (!decode_fields(p, &pos, limit, t->hdr, t->n_hdr, hv))
-		return false;
+		return corrupt(c, "the file ends inside the packet header (%zu bytes left)", avail);
 	int im = find_field(t->hdr, t->n_hdr, "magic"), iu = find_field(t->hdr, t->n_hdr, "uuid"),
 	    is = find_field(t->hdr, t->n_hdr, "stream_id"),
 	    ii = find_field(t->hdr, t->n_hdr, "stream_instance_id");
 	if ((uint64_t)hv[im].i != PKT_MAGIC)
-		return false;
+		return corrupt(c, "bad packet magic 0x%08llx (want 0x%08x)",
+			       (unsigned long long)(uint64_t)hv[im].i, PKT_MAGIC);
 	/* the uuid array: 16 bytes; find its position again */
 	{
 		uint64_t q = 0;
@@ -1032,34 +1067,46 @@ static bool open_packet(struct cursor *c)
 							       : t->hdr[k].size;
 		}
 		align_to(&q, t->hdr[iu].align, limit);
-		if (t->hdr[iu].kind != RTF__CTF_ARRAY || t->hdr[iu].size != 8 || t->hdr[iu].len != 16 ||
-		    memcmp(p + (q >> 3), t->uuid, 16) != 0)
-			return false;
+		if (t->hdr[iu].kind != RTF__CTF_ARRAY || t->hdr[iu].size != 8 || t->hdr[iu].len != 16)
+			return NOT_MINE;
+		if (memcmp(p + (q >> 3), t->uuid, 16) != 0)
+			return corrupt(c, "its trace uuid is not the metadata's");
 	}
 	uint64_t sid = (uint64_t)hv[is].i, inst = ii >= 0 ? (uint64_t)hv[ii].i : 0;
 	if (sid >= MAX_STREAM_CLASSES || !t->sc[sid].used)
-		return false;
+		return corrupt(c, "stream id %llu is not in the metadata", (unsigned long long)sid);
 	if (c->started && (sid != c->stream_id || inst != c->instance))
-		return false; /* several streams in one file */
+		c->tr->v->declined = true; /* several streams in one file */
 	struct sclass *sc = &t->sc[sid];
 	if (!decode_fields(p, &pos, limit, sc->pctx, sc->n_pctx, cv))
-		return false;
+		return corrupt(c, "the file ends inside the packet context");
 	uint64_t content = (uint64_t)cv[find_field(sc->pctx, sc->n_pctx, "content_size")].i;
 	uint64_t psize = (uint64_t)cv[find_field(sc->pctx, sc->n_pctx, "packet_size")].i;
 	int id = find_field(sc->pctx, sc->n_pctx, "events_discarded");
 	int iq = find_field(sc->pctx, sc->n_pctx, "packet_seq_num");
-	if (psize % 8 || psize > limit || content > psize || pos > content || psize == 0)
-		return false;
+	if (psize % 8 || psize == 0)
+		return corrupt(c, "packet size %llu bits is not a whole number of bytes",
+			       (unsigned long long)psize);
+	if (psize > limit)
+		return corrupt(c, "packet size %llu bytes runs past the end of the file (%zu "
+			       "bytes left)", (unsigned long long)(psize / 8), avail);
+	if (content > psize || pos > content)
+		return corrupt(c, "content size %llu bits is %s (%llu bits)",
+			       (unsigned long long)content,
+			       content > psize ? "larger than the packet" : "smaller than its header",
+			       (unsigned long long)(content > psize ? psize : pos));
+	/* discarded events and lost packets are well-formed: the reference reader
+	 * counts them (declined, once every stream is checked) */
 	if (id >= 0 && cv[id].i != 0)
-		return false; /* discarded events: the reference reader counts them */
+		c->tr->v->declined = true;
 	if (iq >= 0) {
 		uint64_t seq = (uint64_t)cv[iq].i;
 		if (c->started ? !c->has_seq || seq != c->seq + 1 : seq != 0)
-			return false; /* lost packets, likewise */
+			c->tr->v->declined = true;
 		c->seq = seq;
 		c->has_seq = true;
 	} else if (c->started && c->has_seq) {
-		return false;
+		c->tr->v->declined = true;
 	}
 	c->ts = (uint64_t)cv[find_field(sc->pctx, sc->n_pctx, "timestamp_begin")].i;
 	c->started = true;
@@ -1069,7 +1116,7 @@ static bool open_packet(struct cursor *c)
 	c->pkt_bits = psize;
 	c->content_bits = content;
 	c->pos = pos;
-	return true;
+	return 0;
 }
 
 static inline void update_ts(uint64_t *ts, uint64_t v, unsigned bits)
@@ -1084,61 +1131,68 @@ static inline void update_ts(uint64_t *ts, uint64_t v, unsigned bits)
 	*ts = (*ts & ~mask) | v;
 }
 
+static int header_past(struct cursor *c)
+{
+	return corrupt(c, "the event header at byte %llu runs past the "
+		       "packet's content", (unsigned long long)(c->pkt + c->pos / 8));
+}
+
 /* Decode the next event's header (c->ev, c->ns); c->ev = NULL at the end of the
- * stream. false: not decodable. */
-static bool next_header(struct cursor *c)
+ * stream. 0, or as open_packet(). */
+static int next_header(struct cursor *c)
 {
 	for (;;) {
 		if (c->pos >= c->content_bits) {
 			c->pkt += (size_t)(c->pkt_bits / 8);
 			if (c->pkt >= c->size) {
 				c->ev = NULL;
-				return true;
+				return 0;
 			}
-			if (!open_packet(c))
-				return false;
+			int rc = open_packet(c);
+			if (rc)
+				return rc;
 			continue;
 		}
 		const unsigned char *p = c->map + c->pkt;
 		uint64_t lim = c->content_bits, pos = c->pos, id, v;
 		struct sclass *sc = c->sc;
 		if (!align_to(&pos, 8, lim))
-			return false;
+			return header_past(c);
 		if (sc->large) {
 			if (!align_to(&pos, sc->h_id.align, lim) || lim - pos < 16)
-				return false;
+				return header_past(c);
 			id = get_bits(p, pos, 16);
 			pos += 16;
 			if (id == 65535) {
 				if (!align_to(&pos, sc->h_xid.align, lim) || lim - pos < 32)
-					return false;
+					return header_past(c);
 				id = get_bits(p, pos, 32);
 				pos += 32;
 				if (!align_to(&pos, sc->h_xts.align, lim) || lim - pos < 64)
-					return false;
+					return header_past(c);
 				v = get_bits(p, pos, 64);
 				pos += 64;
 				update_ts(&c->ts, v, 64);
 			} else {
 				if (!align_to(&pos, sc->h_ts.align, lim) || lim - pos < 32)
-					return false;
+					return header_past(c);
 				v = get_bits(p, pos, 32);
 				pos += 32;
 				update_ts(&c->ts, v, 32);
 			}
 		} else {
 			if (lim - pos < 32)
-				return false;
+				return header_past(c);
 			uint64_t w = get_bits(p, pos, 32);
 			id = w & 31;
 			if (id == 31) {
 				pos += 5;
 				if (!align_to(&pos, sc->h_xid.align, lim) || lim - pos < 32)
-					return false;
+					return header_past(c);
 				id = get_bits(p, pos, 32);
 				pos += 32;
 				if (!align_to(&pos, sc->h_xts.align, lim) || lim - pos < 64)
-					return false;
+					return header_past(c);
 				v = get_bits(p, pos, 64);
 				pos += 64;
 				update_ts(&c->ts, v, 64);
@@ -1148,12 +1202,14 @@ static bool next_header(struct cursor *c)
 			}
 		}
 		if (id >= MAX_EVENT_ID || !sc->by_id || !sc->by_id[id])
-			return false;
+			return corrupt(c, "event id %llu (header at byte %llu) is not in the metadata",
+				       (unsigned long long)id, (unsigned long long)(c->pkt + c->pos / 8));
 		c->ev = sc->by_id[id];
 		c->pos = pos;
 		if (c->ts > (uint64_t)INT64_MAX || __builtin_add_overflow(c->tr->clock_ns, (int64_t)c->ts, &c->ns))
-			return false;
-		return true;
+			return corrupt(c, "the timestamp of the event at byte %llu is out of range",
+				       (unsigned long long)(c->pkt + c->pos / 8));
+		return 0;
 	}
 }
 
@@ -1249,8 +1305,12 @@ static int add_streams(struct trace *t, struct cursor **cs, unsigned *n, unsigne
 		c->tr = t;
 		c->map = m;
 		c->size = (size_t)st.st_size;
-		if (!open_packet(c) || !next_header(c))
-			rc = NOT_MINE;
+		if (!(c->path = strdup(path))) {
+			rc = -ENOMEM;
+			break;
+		}
+		if ((rc = open_packet(c)) == 0)
+			rc = next_header(c);
 	}
 	for (unsigned i = 0; i < nn; i++)
 		free(names[i]);
@@ -1258,7 +1318,8 @@ static int add_streams(struct trace *t, struct cursor **cs, unsigned *n, unsigne
 	return rc;
 }
 
-int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf__ctf_sink *sink)
+int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf__ctf_sink *sink,
+			 char *why, size_t why_len)
 {
 	if (!HOST_LE || n == 0)
 		return NOT_MINE;
@@ -1267,9 +1328,11 @@ int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf_
 		return -ENOMEM;
 	struct cursor *cs = NULL;
 	unsigned ncs = 0, capcs = 0;
+	struct verdict v = { .why = "", .declined = false };
 	int rc = 0;
 	for (unsigned i = 0; rc == 0 && i < n; i++) {
 		tr[i].path = paths[i];
+		tr[i].v = &v;
 		rc = read_metadata(&tr[i]);
 	}
 	for (unsigned i = 0; rc == 0 && i < n; i++)
@@ -1287,9 +1350,11 @@ int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf_
 			break;
 		struct evclass *ev = c->ev;
 		const unsigned char *p = c->map + c->pkt;
+		const uint64_t at = c->pos;
 		if (!decode_fields(p, &c->pos, c->content_bits, c->sc->ectx, c->sc->n_ectx, ctx) ||
 		    !decode_fields(p, &c->pos, c->content_bits, ev->fields, ev->n_fields, vals)) {
-			rc = NOT_MINE;
+			rc = corrupt(c, "event %s at byte %llu runs past the packet's content",
+				     ev->name, (unsigned long long)(c->pkt + at / 8));
 			break;
 		}
 		int64_t vpid = c->sc->ectx_vpid >= 0 ? ctx[c->sc->ectx_vpid].i : c->tr->env_vpid;
@@ -1305,11 +1370,16 @@ int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf_
 		}
 		if ((rc = sink->on_event(sink->data, ev->handle, vpid, vals)) != 0)
 			break;
-		if (!next_header(c))
-			rc = NOT_MINE;
+		rc = next_header(c);
 	}
-	for (unsigned i = 0; i < ncs; i++)
+	if (rc == CORRUPT && why)
+		snprintf(why, why_len, "%s", v.why);
+	else if (rc == 0 && v.declined)
+		rc = NOT_MINE; /* every stream well-formed: the reference reader takes it */
+	for (unsigned i = 0; i < ncs; i++) {
 		munmap((void *)cs[i].map, cs[i].size);
+		free(cs[i].path);
+	}
 	free(cs);
 	for (unsigned i = 0; i < n; i++)
 		free_trace(&tr[i]);

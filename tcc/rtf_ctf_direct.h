@@ -12,10 +12,18 @@
  * the metadata dropped).
  *
  * Guarantees: it returns RTF__CTF_NOT_MINE, having delivered nothing the caller
- * must keep, whenever anything (metadata, packet framing, an event) is not what it
- * knows to decode exactly, including every truncated or corrupted trace: the caller
- * then reads with libbabeltrace2, the reference, whose verdict stands. Everything
- * read from a file is bounds-checked before it is used; files are mapped read-only.
+ * must keep, whenever the metadata, or a well-formed stream, is not what it knows
+ * to decode exactly (other providers or layouts, discarded events, lost packets,
+ * several streams in one file, metadata it cannot parse, truncated or not): the
+ * caller then reads with libbabeltrace2, the reference, whose verdict stands.
+ * Once the metadata is its own, a stream whose framing no CTF reader can decode
+ * (a packet's magic, uuid or stream id not the metadata's, sizes past the file or
+ * the packet, an event id the metadata lacks, an event that runs past its packet's
+ * content) gives RTF__CTF_CORRUPT, with the first such place in why ("FILE: packet
+ * at byte N: what"): libbabeltrace2 2.0 refuses those too, but spins for minutes on
+ * some of them, so it is not asked. Every stream is read to its end before a
+ * decline is acted on, so a corruption anywhere is found first. Everything read
+ * from a file is bounds-checked before it is used; files are mapped read-only.
  * 0 means every event of every stream was delivered; a negative value is the sink's
  * own error (or -ENOMEM), returned as is.
  */
@@ -23,9 +31,11 @@
 #define RTF_CTF_DIRECT_H
 
 #include <stdbool.h>
+#include <stddef.h>
 #include <stdint.h>
 
 #define RTF__CTF_NOT_MINE 1
+#define RTF__CTF_CORRUPT 2
 
 enum rtf__ctf_kind { RTF__CTF_INT, RTF__CTF_STRING, RTF__CTF_ARRAY, RTF__CTF_SEQ };
 
@@ -63,7 +73,8 @@ struct rtf__ctf_sink {
 	int (*on_event)(void *data, void *cls, int64_t vpid, const struct rtf__ctf_value *v);
 };
 
-int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf__ctf_sink *sink);
+int rtf__ctf_direct_read(const char *const *paths, unsigned n, const struct rtf__ctf_sink *sink,
+			 char *why, size_t why_len);
 
 /* rtf_trace_read_ex() with the reader chosen (for the tests that compare them):
  * AUTO is what rtf_trace_read_ex() does (direct when it takes the trace, else

@@ -1219,10 +1219,11 @@ static unsigned long long trace_bytes(const struct pathlist *pl)
 
 /* Read dir with libbabeltrace2 (direct = false; in the reader child) or with the
  * direct reader (direct = true, in this process; RTF__CTF_NOT_MINE when the trace
- * is not one it decodes, with nothing changed). */
+ * is not one it decodes, with nothing changed; RTF_E_TRACE with diag set and
+ * *corrupted true when its streams are corrupted, see rtf_ctf_direct.h). */
 static int read_dir_local(const char *dir, const char *count_event, struct rtf_recset *rs,
 			  const struct rtf_trace_pick *pick, struct rtf_trace_info *info,
-			  struct rtf_diag *diag, bool direct)
+			  struct rtf_diag *diag, bool direct, bool *corrupted)
 {
 	struct reader r = { .dir = dir, .count_event = count_event, .build = rs != NULL,
 			    .pick = pick, .diag = diag, .exiting = !direct };
@@ -1256,7 +1257,13 @@ static int read_dir_local(const char *dir, const char *count_event, struct rtf_r
 		r.est_records = (size_t)1 << 24;
 	if (direct) {
 		const struct rtf__ctf_sink sink = { &r, direct_class, direct_event };
-		if ((rc = rtf__ctf_direct_read((const char *const *)pl.p, pl.n, &sink)) != 0)
+		char why[400] = "";
+		rc = rtf__ctf_direct_read((const char *const *)pl.p, pl.n, &sink, why, sizeof(why));
+		if (rc == RTF__CTF_CORRUPT) {
+			rc = fail(&r, RTF_E_TRACE, "invalid or corrupted trace: %s", why);
+			*corrupted = true;
+		}
+		if (rc != 0)
 			goto out;
 	} else if ((rc = run_graph(&r, &pl)) < 0) {
 		goto out;
@@ -1348,7 +1355,9 @@ static void child_main(int outfd, int ready, int release, const char *dir,
 	struct rtf_trace_info info;
 	struct rtf_diag diag = { .msg = "" };
 	rtf_recset_init(&rs);
-	int rc = read_dir_local(dir, count_event, build ? &rs : NULL, pick, &info, &diag, false);
+	bool corrupted = false;
+	int rc = read_dir_local(dir, count_event, build ? &rs : NULL, pick, &info, &diag, false,
+				&corrupted);
 	uint32_t magic = WIRE_MAGIC, n_tasks = rs.n_tasks;
 	int32_t rc32 = rc;
 	uint64_t n = rs.n, disc = rs.discarded, addr = (uint64_t)(uintptr_t)rs.rec;
@@ -1447,14 +1456,18 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 		}
 	}
 	/* a trace of our own is read directly, in this process; anything else, and
-	 * anything the direct reader does not take in full (bad traces, several runs,
-	 * discarded events), goes to libbabeltrace2, whose verdict is the reference */
+	 * anything the direct reader does not take in full (metadata it does not know,
+	 * several runs, discarded events), goes to libbabeltrace2, whose verdict is the
+	 * reference; streams of our own metadata whose framing is corrupted are refused
+	 * here (libbabeltrace2 spins on some of them until the time limit below) */
 	if (how != RTF__TRACE_BT2) {
 		struct rtf_diag dd = { .msg = "" };
 		struct rtf_recset drs;
 		struct rtf_trace_info di;
 		rtf_recset_init(&drs);
-		int drc = read_dir_local(dir, count_event, rs ? &drs : NULL, pick, &di, &dd, true);
+		bool corrupted = false;
+		int drc = read_dir_local(dir, count_event, rs ? &drs : NULL, pick, &di, &dd, true,
+					 &corrupted);
 		if (drc == 0) {
 			*info = di;
 			if (rs) {
@@ -1464,6 +1477,10 @@ static int read_dir(const char *dir, const char *count_event, struct rtf_recset 
 			return 0;
 		}
 		rtf_recset_free(&drs);
+		if (corrupted) {
+			rtf_diag_set(diag, drc, NULL, 0, "%s", dd.msg);
+			return drc;
+		}
 		if (how == RTF__TRACE_DIRECT) {
 			if (drc < 0)
 				rtf_diag_set(diag, drc, NULL, 0, "%s", dd.msg);

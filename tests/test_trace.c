@@ -648,8 +648,9 @@ RTF_TEST(truncated_or_corrupted_trace_exits_2)
 	RTF_EQ_INT(pwrite(fd, junk, sizeof(junk), 300), (long)sizeof(junk));
 	close(fd);
 	expect_export_fails(bad, "corrupted metadata");
-	/* a packet context whose content size has its top bit set: libbabeltrace2
-	 * 2.0 aborts on an assertion here; the reader isolates that */
+	/* a packet context whose content size has its top bit set: the direct reader
+	 * refuses it (libbabeltrace2 2.0 aborts on an assertion here, which the reader's
+	 * child isolates for traces that are not our own) */
 	copy_tree(good, bad);
 	FMT(f, "%s/ust/uid/0/64-bit/rtframe_0", bad);
 	if (stat(f, &st) != 0 || st.st_size < 64)
@@ -662,6 +663,7 @@ RTF_TEST(truncated_or_corrupted_trace_exits_2)
 	RTF_EQ_INT(pwrite(fd, &byte, 1, 55), 1);
 	close(fd);
 	expect_export_fails(bad, "packet content size");
+	RTF_HAS_STR(out, "packet at byte 0: content size ");
 	/* empty metadata */
 	copy_tree(good, bad);
 	FMT(f, "%s/ust/uid/0/64-bit/metadata", bad);
@@ -687,7 +689,8 @@ RTF_TEST(garbage_in_a_stream_never_crashes)
 	char f[4300];
 	FMT(f, "%s/ust/uid/0/64-bit/rtframe_1", bad);
 	unsigned seed = 12345;
-	for (int round = 0; round < 6; round++) {
+	int checked = 0;
+	for (int round = 0; round < 24; round++) {
 		copy_tree(good, bad);
 		struct stat st;
 		if (stat(f, &st) != 0)
@@ -709,13 +712,23 @@ RTF_TEST(garbage_in_a_stream_never_crashes)
 		if (rc != 0 && rc != 2)
 			rtf_test_fail(__FILE__, __LINE__, "round %d: export exit %d: %s", round, rc,
 				      out);
-		if (rc == 2 && strstr(out, "did not finish decoding")) {
-			/* libbabeltrace2 spun until the reader's decode limit (30 s) ended it:
-			 * a refusal too, but a second such round would outlast this case's
-			 * alarm (which junk offsets do so depends on the trace's bytes) */
-			printf("  round %d: the decoding hit the reader's time limit; the "
-			       "remaining rounds are skipped\n", round);
-			break;
+		/* garbage in the framing of a stream of our own is refused by the direct
+		 * reader, naming the file and the packet; libbabeltrace2, which would spin
+		 * on much of it until the reader's time limit, is never handed it */
+		if (strstr(out, "did not finish decoding") || strstr(out, "crashed decoding"))
+			rtf_test_fail(__FILE__, __LINE__, "round %d: handed to libbabeltrace2: %s",
+				      round, out);
+		if (rc == 2 && strstr(out, ": packet at byte ") && checked < 4) {
+			/* the reference never accepts what was refused as corrupted (bounded:
+			 * it may spin; a run it does not finish in 3 s is no acceptance) */
+			RTF_HAS_STR(out, "/ust/uid/0/64-bit/rtframe_");
+			char bt[9000];
+			FMT(bt, "timeout -k 1 3 babeltrace2 -c sink.utils.dummy '%s'",
+			    bad);
+			if (rtf_test_run(bt, NULL, 0) == 0)
+				rtf_test_fail(__FILE__, __LINE__, "round %d: libbabeltrace2 reads "
+					      "what the direct reader refused: %s", round, out);
+			checked++;
 		}
 		if (rc == 0) { /* what export accepts, its own CSV reader accepts */
 			char csvp[4400];
