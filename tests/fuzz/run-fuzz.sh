@@ -11,7 +11,7 @@
 #   --keep-going     libFuzzer fork mode (-fork=N -ignore_crashes=1): go on after a
 #                    crash and collect every crashing input, for long campaigns
 #   --jobs N         fork-mode workers (default 1; implies --keep-going)
-#   TARGET           duration, csv, config, override (default: every harness built)
+#   TARGET           duration, csv, ctf, config, override (default: every harness built)
 #   --suite          what CI runs: configure DIR if needed, then
 #                    `meson test -C DIR --suite fuzz` (20 s per harness, see
 #                    tests/fuzz/meson.build), closing with "N passed, N failed"
@@ -70,7 +70,7 @@ if [ "$suite" -eq 1 ]; then
 	exit $((bad > 0 ? 1 : 0))
 fi
 if [ ${#targets[@]} -eq 0 ]; then
-	for t in duration csv config override; do
+	for t in duration csv ctf config override; do
 		# only harnesses this build defines (config/override need the YAML loader)
 		ninja -C "$build" -t targets all 2>/dev/null | grep -q "^tests/fuzz/fuzz_$t:" &&
 			targets+=("$t")
@@ -83,6 +83,7 @@ for t in "${targets[@]}"; do
 done
 ninja -C "$build" "${ninja_targets[@]}"
 
+export RTF_SOURCE_ROOT="$src" # fuzz_ctf's fixed metadata (tests/fuzz/ctf-metadata)
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
 passed=0
