@@ -1085,8 +1085,8 @@ static int open_packet(struct cursor *c)
 	int id = find_field(sc->pctx, sc->n_pctx, "events_discarded");
 	int iq = find_field(sc->pctx, sc->n_pctx, "packet_seq_num");
 	if (psize % 8 || psize == 0)
-		return corrupt(c, "packet size %llu bits is not a whole number of bytes",
-			       (unsigned long long)psize);
+		return corrupt(c, "packet size %llu bits is %s", (unsigned long long)psize,
+			       psize ? "not a whole number of bytes" : "zero");
 	if (psize > limit)
 		return corrupt(c, "packet size %llu bytes runs past the end of the file (%zu "
 			       "bytes left)", (unsigned long long)(psize / 8), avail);
