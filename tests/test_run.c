@@ -1423,8 +1423,17 @@ static void signal_mid_run(int sig, const char *name)
 		/* a test started from a background job inherits SIGINT/SIGQUIT ignored, and
 		 * rtframe rightly keeps an ignored signal ignored: give it the defaults */
 		signal(sig, SIG_DFL);
-		execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s", "--no-trace",
-		      "--out", dir, (char *)NULL);
+		/* under qemu-user (tests/cross/run.sh) a task thread can stall for hundreds
+		 * of ms after the stop (seen once: plant, at 210 ms, abandoned by the
+		 * watchdog and the run "failed"); the watchdog's grace is the longest
+		 * period when that exceeds 200 ms, so there the logger's period is 1 s */
+		if (getenv("RTF_TEST_EMULATED"))
+			execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s",
+			      "--no-trace", "--set", "tasks.logger.period=1s", "--out", dir,
+			      (char *)NULL);
+		else
+			execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s",
+			      "--no-trace", "--out", dir, (char *)NULL);
 		_exit(127);
 	}
 	/* wait until the run directory holds config.yaml (written before the start),
