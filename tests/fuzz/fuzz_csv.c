@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_records.h"
 #include "fuzz_util.h"
 #include "rtf_record.h"
 #include "rtf_tcc.h"
@@ -45,13 +46,7 @@ static void check_set(const struct rtf_recset *rs)
 		last[i] = INT64_MIN;
 	for (size_t i = 0; i < rs->n; i++) {
 		const struct rtf_record *r = &rs->rec[i];
-		RTF_FUZZ_ASSERT(r->task < rs->n_tasks, "record %zu: task index %u of %u", i,
-				r->task, rs->n_tasks);
-		RTF_FUZZ_ASSERT(r->job >= 0, "record %zu: job %lld", i, (long long)r->job);
-		RTF_FUZZ_ASSERT(r->start_ns >= r->arrival_ns, "record %zu: start < arrival", i);
-		RTF_FUZZ_ASSERT(r->end_ns >= r->start_ns, "record %zu: end < start", i);
-		RTF_FUZZ_ASSERT(r->exec_ns >= 0, "record %zu: exec < 0", i);
-		RTF_FUZZ_ASSERT(r->cpu >= -1, "record %zu: cpu %d", i, (int)r->cpu);
+		rtf_fuzz_check_record(rs, i);
 		RTF_FUZZ_ASSERT(r->job > last[r->task],
 				"record %zu: task %s job %lld not after job %lld", i,
 				rs->tasks[r->task], (long long)r->job, (long long)last[r->task]);

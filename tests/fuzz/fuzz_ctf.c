@@ -21,6 +21,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "fuzz_records.h"
 #include "fuzz_util.h"
 #include "rtf_ctf_direct.h"
 #include "rtf_record.h"
@@ -56,16 +57,8 @@ static void check_records(const struct rtf_recset *rs, const struct rtf_trace_in
 {
 	RTF_FUZZ_ASSERT(info->job_events == rs->n, "%" PRIu64 " job events, %zu records",
 			info->job_events, rs->n);
-	for (size_t i = 0; i < rs->n; i++) {
-		const struct rtf_record *r = &rs->rec[i];
-		RTF_FUZZ_ASSERT(r->task < rs->n_tasks, "record %zu: task index %u of %u", i,
-				r->task, rs->n_tasks);
-		RTF_FUZZ_ASSERT(r->job >= 0, "record %zu: job %lld", i, (long long)r->job);
-		RTF_FUZZ_ASSERT(r->start_ns >= r->arrival_ns, "record %zu: start < arrival", i);
-		RTF_FUZZ_ASSERT(r->end_ns >= r->start_ns, "record %zu: end < start", i);
-		RTF_FUZZ_ASSERT(r->exec_ns >= 0, "record %zu: exec < 0", i);
-		RTF_FUZZ_ASSERT(r->cpu >= -1, "record %zu: cpu %d", i, (int)r->cpu);
-	}
+	for (size_t i = 0; i < rs->n; i++)
+		rtf_fuzz_check_record(rs, i);
 }
 
 static void check_diag(const struct rtf_diag *d, size_t size)

@@ -16,11 +16,11 @@ fuzz_src_dir = meson.current_source_dir()
 # name : [harness source, dependencies]
 fuzz_targets = {
   'duration' : [files('fuzz_duration.c'), [core_dep]],
-  'csv' : [files('fuzz_csv.c'), [tcc_dep]],
+  'csv' : [files('fuzz_csv.c', 'fuzz_records.c'), [tcc_dep]],
 }
 # The direct CTF reader is built with the trace reader (libbabeltrace2's headers).
 if have_bt2
-  fuzz_targets += { 'ctf' : [files('fuzz_ctf.c'), [tcc_dep]] }
+  fuzz_targets += { 'ctf' : [files('fuzz_ctf.c', 'fuzz_records.c'), [tcc_dep]] }
 endif
 # The YAML loader's harnesses need the loader (framework/config*.c) to exist.
 if config_sources.length() > 0
