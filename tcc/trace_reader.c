@@ -1220,7 +1220,8 @@ static unsigned long long trace_bytes(const struct pathlist *pl)
 /* Read dir with libbabeltrace2 (direct = false; in the reader child) or with the
  * direct reader (direct = true, in this process; RTF__CTF_NOT_MINE when the trace
  * is not one it decodes, with nothing changed; RTF_E_TRACE with diag set and
- * *corrupted true when its streams are corrupted, see rtf_ctf_direct.h). */
+ * *corrupted (when not NULL) true when its streams are corrupted, see
+ * rtf_ctf_direct.h). */
 static int read_dir_local(const char *dir, const char *count_event, struct rtf_recset *rs,
 			  const struct rtf_trace_pick *pick, struct rtf_trace_info *info,
 			  struct rtf_diag *diag, bool direct, bool *corrupted)
@@ -1261,7 +1262,8 @@ static int read_dir_local(const char *dir, const char *count_event, struct rtf_r
 		rc = rtf__ctf_direct_read((const char *const *)pl.p, pl.n, &sink, why, sizeof(why));
 		if (rc == RTF__CTF_CORRUPT) {
 			rc = fail(&r, RTF_E_TRACE, "invalid or corrupted trace: %s", why);
-			*corrupted = true;
+			if (corrupted)
+				*corrupted = true;
 		}
 		if (rc != 0)
 			goto out;
@@ -1355,9 +1357,8 @@ static void child_main(int outfd, int ready, int release, const char *dir,
 	struct rtf_trace_info info;
 	struct rtf_diag diag = { .msg = "" };
 	rtf_recset_init(&rs);
-	bool corrupted = false;
 	int rc = read_dir_local(dir, count_event, build ? &rs : NULL, pick, &info, &diag, false,
-				&corrupted);
+				NULL);
 	uint32_t magic = WIRE_MAGIC, n_tasks = rs.n_tasks;
 	int32_t rc32 = rc;
 	uint64_t n = rs.n, disc = rs.discarded, addr = (uint64_t)(uintptr_t)rs.rec;

@@ -1427,13 +1427,16 @@ static void signal_mid_run(int sig, const char *name)
 		 * of ms after the stop (seen once: plant, at 210 ms, abandoned by the
 		 * watchdog and the run "failed"); the watchdog's grace is the longest
 		 * period when that exceeds 200 ms, so there the logger's period is 1 s */
-		if (getenv("RTF_TEST_EMULATED"))
-			execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s",
-			      "--no-trace", "--set", "tasks.logger.period=1s", "--out", dir,
-			      (char *)NULL);
-		else
-			execl(rtf_test_rtframe(), "rtframe", "run", cfg, "--duration", "20s",
-			      "--no-trace", "--out", dir, (char *)NULL);
+		char *argv[12] = { "rtframe", "run", cfg, "--duration", "20s", "--no-trace" };
+		int n = 6;
+		if (getenv("RTF_TEST_EMULATED")) {
+			argv[n++] = "--set";
+			argv[n++] = "tasks.logger.period=1s";
+		}
+		argv[n++] = "--out";
+		argv[n++] = dir;
+		argv[n] = NULL;
+		execv(rtf_test_rtframe(), argv);
 		_exit(127);
 	}
 	/* wait until the run directory holds config.yaml (written before the start),
