@@ -17,6 +17,8 @@
  * Miss causes (the largest contribution to a missed job's response wins):
  *   interference-own      higher-priority tasks of the set (as the analysis expects)
  *   interference-foreign  another process's threads
+ *   interference-runtime  rtframe's own threads that run no task (the main thread,
+ *                         the watchdog, the record stream, the tracer's threads)
  *   kernel                kernel threads, IRQs, softirqs
  *   rt-throttling         the kernel's sched_rt_runtime_us limit: a real-time task
  *                         runnable while a non-real-time thread or the idle task ran
@@ -53,10 +55,10 @@ enum rtf_why_part {
 };
 
 enum rtf_why_kind { RTF_WHO_TASK = 0, RTF_WHO_PROCESS, RTF_WHO_KTHREAD, RTF_WHO_IRQ,
-		    RTF_WHO_SOFTIRQ };
+		    RTF_WHO_SOFTIRQ, RTF_WHO_RUNTIME /* rtframe's own, running no task */ };
 
 enum rtf_why_cause {
-	RTF_CAUSE_OWN = 0, RTF_CAUSE_FOREIGN, RTF_CAUSE_KERNEL, RTF_CAUSE_THROTTLING,
+	RTF_CAUSE_OWN = 0, RTF_CAUSE_FOREIGN, RTF_CAUSE_RUNTIME, RTF_CAUSE_KERNEL, RTF_CAUSE_THROTTLING,
 	RTF_CAUSE_BUDGET, RTF_CAUSE_OVERRUN, RTF_CAUSE_RELEASE_LATE, RTF_CAUSE_UNKNOWN,
 	RTF_CAUSE_N
 };
@@ -135,6 +137,7 @@ enum rtf_why_mark {
 	RTF_MARK_T0,            /* t0: the run's origin, CLOCK_MONOTONIC ns */
 	RTF_MARK_TASK,          /* idx, name: the writing thread runs task idx */
 	RTF_MARK_RT,            /* tid, policy, prio, name: a real-time thread */
+	RTF_MARK_OWN,           /* tid, name: a thread of the run's own process */
 	RTF_MARK_JOB,           /* idx, k, l, s, f: job k ran (l, s, f since t0; s and f
 	                         * are -1 in the two-marker form, whose marker is at s) */
 	RTF_MARK_RELEASE,       /* idx, k, l: job k released (three-marker form) */

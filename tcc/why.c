@@ -23,9 +23,10 @@ static const char *const part_names[RTF_WHY_NPARTS] = {
 	"release-wakeup", "release-wait", "release-run", "exec", "preempted", "blocked",
 	"untraced",
 };
-static const char *const kind_names[] = { "task", "process", "kthread", "irq", "softirq" };
+static const char *const kind_names[] = { "task", "process", "kthread", "irq", "softirq",
+					   "runtime" };
 static const char *const cause_names[RTF_CAUSE_N] = {
-	"interference-own", "interference-foreign", "kernel", "rt-throttling", "budget",
+	"interference-own", "interference-foreign", "interference-runtime", "kernel", "rt-throttling", "budget",
 	"overrun", "release-late", "unknown",
 };
 
@@ -181,6 +182,8 @@ struct an {
 	size_t n_thr;
 	struct rtpol *rt;
 	size_t n_rt;
+	int *own; /* tids of the run's own threads ("rtframe own" markers) */
+	size_t n_own;
 	int64_t t0;
 	bool have_t0;
 	int64_t last_ts;
@@ -299,6 +302,9 @@ static int who_of_thread(struct an *a, int pid, int kprio, const char *comm)
 		if (strncmp(comm, tn, 15) == 0 && strlen(comm) == (strlen(tn) < 15 ? strlen(tn) : 15))
 			return intern(a, RTF_WHO_TASK, a->thr[i].tid, kprio, tn);
 	}
+	for (size_t i = 0; pid > 0 && i < a->n_own; i++)
+		if (a->own[i] == pid) /* the run's main thread, watchdog, tracer's... */
+			return intern(a, RTF_WHO_RUNTIME, pid, kprio, comm);
 	if (pid == 0) { /* the CPU idled (swapper/N): under rt-throttling, refused */
 		char nm[48];
 		snprintf(nm, sizeof(nm), "idle (%s)", comm[0] ? comm : "swapper");
@@ -404,6 +410,8 @@ enum rtf_why_mark rtf_why_marker_parse(const char *line, struct rtf_why_marker *
 		m->kind = RTF_MARK_TASK;
 	} else if (sscanf(p, "rt %d %15s %d %63s", &m->tid, m->policy, &m->prio, m->name) == 4) {
 		m->kind = RTF_MARK_RT; /* COMM may hold spaces: the first word is kept */
+	} else if (sscanf(p, "own %d %63s", &m->tid, m->name) == 2) {
+		m->kind = RTF_MARK_OWN;
 	} else if (sscanf(p, "job %u %lld %lld %lld %lld %c", &idx, &x, &y, &sv, &fv, &tail) ==
 		   5) {
 		m->kind = RTF_MARK_JOB; /* after f, one per job */
@@ -484,6 +492,16 @@ static void on_marker(struct an *a, int pid, const char *msg)
 					 m.policy);
 				a->w->who[i].priority = m.prio;
 			}
+		break;
+	}
+	case RTF_MARK_OWN: {
+		int *no = realloc(a->own, (a->n_own + 1) * sizeof(*no));
+		if (!no) {
+			a->err = -ENOMEM;
+			return;
+		}
+		a->own = no;
+		a->own[a->n_own++] = m.tid;
 		break;
 	}
 	case RTF_MARK_JOB:
@@ -847,6 +865,7 @@ out:
 	}
 	free(a.thr);
 	free(a.rt);
+	free(a.own);
 	free(a.cpu);
 	tracecmd_close(h);
 	return rc;
@@ -905,6 +924,7 @@ static void classify_causes(struct rtf_why *w, const struct rtf_why_opts *o)
 				switch (w->who[iv->who].kind) {
 				case RTF_WHO_TASK: c = RTF_CAUSE_OWN; break;
 				case RTF_WHO_PROCESS: c = RTF_CAUSE_FOREIGN; break;
+				case RTF_WHO_RUNTIME: c = RTF_CAUSE_RUNTIME; break;
 				default: c = RTF_CAUSE_KERNEL; break;
 				}
 		}
@@ -950,8 +970,10 @@ static void classify_causes(struct rtf_why *w, const struct rtf_why_opts *o)
 				enum rtf_why_kind kd = w->who[iv->who].kind;
 				bool match = j->cause == RTF_CAUSE_OWN ? kd == RTF_WHO_TASK
 					     : j->cause == RTF_CAUSE_FOREIGN ? kd == RTF_WHO_PROCESS
+					     : j->cause == RTF_CAUSE_RUNTIME ? kd == RTF_WHO_RUNTIME
 					     : j->cause == RTF_CAUSE_KERNEL
-						     ? kd != RTF_WHO_TASK && kd != RTF_WHO_PROCESS
+						     ? kd != RTF_WHO_TASK && kd != RTF_WHO_PROCESS &&
+							       kd != RTF_WHO_RUNTIME
 						     : false;
 				if (match && best_who_ns[iv->who] > bv) {
 					bv = best_who_ns[iv->who];
@@ -1083,6 +1105,9 @@ static void who_label(const struct rtf_why_who *h, char *b, size_t len)
 		snprintf(b, len, "%s", h->name);
 	else if (h->kind == RTF_WHO_TASK)
 		snprintf(b, len, "%s (task)", h->name);
+	else if (h->kind == RTF_WHO_RUNTIME)
+		snprintf(b, len, "%s %d %s %d (runtime)", h->name, h->pid,
+			 h->policy[0] ? h->policy : "?", h->priority);
 	else if (!h->policy[0]) /* the idle task, the unknown holder */
 		snprintf(b, len, "%s", h->name);
 	else
@@ -1298,7 +1323,8 @@ void rtf_why_verdict(const struct rtf_why *w, char *buf, size_t len)
 				      cause_names[best]);
 		first = false;
 		/* the holder that most often carried this cause */
-		if (best == RTF_CAUSE_FOREIGN || best == RTF_CAUSE_KERNEL || best == RTF_CAUSE_OWN) {
+		if (best == RTF_CAUSE_FOREIGN || best == RTF_CAUSE_KERNEL || best == RTF_CAUSE_OWN ||
+		    best == RTF_CAUSE_RUNTIME) {
 			size_t *hits = calloc(w->n_who ? w->n_who : 1, sizeof(*hits));
 			int hb = -1;
 			for (size_t i = 0; hits && i < w->n_jobs; i++)

@@ -201,6 +201,9 @@ RTF_TEST(marker_lines_of_every_form_parse)
 	RTF_EQ_STR(m.policy, "SCHED_FIFO");
 	RTF_EQ_INT(m.prio, 99);
 	RTF_EQ_STR(m.name, "migration/0");
+	RTF_EQ_INT(rtf_why_marker_parse("rtframe own 4242 rtf-watchdog", &m), RTF_MARK_OWN);
+	RTF_EQ_INT(m.tid, 4242);
+	RTF_EQ_STR(m.name, "rtf-watchdog");
 	/* not ours, cut short, or with trailing text */
 	RTF_EQ_INT(rtf_why_marker_parse("hello world", &m), RTF_MARK_NONE);
 	RTF_EQ_INT(rtf_why_marker_parse("rtframe job 1 42", &m), RTF_MARK_NONE);
@@ -689,6 +692,82 @@ RTF_TEST(foreign_interferer_is_named_and_attributed)
 	RTF_NEAR(got, want, 0.10 * (double)want);
 	rtf_why_free(&w);
 	munmap(sh, sizeof(*sh));
+}
+
+/* rtframe's own threads are named runtime, never another process. The run is confined
+ * to CPU 0 (taskset), so no CPU is left to keep its own threads off the task's
+ * (step_housekeeping): the main thread, waking every 10 ms, shares CPU 0 with a fair
+ * task that is busy 8 ms of every 10. */
+RTF_TEST(own_threads_are_runtime_not_foreign)
+{
+	static const char y[] = "name: why-own\n"
+				"duration: 1s\n"
+				"scheduler: other\n"
+				"cpus: [0]\n"
+				"tasks:\n"
+				"  - name: busy\n"
+				"    kind: load\n"
+				"    period: 10ms\n"
+				"    wcet: 9ms\n"
+				"    cpu: 0\n"
+				"    load: {exec: 8ms}\n";
+	char dir[600];
+	snprintf(dir, sizeof(dir), "%s/why-own", rtf_test_tmpdir());
+	RTF_EQ_INT(rtf_test_runf(out, sizeof(out), "taskset -c 0 %s run %s --out %s --no-trace",
+				 rtf_test_rtframe(), rtf_test_write_tmp("why-own.yaml", y), dir),
+		   0);
+	/* the trace's list of the run's own threads, the watchdog among them */
+	char cmd[1024];
+	snprintf(cmd, sizeof(cmd), "trace-cmd report %s/kernel/trace.dat 2>&1 | "
+		 "grep -o 'rtframe own .*'", dir);
+	FILE *pp = popen(cmd, "r");
+	RTF_ASSERT(pp);
+	int own[64];
+	size_t n_own = 0;
+	bool watchdog = false;
+	char line[256];
+	while (fgets(line, sizeof(line), pp) && n_own < 64) {
+		line[strcspn(line, "\n")] = '\0';
+		struct rtf_why_marker m;
+		RTF_EQ_INT(rtf_why_marker_parse(line, &m), RTF_MARK_OWN);
+		own[n_own++] = m.tid;
+		watchdog |= strcmp(m.name, "rtf-watchdog") == 0;
+	}
+	pclose(pp);
+	RTF_CMP_INT(n_own, >=, 2); /* at least the main thread and the watchdog */
+	RTF_ASSERT(watchdog);
+	struct rtf_why w;
+	struct rtf_diag d = { .msg = "" };
+	struct rtf_why_opts o = { .job = -1 };
+	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
+	RTF_ASSERT(w.have_trace);
+	check_parts_add_up(&w);
+	check_holders_named(&w);
+	size_t runtime = 0;
+	for (size_t i = 0; i < w.n_who; i++) {
+		const struct rtf_why_who *h = &w.who[i];
+		bool is_own = false;
+		for (size_t k = 0; k < n_own; k++)
+			is_own |= h->pid == own[k];
+		if (h->kind == RTF_WHO_RUNTIME) {
+			RTF_ASSERT(is_own);
+			runtime++;
+		} else if (is_own && h->kind != RTF_WHO_TASK) {
+			rtf_test_fail(__FILE__, __LINE__, "own thread %s %d named as a %s", h->name,
+				      h->pid, rtf_why_kind_name(h->kind));
+		}
+	}
+	RTF_CMP_INT(runtime, >=, 1);
+	/* and the time they held the task's CPU is theirs */
+	int64_t held = 0;
+	for (size_t i = 0; i < w.n_iv; i++) {
+		const struct rtf_why_interval *iv = &w.iv[i];
+		if (iv->who >= 0 && w.who[iv->who].kind == RTF_WHO_RUNTIME &&
+		    (iv->part == RTF_WHY_PREEMPTED || iv->part == RTF_WHY_REL_WAIT))
+			held += iv->end_ns - iv->start_ns;
+	}
+	RTF_CMP_INT(held, >, 0);
+	rtf_why_free(&w);
 }
 
 /* Utilization 0.99 (1.0 by wcet) on CPU 0 against the kernel's default 0.95 limit: within two

@@ -95,6 +95,11 @@ struct rtf_ktrace {
 	int marker_fd;
 	int ncpus;
 	cpu_set_t cpus;
+	struct { /* rtf_ktrace_note_own */
+		pid_t tid;
+		char comm[16];
+	} own[RTF_KTRACE_OWN_NOTES];
+	unsigned n_own;
 };
 
 /* For rtf_ktrace_emergency_cleanup(): the live instance's directory. */
@@ -644,18 +649,41 @@ static uint64_t stat_field(const char *stats, const char *key)
 	return p ? strtoull(p + strlen(key), NULL, 10) : 0;
 }
 
-/* Real-time threads of the machine, as markers (the reader names their policy). */
-static void mark_rt_threads(struct rtf_ktrace *kt)
+void rtf_ktrace_note_own(struct rtf_ktrace *kt, pid_t tid, const char *comm)
+{
+	if (!kt || tid <= 0 || kt->n_own >= RTF_KTRACE_OWN_NOTES)
+		return;
+	kt->own[kt->n_own].tid = tid;
+	snprintf(kt->own[kt->n_own].comm, sizeof(kt->own[kt->n_own].comm), "%s", comm);
+	kt->n_own++;
+}
+
+static void mark_own(struct rtf_ktrace *kt, long tid, const char *comm)
+{
+	struct mbuf m = { .n = 0 };
+	m_str(&m, "rtframe own ");
+	m_i64(&m, tid);
+	m_str(&m, " ");
+	m_str(&m, comm[0] ? comm : "?");
+	mark(kt, &m);
+}
+
+/* Real-time threads of the machine, and every thread of this process, as markers (the
+ * reader names their policy, and this process's threads as rtframe's own). */
+static void mark_threads(struct rtf_ktrace *kt)
 {
 	/* markers are recorded only from the instance's CPUs: write them from there */
 	cpu_set_t saved;
 	bool moved = sched_getaffinity(0, sizeof(saved), &saved) == 0 &&
 		     sched_setaffinity(0, sizeof(kt->cpus), &kt->cpus) == 0;
+	const int self = (int)getpid();
+	bool noted_seen[RTF_KTRACE_OWN_NOTES] = { false };
 	DIR *d = opendir("/proc");
 	struct dirent *e;
 	while (d && (e = readdir(d))) {
 		if (e->d_name[0] < '0' || e->d_name[0] > '9')
 			continue;
+		const bool own = atoi(e->d_name) == self;
 		char p[300];
 		snprintf(p, sizeof(p), "/proc/%s/task", e->d_name);
 		DIR *td = opendir(p);
@@ -665,10 +693,9 @@ static void mark_rt_threads(struct rtf_ktrace *kt)
 				continue;
 			int tid = atoi(te->d_name);
 			int pol = sched_getscheduler(tid);
-			if (pol != SCHED_FIFO && pol != SCHED_RR && pol != 6 /* SCHED_DEADLINE */)
+			bool rt = pol == SCHED_FIFO || pol == SCHED_RR || pol == 6 /* SCHED_DEADLINE */;
+			if (!rt && !own)
 				continue;
-			struct sched_param sp = { 0 };
-			sched_getparam(tid, &sp);
 			char cp[600], comm[32] = "";
 			snprintf(cp, sizeof(cp), "/proc/%s/task/%s/comm", e->d_name, te->d_name);
 			FILE *f = fopen(cp, "r");
@@ -680,6 +707,15 @@ static void mark_rt_threads(struct rtf_ktrace *kt)
 			for (char *c = comm; *c; c++)
 				if (*c == ' ')
 					*c = '_';
+			if (own) {
+				mark_own(kt, tid, comm);
+				for (unsigned i = 0; i < kt->n_own; i++)
+					noted_seen[i] |= kt->own[i].tid == tid;
+			}
+			if (!rt)
+				continue;
+			struct sched_param sp = { 0 };
+			sched_getparam(tid, &sp);
 			struct mbuf m = { .n = 0 };
 			m_str(&m, "rtframe rt ");
 			m_i64(&m, tid);
@@ -695,6 +731,9 @@ static void mark_rt_threads(struct rtf_ktrace *kt)
 	}
 	if (d)
 		closedir(d);
+	for (unsigned i = 0; i < kt->n_own; i++) /* the noted ones that have ended */
+		if (!noted_seen[i])
+			mark_own(kt, kt->own[i].tid, kt->own[i].comm);
 	if (moved)
 		sched_setaffinity(0, sizeof(saved), &saved);
 }
@@ -703,7 +742,7 @@ int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace
 		      struct rtf_diag *diag)
 {
 	memset(st, 0, sizeof(*st));
-	mark_rt_threads(kt);
+	mark_threads(kt);
 	tracefs_trace_off(kt->inst);
 	const char *tdir = tracefs_tracing_dir();
 	long psz = sysconf(_SC_PAGESIZE);
@@ -818,6 +857,7 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f) { }
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l) { }
+void rtf_ktrace_note_own(struct rtf_ktrace *kt, pid_t tid, const char *comm) { }
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag)
 {

@@ -24,6 +24,9 @@
  *                                       time is just after f
  *     rtframe skip IDX K L_NS           job K released at l was dropped (never ran)
  *     rtframe rt TID POLICY PRIO COMM   a real-time thread of the machine (at the end)
+ *     rtframe own TID COMM              a thread of rtframe's own process (at the end:
+ *                                       the live ones, and those noted before they
+ *                                       ended): why names them runtime, not foreign
  * The job's start is on the kernel's timeline anyway: the sched_switch to its thread.
  * The text form (not trace_marker_raw) so trace-cmd report and KernelShark show the
  * lines as they are; bench_trace --only kernel measures the forms against each other.
@@ -95,7 +98,13 @@ void rtf_ktrace_mark_task(struct rtf_ktrace *kt, unsigned idx, const char *name)
 void rtf_ktrace_mark_job(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l, int64_t s,
 			 int64_t f);
 void rtf_ktrace_mark_skip(struct rtf_ktrace *kt, unsigned idx, int64_t k, int64_t l_rel_ns);
-/* Stop recording, note the machine's real-time threads, write the trace. */
+/* A thread of this process that runs no task and may end before the finish (the
+ * watchdog, the record stream): listed with the live ones as "rtframe own" there.
+ * tid <= 0 or NULL kt: nothing; at most RTF_KTRACE_OWN_NOTES are kept. */
+#define RTF_KTRACE_OWN_NOTES 8
+void rtf_ktrace_note_own(struct rtf_ktrace *kt, pid_t tid, const char *comm);
+/* Stop recording, note the machine's real-time threads and this process's threads,
+ * write the trace. */
 int rtf_ktrace_finish(struct rtf_ktrace *kt, const char *path, struct rtf_ktrace_stats *st,
 		      struct rtf_diag *diag);
 /* Remove the instance, unmount tracefs when start mounted it, free. NULL: nothing. */

@@ -1219,6 +1219,9 @@ static void step_wait(struct exec *x)
 		pthread_join(r->wd, NULL);
 	}
 	int src = rtf_run_stream_stop(r); /* its last pass: every record is in the stream */
+	/* the two are rtframe's, not another process's, in `rtframe why` */
+	rtf_ktrace_note_own(r->kt, atomic_load(&r->wd_tid), "rtf-watchdog");
+	rtf_ktrace_note_own(r->kt, atomic_load(&r->stream_tid), "rtf-stream");
 	if (src < 0)
 		warn_add(x->warning, sizeof(x->warning), "streaming the records to %s failed: %s",
 			 RTF_RUN_STREAM, strerror(-src));

@@ -187,6 +187,9 @@ struct run {
 	pthread_t wd;
 	bool wd_created;
 	_Atomic bool wd_quit;
+	/* the watchdog's and the record stream's thread ids, for the kernel trace's
+	 * list of rtframe's own threads (rtf_ktrace_note_own): both are gone by then */
+	_Atomic pid_t wd_tid, stream_tid;
 	_Atomic int wd_fired;   /* tasks it abandoned */
 	char wd_msg[512];       /* first runaway, written by the watchdog before wd_fired++ */
 

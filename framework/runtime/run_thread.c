@@ -412,6 +412,7 @@ void *rtf_run_watchdog_main(void *arg)
 {
 	struct run *r = arg;
 	pthread_setname_np(pthread_self(), "rtf-watchdog");
+	atomic_store(&r->wd_tid, rtf_gettid());
 	for (;;) {
 		if (atomic_load(&r->wd_quit))
 			break;

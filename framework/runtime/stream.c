@@ -173,6 +173,7 @@ static void *stream_main(void *arg)
 	struct run *r = arg;
 	struct run_stream *s = r->stream;
 	pthread_setname_np(pthread_self(), "rtf-stream");
+	atomic_store(&r->stream_tid, rtf_gettid());
 	int64_t next = rtf_now_ns();
 	pthread_mutex_lock(&s->mu);
 	while (!s->quit) {
