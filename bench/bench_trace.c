@@ -1,6 +1,6 @@
 /* bench_trace.c - what LTTng tracing costs, and how fast traces are read back.
  *
- *   bench_trace [--quick] [--only event|reader|run|kernel|kernel-added|kernel-run] [--events N]
+ *   bench_trace [--quick] [--only event|reader|run|lttng-added|kernel|kernel-added|kernel-run] [--events N]
  *               [--rtframe PATH] [--config FILE] [--duration D] [--pairs P]
  *
  * Three measurements, each printed as one JSON line on stdout (medians over
@@ -15,6 +15,11 @@
  *                 records with rtframe's reader (rtf_trace_read: babeltrace2 graph,
  *                 records, sorting), against `babeltrace2 -c sink.utils.dummy` on
  *                 the same trace (decoding only); ratio = rtframe / babeltrace2.
+ *   trace_added   what the LTTng job event adds to s - l and f - l of a job, measured
+ *                 in one periodic SCHED_FIFO 80 loop (1 ms, about 10 us of work) whose
+ *                 modes rotate every 25 jobs, the session recording throughout: off
+ *                 (no event for the job) and on (rtf_trace_job() after f, as runs
+ *                 do). response_added_p50_ns = p50(f - l) of on - of off. Needs root.
  *   trace_run     the same task set run with and without tracing (`rtframe run`,
  *                 then `--no-trace`, alternating, P pairs): per task the median
  *                 execution time c and response time f - l of its jobs; the added
@@ -385,29 +390,68 @@ static void spin(uint64_t iters)
 	spin_sink = x;
 }
 
+/* The interleaved loops' set-up: this thread pinned to its CPU (*one) at SCHED_FIFO
+ * 80, and the spin iterations of about 10 us of work (a fixed count, not a clock). */
+static int rt_loop_begin(const char *what, cpu_set_t *one, uint64_t *iters)
+{
+	CPU_ZERO(one);
+	CPU_SET(sched_getcpu() >= 0 ? sched_getcpu() : 0, one);
+	sched_setaffinity(0, sizeof(*one), one);
+	struct sched_param sp = { .sched_priority = 80 };
+	if (sched_setscheduler(0, SCHED_FIFO, &sp) < 0) {
+		fprintf(stderr, "bench_trace: %s needs SCHED_FIFO (root): %s\n", what,
+			strerror(errno));
+		return -1;
+	}
+	*iters = 1000;
+	for (;;) {
+		int64_t c = rtf_thread_cpu_ns();
+		spin(*iters);
+		if (rtf_thread_cpu_ns() - c >= 10000)
+			break;
+		*iters *= 2;
+	}
+	return 0;
+}
+
+static void rt_loop_end(void)
+{
+	struct sched_param sp = { .sched_priority = 0 };
+	sched_setscheduler(0, SCHED_OTHER, &sp);
+}
+
+/* Sleep to l (absolute CLOCK_MONOTONIC), as the release loop does. */
+static void sleep_to(int64_t l)
+{
+	struct timespec ts = { .tv_sec = l / RTF_NS_PER_S, .tv_nsec = l % RTF_NS_PER_S };
+	while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR)
+		;
+}
+
+/* The modes' figures, as "NAME":{jobs, release and response p50 and p99}; sorts the
+ * samples. */
+static void print_modes(const char *const *names, int n_modes, int64_t **rel, int64_t **resp,
+			const size_t *n, int64_t *f50)
+{
+	for (int m = 0; m < n_modes; m++) {
+		int64_t r50 = pct_i64(rel[m], n[m], 50), r99 = pct_i64(rel[m], n[m], 99);
+		f50[m] = pct_i64(resp[m], n[m], 50);
+		int64_t f99 = pct_i64(resp[m], n[m], 99);
+		printf(",\"%s\":{\"jobs\":%zu,\"release_p50_ns\":%" PRId64
+		       ",\"release_p99_ns\":%" PRId64 ",\"response_p50_ns\":%" PRId64
+		       ",\"response_p99_ns\":%" PRId64 "}",
+		       names[m], n[m], r50, r99, f50[m], f99);
+	}
+}
+
 static int bench_kernel_added(bool quick)
 {
 	const int64_t P = RTF_NS_PER_MS, BLOCK = 25;
 	const int64_t jobs = quick ? 4000 : 20000; /* over all modes */
 	cpu_set_t one;
-	CPU_ZERO(&one);
-	CPU_SET(sched_getcpu() >= 0 ? sched_getcpu() : 0, &one);
-	sched_setaffinity(0, sizeof(one), &one);
-	struct sched_param sp = { .sched_priority = 80 };
-	if (sched_setscheduler(0, SCHED_FIFO, &sp) < 0) {
-		fprintf(stderr, "bench_trace: kernel-added needs SCHED_FIFO (root): %s\n",
-			strerror(errno));
+	uint64_t iters;
+	if (rt_loop_begin("kernel-added", &one, &iters) < 0)
 		return -1;
-	}
-	/* about 10 us of work per job, a fixed number of iterations (not a clock) */
-	uint64_t iters = 1000;
-	for (;;) {
-		int64_t c = rtf_thread_cpu_ns();
-		spin(iters);
-		if (rtf_thread_cpu_ns() - c >= 10000)
-			break;
-		iters *= 2;
-	}
 	struct rtf_ktrace *kt = NULL;
 	struct rtf_diag d = { .msg = "" };
 	if (rtf_ktrace_start(&kt, &one, 0, &d) < 0) {
@@ -445,9 +489,7 @@ static int bench_kernel_added(bool quick)
 			mode = want;
 		}
 		const int64_t l = t0 + k * P;
-		struct timespec ts = { .tv_sec = l / RTF_NS_PER_S, .tv_nsec = l % RTF_NS_PER_S };
-		while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR)
-			;
+		sleep_to(l);
 		if (mode == AM_PREV && write(mk_fd, prev_job, sizeof(prev_job) - 1) < 0)
 			spin_sink++;
 		const int64_t s = rtf_now_ns();
@@ -469,25 +511,15 @@ static int bench_kernel_added(bool quick)
 			resp[mode][n[mode]++] = f - l;
 		}
 	}
-	sp.sched_priority = 0;
-	sched_setscheduler(0, SCHED_OTHER, &sp);
+	rt_loop_end();
 	close(on_fd); /* first: an open file of the instance keeps it from being removed */
 	close(mk_fd);
 	close(ss_fd);
 	rtf_ktrace_destroy(kt); /* nothing written: the recording is not the point */
-	int64_t r50[AM_N], r99[AM_N], f50[AM_N], f99[AM_N];
-	for (int m = 0; m < AM_N; m++) {
-		r50[m] = pct_i64(rel[m], n[m], 50);
-		r99[m] = pct_i64(rel[m], n[m], 99);
-		f50[m] = pct_i64(resp[m], n[m], 50);
-		f99[m] = pct_i64(resp[m], n[m], 99);
-	}
+	int64_t f50[AM_N];
 	printf("{\"bench\":\"ktrace_added\",\"period_ns\":%" PRId64 ",\"block\":%" PRId64
 	       ",\"work_ns\":10000", P, BLOCK);
-	for (int m = 0; m < AM_N; m++)
-		printf(",\"%s\":{\"jobs\":%zu,\"release_p50_ns\":%" PRId64 ",\"release_p99_ns\":%" PRId64
-		       ",\"response_p50_ns\":%" PRId64 ",\"response_p99_ns\":%" PRId64 "}",
-		       am_names[m], n[m], r50[m], r99[m], f50[m], f99[m]);
+	print_modes(am_names, AM_N, rel, resp, n, f50);
 	printf(",\"response_added_p50_ns\":{\"on\":%" PRId64 ",\"prev\":%" PRId64
 	       ",\"schedstat\":%" PRId64 "},\"target_ns_per_job\":1000}\n",
 	       f50[AM_ON] - f50[AM_OFF], f50[AM_PREV] - f50[AM_OFF],
@@ -498,6 +530,78 @@ static int bench_kernel_added(bool quick)
 		free(resp[m]);
 	}
 	return 0;
+}
+
+/* --- what the LTTng job event adds to a job, interleaved (bench_lttng_added) ----- */
+
+/* Modes of the periodic loop, rotated every BLOCK jobs with the session recording
+ * throughout: off (no event for the job: the job path of --no-trace, a disabled
+ * tracepoint's branch aside) and on (rtf_trace_job() after f, with the fields a run
+ * gives it). The session's daemons run in both modes; what their presence costs a
+ * job is in trace_run (whole runs, traced against --no-trace), which is noise-bound. */
+enum { LM_OFF, LM_ON, LM_N };
+static const char *const lm_names[LM_N] = { "off", "on" };
+
+static int bench_lttng_added(const char *tmp, bool quick)
+{
+	const int64_t P = RTF_NS_PER_MS, BLOCK = 25;
+	const int64_t jobs = quick ? 4000 : 20000; /* over both modes */
+	char dir[4096];
+	snprintf(dir, sizeof(dir), "%s/lttng-added", tmp);
+	struct rtf_trace_session *ses; /* made before the loop turns real-time */
+	if (begin(dir, (double)RTF_NS_PER_S / (double)P, &ses) < 0)
+		return -1;
+	int64_t *rel[LM_N], *resp[LM_N];
+	size_t n[LM_N] = { 0 };
+	for (int m = 0; m < LM_N; m++) {
+		rel[m] = calloc((size_t)jobs, sizeof(int64_t));
+		resp[m] = calloc((size_t)jobs, sizeof(int64_t));
+	}
+	cpu_set_t one;
+	uint64_t iters;
+	int rc = !rel[LM_N - 1] || !resp[LM_N - 1] ? -1 : rt_loop_begin("lttng-added", &one, &iters);
+	uint64_t emitted = 0;
+	const int64_t t0 = rtf_now_ns() + 10 * P;
+	for (int64_t k = 0; rc == 0 && k < jobs; k++) {
+		const int mode = (int)((k / BLOCK) % LM_N);
+		const int64_t l = t0 + k * P;
+		sleep_to(l);
+		const int64_t s = rtf_now_ns();
+		spin(iters);
+		const int64_t f = rtf_now_ns();
+		const int cpu = sched_getcpu();
+		if (mode == LM_ON) {
+			rtf_trace_job(0, k, l - t0, s - t0, f - t0, f - s, l + P - t0, cpu, NULL, 0);
+			emitted++;
+		}
+		if (k >= BLOCK * LM_N) { /* the first round warms up */
+			rel[mode][n[mode]] = s - l;
+			resp[mode][n[mode]++] = f - l;
+		}
+	}
+	rt_loop_end();
+	rtf_trace_run_end(bench_set.name, emitted, 0, 0);
+	struct rtf_trace_stats st = { 0 };
+	rtf_trace_end(ses, &st);
+	rm_tree(dir);
+	if (rc == 0) {
+		int64_t f50[LM_N];
+		printf("{\"bench\":\"trace_added\",\"period_ns\":%" PRId64 ",\"block\":%" PRId64
+		       ",\"work_ns\":10000", P, BLOCK);
+		print_modes(lm_names, LM_N, rel, resp, n, f50);
+		printf(",\"response_added_p50_ns\":%" PRId64 ",\"events\":%" PRIu64
+		       ",\"discarded\":%" PRIu64 ",\"complete\":%s,\"target_ns_per_job\":1000}\n",
+		       f50[LM_ON] - f50[LM_OFF], emitted, st.discarded,
+		       st.complete ? "true" : "false");
+		fflush(stdout);
+	} else if (!rel[LM_N - 1] || !resp[LM_N - 1]) {
+		fprintf(stderr, "bench_trace: lttng-added: out of memory\n");
+	}
+	for (int m = 0; m < LM_N; m++) {
+		free(rel[m]);
+		free(resp[m]);
+	}
+	return rc;
 }
 
 static double run_cmd_s(char *const argv[])
@@ -694,7 +798,7 @@ int main(int argc, char **argv)
 		else if (strcmp(a, "--pairs") == 0 && v)
 			pairs = atoi(v), i++;
 		else {
-			fprintf(stderr, "usage: bench_trace [--quick] [--only event|reader|run|kernel|kernel-added|kernel-run] "
+			fprintf(stderr, "usage: bench_trace [--quick] [--only event|reader|run|lttng-added|kernel|kernel-added|kernel-run] "
 					"[--events N] [--rtframe PATH] [--config FILE] "
 					"[--duration D] [--pairs P]\n");
 			return 2;
@@ -729,6 +833,8 @@ int main(int argc, char **argv)
 		rc |= bench_reader(t, quick, events) < 0;
 	if (!only || strcmp(only, "run") == 0)
 		rc |= bench_run(t, quick, rtframe, config, duration, pairs, false) < 0;
+	if (!only || strcmp(only, "lttng-added") == 0)
+		rc |= bench_lttng_added(t, quick) < 0;
 	if (!only || strcmp(only, "kernel") == 0)
 		rc |= bench_kernel(t, quick) < 0;
 	if (!only || strcmp(only, "kernel-added") == 0)

@@ -1193,10 +1193,12 @@ class Bench:
                             min(diffs), max(diffs), max(un) - min(un))
                         if min(diffs) < 0 < max(diffs):
                             note += ": within run-to-run noise"
-                    s.row("traced - untraced", label, d, "ns", target=target, met=d <= 1000,
-                          note=note)
-                    if key == "response_p50":
-                        self._trace_d_resp = d
+                    # the response of whole runs spreads by tens of us from run to
+                    # run: its target is judged on the interleaved loop (lttng_added)
+                    exe = key == "exec_p50"
+                    s.row("traced - untraced", label, d, "ns", target=target if exe else None,
+                          met=(d <= 1000) if exe else None, note=note)
+        d_resp = self.lttng_added(s, target)
         lines, err = self.bench_trace(["--only", "event"], timeout=120)
         if err:
             s.skip("one event", "raw cost of rtf_trace_job()", err)
@@ -1207,15 +1209,58 @@ class Bench:
                   e.get("added_ns_per_event"), "ns", target=target,
                   met=(e.get("added_ns_per_event") or 1e9) <= 1000,
                   note="discarded %s" % e.get("discarded"))
-            d = getattr(self, "_trace_d_resp", None)
-            if d is not None and e.get("added_ns_per_event") is not None:
-                tot = max(d, 0) + e["added_ns_per_event"]
-                s.row("per job", "total: added response p50 (if > 0) + one job event", tot,
-                      "ns", target=target, met=tot <= 1000)
+            if d_resp is not None and e.get("added_ns_per_event") is not None:
+                tot = max(d_resp, 0) + e["added_ns_per_event"]
+                s.row("per job", "total: added response p50 (interleaved loop, if > 0) + "
+                      "one job event", tot, "ns", target=target, met=tot <= 1000)
         s.notes.append("The job event is emitted after a job's end time f is taken, so "
                        "exec and response show only tracing's indirect cost; the raw "
-                       "per-event figure (bench/bench_trace.c) is the direct one.")
+                       "per-event figure (bench/bench_trace.c) is the direct one. Whole "
+                       "runs (traced against --no-trace) include the session's daemons "
+                       "but differ from run to run by tens of us; the interleaved loop "
+                       "(bench_trace --only lttng-added: one 1 ms SCHED_FIFO 80 loop, "
+                       "the session recording throughout, a job event after f in every "
+                       "other block of 25 jobs) resolves what the event adds to a job, "
+                       "and carries the target.")
         self.kernel_trace_cost(s, target)
+
+    def interleaved(self, what, reps):
+        """bench_trace --only WHAT, reps times: its JSON lines, or (None, error)."""
+        got = []
+        for i in range(reps):
+            lines, err = self.bench_trace(["--only", what], timeout=180)
+            if err:
+                return None, err
+            got.append(lines[0])
+        return got, None
+
+    def lttng_added(self, s, target):
+        """What the LTTng job event adds to a job's f - l, measured in one periodic
+        loop whose modes (no event, the event after f) rotate every 25 jobs with the
+        session recording (bench_trace --only lttng-added, run `reps` times, median of
+        the per-loop differences). Returns that median (ns), or None."""
+        case = "LTTng job event (after f)"
+        if not self.root:
+            s.skip(case, "added response time per job", "needs root (SCHED_FIFO)")
+            return None
+        reps = 1 if self.quick else 3
+        added, err = self.interleaved("lttng-added", reps)
+        if err:
+            s.skip(case, "added response time per job", err)
+            return None
+        s.raw["bench_trace_lttng_added"] = added
+        v = [x["on"]["response_p50_ns"] - x["off"]["response_p50_ns"] for x in added]
+        d_rel = med([x["on"]["release_p50_ns"] - x["off"]["release_p50_ns"] for x in added])
+        d = med(v)
+        note = "release latency p50 %+d ns; %d loop%s of %d jobs per mode, 1 ms, " \
+               "SCHED_FIFO 80, discarded %d" % (d_rel, reps, "s" if reps > 1 else "",
+                                               added[0]["on"]["jobs"],
+                                               sum(x.get("discarded") or 0 for x in added))
+        if reps > 1:
+            note += ", per loop %d..%d ns" % (min(v), max(v))
+        s.row(case, "added response time per job (p50, interleaved loop, vs no event)", d,
+              "ns", target=target, met=d <= 1000, note=note)
+        return d
 
     def kernel_trace_cost(self, s, target):
         """The kernel trace (ftrace instance, one marker per job after f) and the
@@ -1226,13 +1271,10 @@ class Bench:
             s.skip("kernel trace", "added response time per job", "needs root (tracefs)")
             return
         reps = 1 if self.quick else 3
-        added = []
-        for i in range(reps):
-            lines, err = self.bench_trace(["--only", "kernel-added"], timeout=180)
-            if err:
-                s.skip("kernel trace", "added response time per job", err)
-                return
-            added.append(lines[0])
+        added, err = self.interleaved("kernel-added", reps)
+        if err:
+            s.skip("kernel trace", "added response time per job", err)
+            return
         s.raw["bench_trace_kernel_added"] = added
 
         def mode_med(mode, key):
