@@ -41,7 +41,9 @@
  * rtf_trace_end(): stops (flushes), reads the channel's discarded-event and
  * lost-packet counts, checks that the trace holds as many rtframe:job events as
  * were emitted (a channel that recorded none of them is reported as recording
- * nothing), destroys the session, makes the trace files 0644 / folders 0755,
+ * nothing), destroys the session (without waiting for the daemon's own 500 ms
+ * check of its last rotation: the data is flushed and read by then), makes the
+ * trace files 0644 / folders 0755,
  * and stops the daemon it started (left running, and said so, when another
  * session appeared on it meanwhile). Every failure or loss is reported: begin
  * fails with a diag; end marks stats->complete = false with a one-line warning.
@@ -89,6 +91,7 @@
 #include "rtf_stale.h"
 
 #define CHANNEL "rtframe"
+#define METADATA_TIMER_US 100000 /* the metadata channel's switch timer (session_enable) */
 #define EV_BYTES 128            /* upper bound of one job event: header, contexts, payload */
 #define REGISTER_TIMEOUT_NS (10 * RTF_NS_PER_S)
 #define SESSIOND_TIMEOUT_NS (10 * RTF_NS_PER_S)
@@ -224,8 +227,13 @@ static int session_stop(const char *name)
 	}
 }
 
-/* Destroy and wait for completion (lttng_destroy_session() sleeps in steps). */
-static int session_destroy(const char *name)
+/* Destroy; with wait, until the daemon says it is done (lttng_destroy_session()
+ * sleeps in steps). The daemon ends a session that has been started by rotating it
+ * to a null trace chunk and checks that rotation every 500 ms, so a waiting destroy
+ * takes about 500 ms. A run's end does not wait: by then its data is flushed
+ * (session_stop), the trace read back and counted, and the daemon finishes the
+ * rest on its own (or on its SIGTERM, stop_sessiond). */
+static int session_destroy(const char *name, bool wait)
 {
 	struct lttng_destruction_handle *h = NULL;
 	enum lttng_error_code ec = lttng_destroy_session_ext(name, &h);
@@ -233,7 +241,9 @@ static int session_destroy(const char *name)
 		return -(int)ec;
 	enum lttng_error_code result = LTTNG_OK;
 	int rc = 0;
-	if (lttng_destruction_handle_wait_for_completion(h, (int)(STOP_TIMEOUT_NS / RTF_NS_PER_MS)) !=
+	if (!wait)
+		;
+	else if (lttng_destruction_handle_wait_for_completion(h, (int)(STOP_TIMEOUT_NS / RTF_NS_PER_MS)) !=
 	    LTTNG_DESTRUCTION_HANDLE_STATUS_COMPLETED)
 		rc = -ETIMEDOUT;
 	else if (lttng_destruction_handle_get_result(h, &result) ==
@@ -372,7 +382,10 @@ static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t
 	int n = 0;
 	for (int i = 0; i < 300; i++) {
 		struct lttng_session *list = NULL;
-		n = lttng_list_sessions(&list);
+		int all = lttng_list_sessions(&list);
+		n = 0; /* ours, whose destruction rtf_trace_end did not wait for, aside */
+		for (int k = 0; k < all; k++)
+			n += strcmp(list[k].name, s->name) != 0;
 		free(list);
 		if (n <= 0)
 			break;
@@ -613,7 +626,7 @@ static void session_free(struct rtf_trace_session *s)
 	if (!s)
 		return;
 	if (s->created)
-		session_destroy(s->name);
+		session_destroy(s->name, true);
 	if (s->handle)
 		lttng_destroy_handle(s->handle);
 	char note[256];
@@ -671,7 +684,28 @@ static int session_enable(struct rtf_trace_session *s, const struct rtf_taskset 
 	size_channel(rate, opts && opts->duration_ns > 0 ? opts->duration_ns
 							 : set ? set->duration_ns : 0,
 		     &s->subbuf_size, &s->num_subbuf);
+	/* The metadata channel first, so its attributes are ours: LTTng's defaults (two
+	 * pages) plus a switch timer. Without one the consumer daemon is given the
+	 * metadata only when the session stops, and that push waits for the consumer
+	 * to have written it in steps of 200 ms (lttng-consumerd's metadata
+	 * availability wait): every run's end took 200 ms longer. With it the consumer
+	 * asks for the metadata itself within METADATA_TIMER_US of the start, and at
+	 * the stop nothing is left to push. */
 	struct lttng_channel *ch = lttng_channel_create(&s->dom);
+	if (!ch)
+		return rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
+	snprintf(ch->name, sizeof(ch->name), "metadata");
+	ch->attr.overwrite = 0;
+	ch->attr.subbuf_size = (uint64_t)sysconf(_SC_PAGESIZE);
+	ch->attr.num_subbuf = 2;
+	ch->attr.switch_timer_interval = METADATA_TIMER_US;
+	ch->attr.output = LTTNG_EVENT_MMAP;
+	int ret = lttng_enable_channel(s->handle, ch);
+	lttng_channel_destroy(ch);
+	if (ret < 0)
+		return rtf_diag_set(diag, RTF_E_TRACING, NULL, 0, "cannot create the LTTng "
+				    "metadata channel of session %s: %s", s->name, lttng_strerror(ret));
+	ch = lttng_channel_create(&s->dom);
 	if (!ch)
 		return rtf_diag_set(diag, -ENOMEM, NULL, 0, "out of memory");
 	snprintf(ch->name, sizeof(ch->name), "%s", CHANNEL);
@@ -679,7 +713,7 @@ static int session_enable(struct rtf_trace_session *s, const struct rtf_taskset 
 	ch->attr.subbuf_size = s->subbuf_size;
 	ch->attr.num_subbuf = s->num_subbuf;
 	ch->attr.output = LTTNG_EVENT_MMAP;
-	int ret = lttng_channel_set_blocking_timeout(ch, 0); /* never block a writer */
+	ret = lttng_channel_set_blocking_timeout(ch, 0); /* never block a writer */
 	if (ret == 0)
 		ret = lttng_enable_channel(s->handle, ch);
 	lttng_channel_destroy(ch);
@@ -946,7 +980,7 @@ int rtf_trace_end(struct rtf_trace_session *s, struct rtf_trace_stats *stats)
 	}
 #endif
 	if (alive) {
-		int ret = session_destroy(s->name);
+		int ret = session_destroy(s->name, false);
 		if (ret < 0)
 			add_warning(st, "cannot destroy LTTng session %s: %s", s->name,
 				    lttng_err(ret));
@@ -1147,7 +1181,7 @@ int rtf_trace_destroy_stale(const char *trace_dir, int pid, char *note, size_t l
 		if (!realpath(list[i].path, have) || strcmp(have, want) != 0)
 			continue; /* another run's session: not ours to touch */
 		session_stop(list[i].name); /* flushes the buffers into the trace */
-		int ret = session_destroy(list[i].name);
+		int ret = session_destroy(list[i].name, true);
 		if (ret < 0) {
 			if (note && len)
 				snprintf(note, len, "cannot destroy LTTng session %s: %s", list[i].name,
@@ -1183,7 +1217,7 @@ int rtf_trace_sweep_dead(FILE *msg)
 		if (!rtf_stale_pid_gone(pid, (int64_t)created))
 			continue; /* a live run's session, or ours */
 		session_stop(list[i].name); /* flushes what the buffers held into its trace */
-		int ret = session_destroy(list[i].name);
+		int ret = session_destroy(list[i].name, true);
 		if (ret < 0) {
 			if (msg)
 				fprintf(msg, "rtframe: WARNING: cannot remove the stale LTTng session "
