@@ -1633,6 +1633,105 @@ RTF_TEST(rtframe_run_daemon_killed_keeps_instances_and_warns)
 	free(l);
 }
 
+/* `rtframe compare` of a traced set under three schedulers, in the background (the
+ * pid is rtframe's own: sh execs it), output into log. */
+static pid_t compare_bg(const char *dir, const char *dur, const char *log)
+{
+	char cmd[9000];
+	FMT(cmd, "exec '%s' compare '%s/configs/paper.yaml' --schedulers rm,edf,dm "
+		 "--duration %s --out '%s' --force", rtf_test_rtframe(), rtf_test_srcdir(), dur, dir);
+	return spawn_bg(cmd, log);
+}
+
+RTF_TEST(compare_without_daemon_starts_one_for_all_its_runs)
+{
+	if (skip_if_daemon("a compare started without one"))
+		return;
+	const char *dir = path_in_tmp("cmp-nod");
+	char log[4200];
+	FMT(log, "%s.log", dir);
+	pid_t p = compare_bg(dir, "300ms", log);
+	/* the pidfiles of every daemon seen while it runs (a daemon that starts shows
+	 * two pids, before and after it detaches, with one command line): one, in the
+	 * compare's directory, kept for its three runs (without it: one per run) */
+	char seen[4][600];
+	int n_seen = 0, st = 0;
+	pid_t w;
+	for (int t = 0; (w = waitpid(p, &st, WNOHANG)) == 0 && t < 12000; t++) {
+		pid_t d[8];
+		int n = rtf_test_sessiond_pids(d, 8);
+		for (int i = 0; i < n; i++) {
+			char cp[64], cl[4096] = "";
+			FMT(cp, "/proc/%d/cmdline", (int)d[i]);
+			FILE *f = fopen(cp, "r");
+			size_t k = f ? fread(cl, 1, sizeof(cl) - 1, f) : 0;
+			if (f)
+				fclose(f);
+			cl[k] = '\0';
+			const char *arg = NULL;
+			for (size_t j = 0; j < k; j += strlen(cl + j) + 1)
+				if (strncmp(cl + j, "--pidfile=", 10) == 0)
+					arg = cl + j + 10;
+			bool known = !arg;
+			for (int m = 0; arg && m < n_seen; m++)
+				known |= strcmp(seen[m], arg) == 0;
+			if (!known && n_seen < 4)
+				snprintf(seen[n_seen++], sizeof(seen[0]), "%s", arg);
+		}
+		sleep_ms(5);
+	}
+	char *l = rtf_test_slurp(log, NULL);
+	if (w != p || !WIFEXITED(st) || WEXITSTATUS(st) != 0)
+		rtf_test_fail(__FILE__, __LINE__, "compare did not end well (%d): %s", st, l);
+	RTF_EQ_INT(n_seen, 1);
+	char want[4200], real[4096];
+	RTF_ASSERT(realpath(dir, real));
+	FMT(want, "%s/.lttng-sessiond.pid", real);
+	RTF_EQ_STR(seen[0], want);
+	const char *sched[] = { "rm", "edf", "dm" };
+	for (int i = 0; i < 3; i++) {
+		char sp[4300];
+		FMT(sp, "%s/%s/summary.json", dir, sched[i]);
+		char *s = rtf_test_slurp(sp, NULL);
+		if (!s)
+			rtf_test_fail(__FILE__, __LINE__, "no %s: %s", sp, l);
+		RTF_HAS_STR(s, "\"traced\":true,\"complete\":true");
+		free(s);
+	}
+	free(l);
+	pid_t d[8];
+	sleep_ms(100);
+	RTF_EQ_INT(rtf_test_sessiond_pids(d, 8), 0); /* and stopped it at the end */
+}
+
+RTF_TEST(recover_of_a_killed_compare_stops_the_daemon_it_held)
+{
+	if (skip_if_daemon("a compare started without one"))
+		return;
+	const char *dir = path_in_tmp("cmp-kill");
+	char log[4200], live[4300];
+	FMT(log, "%s.log", dir);
+	FMT(live, "%s/edf/.rtframe-live", dir);
+	pid_t p = compare_bg(dir, "3s", log);
+	for (int i = 0; i < 1500 && !exists(live); i++) /* its second run has begun */
+		sleep_ms(10);
+	RTF_ASSERT(exists(live));
+	sleep_ms(300);
+	pid_t d[8];
+	RTF_EQ_INT(rtf_test_sessiond_pids(d, 8), 1);
+	RTF_EQ_INT(kill(p, SIGKILL), 0);
+	wait_status(p);
+	RTF_ASSERT(pid_alive(d[0])); /* left behind by the killed command */
+	char cmd[9000];
+	FMT(cmd, "timeout -k 5 60 '%s' recover '%s/edf'", rtf_test_rtframe(), dir);
+	int rc = rtf_test_run(cmd, out, sizeof(out));
+	if (rc != 0)
+		rtf_test_fail(__FILE__, __LINE__, "recover exit %d: %s", rc, out);
+	for (int i = 0; i < 300 && pid_alive(d[0]); i++)
+		sleep_ms(10);
+	RTF_ASSERT(!pid_alive(d[0]));
+}
+
 /* ---- the direct reader against libbabeltrace2, on every trace made above ------- */
 
 static unsigned g_compared, g_direct;

@@ -23,6 +23,7 @@
 #include "rtf_plugin.h"
 #include "rtf_sched.h"
 #include "rtf_time.h"
+#include "rtf_trace.h"
 
 /* Keep the first message, or name the code when there is none. */
 static int fail(struct rtf_diag *d, int rc)
@@ -287,6 +288,10 @@ int rtf_mr_run_all(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n, co
 	if (rc < 0)
 		return fail(diag, rc);
 	int status = RTF_EXIT_OK;
+	/* one session daemon for all the runs, when the first has to start one */
+	const bool hold = !o->simulate && !o->no_trace;
+	if (hold)
+		rtf_trace_hold_daemon(rd->path);
 	for (size_t k = 0; k < n; k++) {
 		char sub[PATH_MAX + 300];
 		snprintf(sub, sizeof(sub), "%s/%s", rd->path, v[k].dirname);
@@ -347,6 +352,12 @@ int rtf_mr_run_all(struct rtf_mr_opts *o, struct rtf_mr_variant *v, size_t n, co
 			status = RTF_EXIT_FAIL;
 			break;
 		}
+	}
+	if (hold) {
+		char note[256];
+		const char *msg = rtf_trace_release_daemon(note, sizeof(note));
+		if (msg)
+			fprintf(stderr, "rtframe %s: WARNING: %s\n", o->cmd, msg);
 	}
 	return status;
 }

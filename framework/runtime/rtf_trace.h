@@ -77,6 +77,15 @@ int rtf_trace_destroy_stale(const char *trace_dir, int pid, char *note, size_t l
  * sessions of live processes, of this one, and of other names are never touched.
  * Returns how many were removed (0 also without a session daemon or LTTng). */
 int rtf_trace_sweep_dead(FILE *msg);
+/* For a command that runs several traced runs one after another (compare and
+ * sweep): a session daemon the first run starts (none was alive) is kept for
+ * the next runs instead of being stopped and started again for each (about 2 s a
+ * run here), with its pidfile in dir (the command's directory, whose runs are
+ * dir/RUN: rtf_trace_destroy_stale of a killed run stops it as its own).
+ * rtf_trace_release_daemon stops it when no session is left on it (else leaves it,
+ * returning a note, as a run's end does); call it on every way out. */
+void rtf_trace_hold_daemon(const char *dir);
+const char *rtf_trace_release_daemon(char *note, size_t len);
 /* The LTTng-UST plugins named by the environment: liblttng-ust reads
  * LTTNG_UST_CLOCK_PLUGIN and LTTNG_UST_GETCPU_PLUGIN in its constructor and dlopens
  * the file named. liblttng-ust is not linked into rtframe: it comes with the

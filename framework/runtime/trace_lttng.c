@@ -262,10 +262,17 @@ static const char *lttng_err(int ret)
 
 /* ---- the session daemon we may start ----------------------------------------- */
 
+/* rtf_trace_hold_daemon: while g_hold_dir is set, a daemon a session starts gets its
+ * pidfile there (not in the session's directory) and outlives the session, in
+ * g_held_pid, for the next one; rtf_trace_release_daemon stops it. */
+static char g_hold_dir[PATH_MAX];
+static pid_t g_held_pid;
+
 static int spawn_sessiond(struct rtf_trace_session *s, struct rtf_diag *diag)
 {
 	char pidfile[PATH_MAX + 32], pidarg[PATH_MAX + 48];
-	snprintf(pidfile, sizeof(pidfile), "%s/.lttng-sessiond.pid", s->dir);
+	snprintf(pidfile, sizeof(pidfile), "%s/.lttng-sessiond.pid",
+		 g_hold_dir[0] ? g_hold_dir : s->dir);
 	snprintf(pidarg, sizeof(pidarg), "--pidfile=%s", pidfile);
 	unlink(pidfile);
 	/* by absolute path only (rtf_helper.h): argv[0] holds a '/', so no PATH search */
@@ -368,13 +375,13 @@ static int spawn_sessiond(struct rtf_trace_session *s, struct rtf_diag *diag)
 	return 0;
 }
 
-/* Stop the daemon we started (only that one, by pid). Returns a note or NULL. */
-static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t len)
+/* Stop the daemon pid that we started (only that one); own: the name of our session
+ * whose destruction was not waited for, which is not another's (NULL: none). Returns
+ * a note or NULL. */
+static const char *stop_daemon(pid_t pid, const char *own, char *note, size_t len)
 {
-	pid_t pid = s->sessiond_pid;
 	if (pid <= 0)
 		return NULL;
-	s->sessiond_pid = 0;
 	if (!proc_is(pid, "lttng-sessiond"))
 		return NULL; /* already gone (killed during the run: reported elsewhere) */
 	/* another program's session on it (a second rtframe run, a user's session):
@@ -385,7 +392,7 @@ static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t
 		int all = lttng_list_sessions(&list);
 		n = 0; /* ours, whose destruction rtf_trace_end did not wait for, aside */
 		for (int k = 0; k < all; k++)
-			n += strcmp(list[k].name, s->name) != 0;
+			n += !own || strcmp(list[k].name, own) != 0;
 		free(list);
 		if (n <= 0)
 			break;
@@ -406,6 +413,32 @@ static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t
 		return note;
 	}
 	return NULL;
+}
+
+/* The session's end: the daemon it started is stopped, or kept while one is held. */
+static const char *stop_sessiond(struct rtf_trace_session *s, char *note, size_t len)
+{
+	pid_t pid = s->sessiond_pid;
+	s->sessiond_pid = 0;
+	if (pid > 0 && g_hold_dir[0]) {
+		g_held_pid = pid;
+		return NULL;
+	}
+	return stop_daemon(pid, s->name, note, len);
+}
+
+void rtf_trace_hold_daemon(const char *dir)
+{
+	if (!dir || !realpath(dir, g_hold_dir))
+		g_hold_dir[0] = '\0';
+}
+
+const char *rtf_trace_release_daemon(char *note, size_t len)
+{
+	g_hold_dir[0] = '\0';
+	pid_t pid = g_held_pid;
+	g_held_pid = 0;
+	return stop_daemon(pid, NULL, note, len);
 }
 
 /* ---- channel sizing ----------------------------------------------------------- */
@@ -1128,8 +1161,17 @@ static bool cmdline_has(pid_t pid, const char *arg)
  * (stop_sessiond). */
 static void stop_dead_runs_sessiond(const char *trace_dir)
 {
-	char arg[PATH_MAX + 48];
+	/* the run's own (TRACE_DIR), or the one a multi-run command held for all its
+	 * runs (rtf_trace_hold_daemon: in DIR, with the runs in DIR/RUN/trace) */
+	char arg[PATH_MAX + 48], held[PATH_MAX + 48], up[PATH_MAX];
 	snprintf(arg, sizeof(arg), "--pidfile=%s/.lttng-sessiond.pid", trace_dir);
+	snprintf(up, sizeof(up), "%s", trace_dir);
+	for (int i = 0; i < 2; i++) {
+		char *slash = strrchr(up, '/');
+		if (slash)
+			*slash = '\0';
+	}
+	snprintf(held, sizeof(held), "--pidfile=%s/.lttng-sessiond.pid", up);
 	DIR *d = opendir("/proc");
 	if (!d)
 		return;
@@ -1140,7 +1182,8 @@ static void stop_dead_runs_sessiond(const char *trace_dir)
 		long v = strtol(e->d_name, &end, 10);
 		if (*end || v <= 1)
 			continue;
-		if (proc_is((pid_t)v, "lttng-sessiond") && cmdline_has((pid_t)v, arg))
+		if (proc_is((pid_t)v, "lttng-sessiond") &&
+		    (cmdline_has((pid_t)v, arg) || (up[0] && cmdline_has((pid_t)v, held))))
 			dpid = (pid_t)v;
 	}
 	closedir(d);

@@ -46,6 +46,18 @@ int rtf_trace_sweep_dead(FILE *msg)
 	return 0;
 }
 
+void rtf_trace_hold_daemon(const char *dir)
+{
+	(void)dir;
+}
+
+const char *rtf_trace_release_daemon(char *note, size_t len)
+{
+	(void)note;
+	(void)len;
+	return NULL;
+}
+
 int rtf_trace_env_check(struct rtf_diag *diag)
 {
 	(void)diag;
