@@ -5,6 +5,7 @@
 #include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <ftw.h>
 #include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -29,19 +30,34 @@ void rtf_fuzz_fail(const char *file, int line, const char *fmt, ...)
 static char tmpdir[PATH_MAX];
 static pid_t tmpdir_owner;
 
+static int remove_entry(const char *p, const struct stat *st, int flag, struct FTW *ftw)
+{
+	(void)st;
+	(void)ftw;
+	return (flag == FTW_DP ? rmdir(p) : unlink(p)) < 0 && errno != ENOENT ? -1 : 0;
+}
+
+/* dir and everything below it (a harness may make folders: fuzz_ctf's trace/) */
 static void remove_tree(const char *dir)
 {
-	DIR *d = opendir(dir);
-	if (d) {
-		struct dirent *e;
-		while ((e = readdir(d)) != NULL) {
-			if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0)
-				continue;
-			unlinkat(dirfd(d), e->d_name, 0);
-		}
-		closedir(d);
+	nftw(dir, remove_entry, 16, FTW_DEPTH | FTW_PHYS);
+}
+
+static const char *tmp_base(void)
+{
+	struct stat st;
+	const char *base = "/dev/shm";
+	if (stat(base, &st) != 0 || !S_ISDIR(st.st_mode) || access(base, W_OK) != 0) {
+		base = getenv("TMPDIR");
+		if (!base || !*base)
+			base = "/tmp";
 	}
-	rmdir(dir);
+	return base;
+}
+
+void rtf_fuzz_tmpdir_of(long pid, char *path, size_t len)
+{
+	snprintf(path, len, "%s/rtf-fuzz-%ld", tmp_base(), pid);
 }
 
 static void tmpdir_remove(void)
@@ -79,15 +95,8 @@ const char *rtf_fuzz_tmpdir(void)
 {
 	if (tmpdir[0])
 		return tmpdir;
-	struct stat st;
-	const char *base = "/dev/shm";
-	if (stat(base, &st) != 0 || !S_ISDIR(st.st_mode) || access(base, W_OK) != 0) {
-		base = getenv("TMPDIR");
-		if (!base || !*base)
-			base = "/tmp";
-	}
-	sweep_stale(base);
-	snprintf(tmpdir, sizeof(tmpdir), "%s/rtf-fuzz-%ld", base, (long)getpid());
+	sweep_stale(tmp_base());
+	rtf_fuzz_tmpdir_of((long)getpid(), tmpdir, sizeof(tmpdir));
 	remove_tree(tmpdir); /* left by an earlier process with this pid */
 	if (mkdir(tmpdir, 0700) != 0) {
 		fprintf(stderr, "fuzz: cannot create %s: %s\n", tmpdir, strerror(errno));

@@ -34,6 +34,9 @@ void rtf_fuzz_fail(const char *file, int line, const char *fmt, ...)
  * writable, else $TMPDIR or /tmp (created on first use, removed at exit; those of
  * processes that died without exiting are removed by the next harness). */
 const char *rtf_fuzz_tmpdir(void);
+/* The path that directory has for process pid (the replay checks that a harness
+ * that exited left none). */
+void rtf_fuzz_tmpdir_of(long pid, char *path, size_t len);
 
 /* Write data to NAME in the temporary directory; its path into path[len].
  * Aborts when the file cannot be written (that is the harness's failure, not the

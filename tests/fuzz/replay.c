@@ -11,6 +11,7 @@
  */
 #include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,6 +81,15 @@ static void run_file(const char *path)
 	int st = 0;
 	while (waitpid(pid, &st, 0) < 0 && errno == EINTR)
 		;
+	char left[PATH_MAX];
+	rtf_fuzz_tmpdir_of((long)pid, left, sizeof(left));
+	if (WIFEXITED(st) && WEXITSTATUS(st) == 0 && access(left, F_OK) == 0) {
+		/* a directory left behind makes the harness abort in a later process that
+		 * is given the same pid */
+		failed++;
+		printf("FAIL %s (left %s behind)\n", path, left);
+		return;
+	}
 	if (WIFEXITED(st) && WEXITSTATUS(st) == 0) {
 		passed++;
 		return;
