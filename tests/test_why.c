@@ -96,6 +96,16 @@ static void check_parts_add_up(const struct rtf_why *w)
 	}
 }
 
+/* Every job of run directory dir, attributed from its kernel trace (which it must
+ * have). */
+static void load_traced(const char *dir, struct rtf_why *w)
+{
+	struct rtf_diag d = { .msg = "" };
+	struct rtf_why_opts o = { .job = -1 };
+	RTF_EQ_INT(rtf_why_load(dir, &o, w, &d), 0);
+	RTF_ASSERT(w->have_trace);
+}
+
 /* A task's thread is always a task holder (kind task), never a process or kernel
  * thread under its comm (the task threads are named after their tasks); the idle
  * task is "idle (swapper/N)", a kthread without a policy. */
@@ -327,10 +337,7 @@ RTF_TEST(run_records_kernel_trace_parts_add_up_report_lists_markers)
 	RTF_HAS_STR(s, "\"sched_rt_runtime_us\":");
 	free(s);
 	struct rtf_why w;
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_why_opts o = { .job = -1 };
-	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
-	RTF_ASSERT(w.have_trace);
+	load_traced(dir, &w);
 	RTF_CMP_INT(w.n_jobs, >=, 60 + 20 - 2);
 	check_parts_add_up(&w);
 	/* the current form: one "job" marker per job that ran (with instances.csv's row) */
@@ -476,10 +483,7 @@ RTF_TEST(skipped_jobs_get_a_skip_marker)
 	int64_t skipped = summary_i64(dir, "skipped");
 	RTF_CMP_INT(skipped, >, 0);
 	struct rtf_why w;
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_why_opts o = { .job = -1 };
-	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
-	RTF_ASSERT(w.have_trace);
+	load_traced(dir, &w);
 	RTF_EQ_INT(w.n_skip_marks, skipped);
 	RTF_EQ_INT(w.n_job_marks, w.rs.n);
 	rtf_why_free(&w);
@@ -512,10 +516,7 @@ RTF_TEST(team_threads_are_named_as_their_task)
 	char dir[600];
 	RTF_EQ_INT(run_set("why-team", y, NULL, dir, sizeof(dir)), 0);
 	struct rtf_why w;
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_why_opts o = { .job = -1 };
-	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
-	RTF_ASSERT(w.have_trace);
+	load_traced(dir, &w);
 	check_parts_add_up(&w);
 	check_holders_named(&w);
 	/* par's team held lo's CPU: as the task par */
@@ -655,10 +656,7 @@ RTF_TEST(foreign_interferer_is_named_and_attributed)
 	RTF_EQ_INT(rc, 0);
 	int64_t t0 = summary_i64(dir, "t0_monotonic_ns");
 	struct rtf_why w;
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_why_opts o = { .job = -1 };
-	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
-	RTF_ASSERT(w.have_trace);
+	load_traced(dir, &w);
 	/* the spin time that fell inside the victim's jobs [s, f] */
 	int64_t want = 0;
 	int n = atomic_load(&sh->n);
@@ -737,10 +735,7 @@ RTF_TEST(own_threads_are_runtime_not_foreign)
 	RTF_CMP_INT(n_own, >=, 2); /* at least the main thread and the watchdog */
 	RTF_ASSERT(watchdog);
 	struct rtf_why w;
-	struct rtf_diag d = { .msg = "" };
-	struct rtf_why_opts o = { .job = -1 };
-	RTF_EQ_INT(rtf_why_load(dir, &o, &w, &d), 0);
-	RTF_ASSERT(w.have_trace);
+	load_traced(dir, &w);
 	check_parts_add_up(&w);
 	check_holders_named(&w);
 	size_t runtime = 0;
