@@ -241,12 +241,12 @@ static int session_destroy(const char *name, bool wait)
 		return -(int)ec;
 	enum lttng_error_code result = LTTNG_OK;
 	int rc = 0;
-	if (!wait)
-		;
-	else if (lttng_destruction_handle_wait_for_completion(h, (int)(STOP_TIMEOUT_NS / RTF_NS_PER_MS)) !=
-	    LTTNG_DESTRUCTION_HANDLE_STATUS_COMPLETED)
+	if (wait && lttng_destruction_handle_wait_for_completion(
+			    h, (int)(STOP_TIMEOUT_NS / RTF_NS_PER_MS)) !=
+			    LTTNG_DESTRUCTION_HANDLE_STATUS_COMPLETED)
 		rc = -ETIMEDOUT;
-	else if (lttng_destruction_handle_get_result(h, &result) ==
+	else if (wait &&
+		 lttng_destruction_handle_get_result(h, &result) ==
 			 LTTNG_DESTRUCTION_HANDLE_STATUS_OK &&
 		 result != LTTNG_OK)
 		rc = -(int)result;
