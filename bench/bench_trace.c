@@ -428,6 +428,27 @@ static void sleep_to(int64_t l)
 		;
 }
 
+/* Each mode's release (s - l) and response (f - l) samples, room for jobs of each;
+ * false when one could not be allocated (samples_free frees what was). */
+static bool samples_alloc(int64_t **rel, int64_t **resp, int n_modes, int64_t jobs)
+{
+	bool ok = true;
+	for (int m = 0; m < n_modes; m++) {
+		rel[m] = calloc((size_t)jobs, sizeof(int64_t));
+		resp[m] = calloc((size_t)jobs, sizeof(int64_t));
+		ok = ok && rel[m] && resp[m];
+	}
+	return ok;
+}
+
+static void samples_free(int64_t **rel, int64_t **resp, int n_modes)
+{
+	for (int m = 0; m < n_modes; m++) {
+		free(rel[m]);
+		free(resp[m]);
+	}
+}
+
 /* The modes' figures, as "NAME":{jobs, release and response p50 and p99}; sorts the
  * samples. */
 static void print_modes(const char *const *names, int n_modes, int64_t **rel, int64_t **resp,
@@ -466,12 +487,11 @@ static int bench_kernel_added(bool quick)
 	int ss_fd = open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
 	int64_t *rel[AM_N], *resp[AM_N];
 	size_t n[AM_N] = { 0 };
-	for (int m = 0; m < AM_N; m++) {
-		rel[m] = calloc((size_t)jobs, sizeof(int64_t));
-		resp[m] = calloc((size_t)jobs, sizeof(int64_t));
-	}
-	if (on_fd < 0 || mk_fd < 0 || ss_fd < 0 || !rel[AM_N - 1] || !resp[AM_N - 1]) {
-		fprintf(stderr, "bench_trace: kernel-added: cannot open the instance's files\n");
+	bool have = samples_alloc(rel, resp, AM_N, jobs);
+	if (on_fd < 0 || mk_fd < 0 || ss_fd < 0 || !have) {
+		fprintf(stderr, "bench_trace: kernel-added: %s\n",
+			have ? "cannot open the instance's files" : "out of memory");
+		samples_free(rel, resp, AM_N);
 		rtf_ktrace_destroy(kt);
 		return -1;
 	}
@@ -525,10 +545,7 @@ static int bench_kernel_added(bool quick)
 	       f50[AM_ON] - f50[AM_OFF], f50[AM_PREV] - f50[AM_OFF],
 	       f50[AM_SCHEDSTAT] - f50[AM_OFF]);
 	fflush(stdout);
-	for (int m = 0; m < AM_N; m++) {
-		free(rel[m]);
-		free(resp[m]);
-	}
+	samples_free(rel, resp, AM_N);
 	return 0;
 }
 
@@ -553,13 +570,13 @@ static int bench_lttng_added(const char *tmp, bool quick)
 		return -1;
 	int64_t *rel[LM_N], *resp[LM_N];
 	size_t n[LM_N] = { 0 };
-	for (int m = 0; m < LM_N; m++) {
-		rel[m] = calloc((size_t)jobs, sizeof(int64_t));
-		resp[m] = calloc((size_t)jobs, sizeof(int64_t));
-	}
 	cpu_set_t one;
 	uint64_t iters;
-	int rc = !rel[LM_N - 1] || !resp[LM_N - 1] ? -1 : rt_loop_begin("lttng-added", &one, &iters);
+	int rc = -1;
+	if (!samples_alloc(rel, resp, LM_N, jobs))
+		fprintf(stderr, "bench_trace: lttng-added: out of memory\n");
+	else
+		rc = rt_loop_begin("lttng-added", &one, &iters);
 	uint64_t emitted = 0;
 	const int64_t t0 = rtf_now_ns() + 10 * P;
 	for (int64_t k = 0; rc == 0 && k < jobs; k++) {
@@ -594,13 +611,8 @@ static int bench_lttng_added(const char *tmp, bool quick)
 		       f50[LM_ON] - f50[LM_OFF], emitted, st.discarded,
 		       st.complete ? "true" : "false");
 		fflush(stdout);
-	} else if (!rel[LM_N - 1] || !resp[LM_N - 1]) {
-		fprintf(stderr, "bench_trace: lttng-added: out of memory\n");
 	}
-	for (int m = 0; m < LM_N; m++) {
-		free(rel[m]);
-		free(resp[m]);
-	}
+	samples_free(rel, resp, LM_N);
 	return rc;
 }
 
